@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(mrpb VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "Mobile-robot local-planner benchmark")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MRPB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MRPB_BUILD_BENCHMARKS "Build the Google Benchmark fixtures" ON)
+option(MRPB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(MrpbWarnings)
+
+if(MRPB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where plugins go, so the host finds them in the build tree without configuration.
+set(MRPB_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/plugins")
+set(MRPB_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/mrpb/plugins")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+
+if(MRPB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(MRPB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,37 @@
+// Planar poses, velocities and angle helpers shared by every part of the host.
+// Units SI, angles in rad, map frame with yaw counter-clockwise (REP 103).
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace mrpb {
+
+struct Pose2 {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+};
+
+// Body-frame velocity of a differential-drive robot.
+struct Twist2 {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// Wraps an angle into [-pi, pi).
+inline double normalizeAngle(double a) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  a = std::fmod(a + std::numbers::pi, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  return a - std::numbers::pi;
+}
+
+inline double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+}  // namespace mrpb

@@ -1,0 +1,286 @@
+/*
+ * mrpb/planner.h — the C ABI between the mrpb host and local-planner plugins.
+ *
+ * This header is the whole contract: a plugin includes it (or planner.hpp) and links nothing of
+ * mrpb. It is pure C99 and also compiles as C++.
+ *
+ * Conventions, for every function below unless its comment says otherwise:
+ *  - Units are SI, angles in rad; poses are in the map frame, yaw counter-clockwise (REP 103).
+ *  - Every struct begins with `struct_size`, set by whoever fills the struct to sizeof() of the
+ *    version it was compiled against. Minor ABI versions only append fields; a reader checks
+ *    struct_size before it reads a field added after 1.0.
+ *  - "Borrowed" means: owned by the caller, valid only for the duration of the call. Copy what
+ *    you need to keep.
+ *  - Thread rule: one planner instance is never called concurrently; different instances (of the
+ *    same or other planners) may be called from different threads at the same time.
+ *  - No C++ exception and no longjmp may cross this boundary.
+ *
+ * Life of an instance, as the host drives it in one episode:
+ *   create -> set_param* -> reset(seed) -> { set_global_path? plan }* -> destroy
+ * set_param may also be called after reset; it takes effect at the next plan().
+ */
+#ifndef MRPB_PLANNER_H
+#define MRPB_PLANNER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define MRPB_PLANNER_ABI_MAJOR 1
+#define MRPB_PLANNER_ABI_MINOR 0
+
+/* The major version is part of the entry symbol, so a plugin built for another major fails at
+ * load time with a clear message instead of misbehaving at run time. */
+#define MRPB_PLANNER_ENTRY_NAME "mrpb_planner_entry_v1"
+
+#if defined(_WIN32)
+#define MRPB_PLUGIN_EXPORT __declspec(dllexport)
+#else
+#define MRPB_PLUGIN_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* ---- status codes ------------------------------------------------------------------------ */
+
+typedef enum mrpb_status {
+  MRPB_STATUS_OK = 0,
+  /* plan(): no admissible command this period; the host stops the robot and goes on. */
+  MRPB_STATUS_NO_COMMAND = 1,
+  /* set_param(): the key is not in the planner's schema. */
+  MRPB_STATUS_UNKNOWN_PARAM = 2,
+  /* An argument is malformed or a value is outside its declared range. */
+  MRPB_STATUS_INVALID_ARGUMENT = 3,
+  /* The planner cannot go on; the host ends the episode as "planner error". */
+  MRPB_STATUS_ERROR = 4
+} mrpb_status;
+
+/* ---- parameters -------------------------------------------------------------------------- */
+
+typedef enum mrpb_param_kind {
+  MRPB_PARAM_BOOL = 0,
+  MRPB_PARAM_INT = 1,
+  MRPB_PARAM_DOUBLE = 2,
+  MRPB_PARAM_CHOICE = 3 /* one string out of `choices` */
+} mrpb_param_kind;
+
+/* A declared parameter. Static data of the plugin: valid until the library is unloaded. */
+typedef struct mrpb_param_info {
+  uint32_t struct_size;
+  const char* key;  /* unique within the planner, [a-z0-9_.]+ */
+  mrpb_param_kind kind;
+  double default_value; /* BOOL: 0/1; INT: integral; CHOICE: index into choices */
+  double min_value;     /* INT, DOUBLE: inclusive bounds; ignored otherwise */
+  double max_value;
+  const char* unit; /* "m/s", "rad", "" when dimensionless */
+  const char* help; /* one sentence */
+  const char* const* choices; /* CHOICE: choice_count strings; NULL otherwise */
+  uint32_t choice_count;
+} mrpb_param_info;
+
+/* A typed value. For CHOICE, `choice` holds the chosen string (borrowed for the call). */
+typedef struct mrpb_param_value {
+  uint32_t struct_size;
+  mrpb_param_kind kind;
+  int32_t boolean;
+  int64_t integer;
+  double real;
+  const char* choice;
+} mrpb_param_value;
+
+/* ---- geometry and views ------------------------------------------------------------------ */
+
+typedef struct mrpb_pose2 {
+  double x, y, theta;
+} mrpb_pose2;
+
+/* Body-frame velocity; vy is 0 for the differential-drive robots of this ABI version. */
+typedef struct mrpb_twist2 {
+  double vx, vy, omega;
+} mrpb_twist2;
+
+/* Costmap values, as costmap_2d. */
+#define MRPB_COST_FREE 0
+#define MRPB_COST_INSCRIBED 253
+#define MRPB_COST_LETHAL 254
+#define MRPB_COST_UNKNOWN 255
+
+/* A borrowed costmap: row-major, data[my * width + mx], cell (0, 0) has its corner at origin.
+ * Cell (mx, my) covers [origin_x + mx*res, origin_x + (mx+1)*res) and likewise in y. */
+typedef struct mrpb_costmap_view {
+  uint32_t struct_size;
+  uint32_t width, height;
+  double resolution;
+  double origin_x, origin_y;
+  const uint8_t* data;
+} mrpb_costmap_view;
+
+/* A borrowed laser scan; ranges[i] is at angle sensor_pose.theta + angle_min + i*angle_increment.
+ * A beam without a return holds +infinity. */
+typedef struct mrpb_scan_view {
+  uint32_t struct_size;
+  uint32_t count;
+  double angle_min, angle_increment;
+  double range_min, range_max;
+  mrpb_pose2 sensor_pose;
+  const float* ranges;
+} mrpb_scan_view;
+
+/* A borrowed sequence of poses (count may be 0, then poses may be NULL). */
+typedef struct mrpb_path_view {
+  uint32_t struct_size;
+  uint32_t count;
+  const mrpb_pose2* poses;
+} mrpb_path_view;
+
+/* A tracked moving obstacle (e.g. a pedestrian) as a disc with a constant-velocity estimate. */
+typedef struct mrpb_moving_obstacle {
+  double x, y;   /* centre, map frame */
+  double vx, vy; /* m/s, map frame */
+  double radius; /* m */
+} mrpb_moving_obstacle;
+
+/* The robot, fixed for the life of an instance. Filled by the host; see mrpb_robot_default(). */
+typedef struct mrpb_robot {
+  uint32_t struct_size;
+  double radius;            /* circular footprint, m */
+  double max_vx, min_vx;    /* m/s; min_vx < 0 allows reversing */
+  double max_omega;         /* rad/s, symmetric */
+  double acc_vx, acc_omega; /* magnitude limits, m/s^2 and rad/s^2 */
+  double control_period;    /* s between two plan() calls */
+} mrpb_robot;
+
+/* What the planner sees at one control step. Borrowed for the duration of plan(). */
+typedef struct mrpb_observation {
+  uint32_t struct_size;
+  double time;          /* simulated time, s */
+  mrpb_pose2 pose;      /* ground-truth pose */
+  mrpb_twist2 velocity; /* measured body-frame velocity */
+  mrpb_pose2 goal;      /* the episode's goal */
+  mrpb_costmap_view local_costmap; /* rolling window around the robot */
+  mrpb_scan_view scan;
+  mrpb_path_view global_path; /* the latest global plan, pruned to start near the robot */
+  uint32_t moving_obstacle_count;
+  const mrpb_moving_obstacle* moving_obstacles; /* NULL when count is 0 */
+} mrpb_observation;
+
+/* The command a planner returns; the host validates it (NaN, inf, beyond limits). */
+typedef struct mrpb_command {
+  uint32_t struct_size;
+  mrpb_twist2 velocity;
+} mrpb_command;
+
+/* ---- host services ----------------------------------------------------------------------- */
+
+typedef enum mrpb_log_level {
+  MRPB_LOG_DEBUG = 0,
+  MRPB_LOG_INFO = 1,
+  MRPB_LOG_WARNING = 2,
+  MRPB_LOG_ERROR = 3
+} mrpb_log_level;
+
+/* Services the host offers a planner. Valid from create() until destroy(). Plugins should log
+ * through here rather than print, so that suite output stays readable. */
+typedef struct mrpb_host {
+  uint32_t struct_size;
+  void* context; /* host data, pass back unchanged */
+  /* Thread-safe. `message` is borrowed for the call. May be NULL: then do not log. */
+  void (*log)(void* context, mrpb_log_level level, const char* message);
+} mrpb_host;
+
+/* ---- the planner ------------------------------------------------------------------------- */
+
+typedef struct mrpb_planner mrpb_planner; /* opaque instance, owned by the plugin */
+
+typedef struct mrpb_planner_descriptor mrpb_planner_descriptor;
+
+struct mrpb_planner_descriptor {
+  uint32_t struct_size;
+  uint32_t abi_major; /* MRPB_PLANNER_ABI_MAJOR the plugin was built with */
+  uint32_t abi_minor;
+
+  const char* id;      /* unique across plugins, [a-z0-9_]+, e.g. "teb_ipopt" */
+  const char* name;    /* human-readable */
+  const char* version; /* the planner's own version, e.g. "1.2.0" */
+  const char* summary; /* one sentence */
+
+  uint32_t param_count;
+  const mrpb_param_info* params; /* param_count entries, static */
+
+  /* Creates an instance with every parameter at its default. `robot` and `host` are borrowed
+   * for the call (copy them). Returns NULL on failure. Any thread. */
+  mrpb_planner* (*create)(const mrpb_planner_descriptor* self, const mrpb_robot* robot,
+                          const mrpb_host* host);
+
+  /* Destroys an instance; NULL is a no-op. */
+  void (*destroy)(mrpb_planner* planner);
+
+  /* Sets one declared parameter; `value->kind` equals the declared kind (the host converts and
+   * range-checks). Returns OK, UNKNOWN_PARAM or INVALID_ARGUMENT. */
+  mrpb_status (*set_param)(mrpb_planner* planner, const char* key, const mrpb_param_value* value);
+
+  /* Starts a new episode: forgets all state of the previous one. `seed` drives every random
+   * choice, so the same seed and inputs give the same commands. */
+  mrpb_status (*reset)(mrpb_planner* planner, uint64_t seed);
+
+  /* Hands over a new global plan (the whole plan from near the robot to the goal); `path` is
+   * borrowed for the call. Called after each global replan, before the next plan(). */
+  mrpb_status (*set_global_path)(mrpb_planner* planner, const mrpb_path_view* path);
+
+  /* Computes the command for this control period into `command` (preset by the host to zero
+   * velocity with struct_size set). `observation` is borrowed for the call. The host times
+   * this call. Returns OK, NO_COMMAND (robot stops) or ERROR (episode ends). */
+  mrpb_status (*plan)(mrpb_planner* planner, const mrpb_observation* observation,
+                      mrpb_command* command);
+
+  /* A description of the last non-OK status, or "" if none. Owned by the instance, valid until
+   * the next call on it. Never NULL. */
+  const char* (*last_error)(mrpb_planner* planner);
+
+  /* Optional capabilities by id (e.g. MRPB_EXT_STATS); returns a static struct, or NULL when
+   * unsupported. The returned pointer is valid until the library is unloaded. */
+  const void* (*get_extension)(mrpb_planner* planner, const char* id);
+};
+
+/* The entry function every plugin exports under MRPB_PLANNER_ENTRY_NAME. Returns the
+ * index-th planner of the library (static, valid until unload), or NULL past the last one.
+ * Any thread; must not allocate per call. */
+typedef const mrpb_planner_descriptor* (*mrpb_planner_entry_fn)(uint32_t index);
+
+/* ---- extensions -------------------------------------------------------------------------- */
+
+/* Per-call numbers the host records next to each log row (solver iterations, status, cost,
+ * sample counts, ...). Read right after each plan(). */
+#define MRPB_EXT_STATS "mrpb.stats.v1"
+
+typedef struct mrpb_stats_extension {
+  uint32_t struct_size;
+  /* Number of statistics; constant for the life of the instance. */
+  uint32_t (*count)(mrpb_planner* planner);
+  /* The index-th statistic of the last plan(): its name (static string) and value. */
+  void (*get)(mrpb_planner* planner, uint32_t index, const char** name, double* value);
+} mrpb_stats_extension;
+
+/* ---- defaults ---------------------------------------------------------------------------- */
+
+/* The MRPB 1.0 paper's robot (Table I): r = 0.17 m, v in [-0.2, 0.55], |omega| <= 1,
+ * accelerations 2.5 and 3.2, control period 0.2 s. */
+static inline mrpb_robot mrpb_robot_default(void) {
+  mrpb_robot r;
+  r.struct_size = (uint32_t)sizeof(mrpb_robot);
+  r.radius = 0.17;
+  r.max_vx = 0.55;
+  r.min_vx = -0.2;
+  r.max_omega = 1.0;
+  r.acc_vx = 2.5;
+  r.acc_omega = 3.2;
+  r.control_period = 0.2;
+  return r;
+}
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* MRPB_PLANNER_H */

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs mrpb's build and run dependencies from Debian 12 packages.
+# Idempotent: only packages that are missing are installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libbox2d-dev
+  coinor-libipopt-dev libnlopt-cxx-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev
+  libboost-system-dev libboost-program-options-dev libode-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev
+  libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

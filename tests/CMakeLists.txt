@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Where end-to-end tests find the MRPB data; they skip with a message when it is absent.
+set(MRPB_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/mrpb")
+
+# mrpb_add_test(name SOURCES ... [LIBS ...]): one GoogleTest binary, each TEST registered with CTest.
+function(mrpb_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE mrpb_test_support ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  mrpb_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MRPB_DATA_DEFAULT=${MRPB_DATA_DEFAULT};MRPB_PLUGIN_PATH=${MRPB_PLUGIN_BUILD_DIR}")
+endfunction()
+
+add_library(mrpb_test_support INTERFACE)
+target_include_directories(mrpb_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mrpb_test_support INTERFACE mrpb::core GTest::gtest)
+
+file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/abi)
+foreach(dir ${test_dirs})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
