@@ -10,8 +10,12 @@ function(mrpb_add_test name)
   target_link_libraries(${name} PRIVATE mrpb_test_support ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   mrpb_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "MRPB_DATA_DEFAULT=${MRPB_DATA_DEFAULT};MRPB_PLUGIN_PATH=${MRPB_PLUGIN_BUILD_DIR}")
+    PROPERTIES ENVIRONMENT "MRPB_DATA_DEFAULT=${MRPB_DATA_DEFAULT}")
+  target_compile_definitions(${name} PRIVATE MRPB_TEST_PLUGIN_DIR="${MRPB_TEST_PLUGIN_DIR}"
+    MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}")
 endfunction()
+
+add_subdirectory(plugins)
 
 add_library(mrpb_test_support INTERFACE)
 target_include_directories(mrpb_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -10,8 +10,8 @@
 namespace mrpb {
 
 struct GridInfo {
-  int width = 0;   // cells along x
-  int height = 0;  // cells along y
+  int width = 0;             // cells along x
+  int height = 0;            // cells along y
   double resolution = 0.05;  // m per cell
   double origin_x = 0.0;     // world position of the corner of cell (0, 0)
   double origin_y = 0.0;
@@ -21,10 +21,16 @@ struct GridInfo {
     return static_cast<std::size_t>(my) * static_cast<std::size_t>(width) +
            static_cast<std::size_t>(mx);
   }
-  std::size_t size() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  std::size_t size() const {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  }
   // floor((w - o) / res), as costmap_2d's worldToMap (callers check contains()).
-  int worldToMapX(double wx) const { return static_cast<int>(std::floor((wx - origin_x) / resolution)); }
-  int worldToMapY(double wy) const { return static_cast<int>(std::floor((wy - origin_y) / resolution)); }
+  int worldToMapX(double wx) const {
+    return static_cast<int>(std::floor((wx - origin_x) / resolution));
+  }
+  int worldToMapY(double wy) const {
+    return static_cast<int>(std::floor((wy - origin_y) / resolution));
+  }
   // Centre of a cell.
   double mapToWorldX(int mx) const { return origin_x + (mx + 0.5) * resolution; }
   double mapToWorldY(int my) const { return origin_y + (my + 0.5) * resolution; }

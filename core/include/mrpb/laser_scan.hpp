@@ -8,7 +8,7 @@
 namespace mrpb {
 
 struct LaserScan {
-  Pose2 origin;  // sensor pose in the map frame when the scan was taken
+  Pose2 origin;                  // sensor pose in the map frame when the scan was taken
   double angle_min = 0.0;        // rad, relative to origin.theta
   double angle_increment = 0.0;  // rad
   double range_min = 0.1;        // m
@@ -16,7 +16,9 @@ struct LaserScan {
   // One range per beam (m). A beam that hit nothing holds +infinity (ROS inf_is_valid).
   std::vector<float> ranges;
 
-  double angleOf(std::size_t i) const { return angle_min + static_cast<double>(i) * angle_increment; }
+  double angleOf(std::size_t i) const {
+    return angle_min + static_cast<double>(i) * angle_increment;
+  }
 };
 
 }  // namespace mrpb

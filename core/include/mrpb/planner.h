@@ -68,13 +68,13 @@ typedef enum mrpb_param_kind {
 /* A declared parameter. Static data of the plugin: valid until the library is unloaded. */
 typedef struct mrpb_param_info {
   uint32_t struct_size;
-  const char* key;  /* unique within the planner, [a-z0-9_.]+ */
+  const char* key; /* unique within the planner, [a-z0-9_.]+ */
   mrpb_param_kind kind;
   double default_value; /* BOOL: 0/1; INT: integral; CHOICE: index into choices */
   double min_value;     /* INT, DOUBLE: inclusive bounds; ignored otherwise */
   double max_value;
-  const char* unit; /* "m/s", "rad", "" when dimensionless */
-  const char* help; /* one sentence */
+  const char* unit;           /* "m/s", "rad", "" when dimensionless */
+  const char* help;           /* one sentence */
   const char* const* choices; /* CHOICE: choice_count strings; NULL otherwise */
   uint32_t choice_count;
 } mrpb_param_info;
@@ -154,10 +154,10 @@ typedef struct mrpb_robot {
 /* What the planner sees at one control step. Borrowed for the duration of plan(). */
 typedef struct mrpb_observation {
   uint32_t struct_size;
-  double time;          /* simulated time, s */
-  mrpb_pose2 pose;      /* ground-truth pose */
-  mrpb_twist2 velocity; /* measured body-frame velocity */
-  mrpb_pose2 goal;      /* the episode's goal */
+  double time;                     /* simulated time, s */
+  mrpb_pose2 pose;                 /* ground-truth pose */
+  mrpb_twist2 velocity;            /* measured body-frame velocity */
+  mrpb_pose2 goal;                 /* the episode's goal */
   mrpb_costmap_view local_costmap; /* rolling window around the robot */
   mrpb_scan_view scan;
   mrpb_path_view global_path; /* the latest global plan, pruned to start near the robot */

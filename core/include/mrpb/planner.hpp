@@ -93,6 +93,7 @@ class ParamSchema {
     return {key, m, 0.0, 0.0, "", help, std::move(choices)};
   }
 
+  ParamSchema() = default;  // a planner without parameters
   ParamSchema(std::initializer_list<Entry> entries) : entries_(entries) {
     const P defaults{};
     infos_.reserve(entries_.size());
@@ -167,7 +168,8 @@ class ParamSchema {
             if (!(v.real >= e.min_value && v.real <= e.max_value)) return reject("out of range");
             params.*member = v.real;
           } else {
-            if (v.kind != MRPB_PARAM_CHOICE || v.choice == nullptr) return reject("expected a choice");
+            if (v.kind != MRPB_PARAM_CHOICE || v.choice == nullptr)
+              return reject("expected a choice");
             bool known = std::any_of(e.choices.begin(), e.choices.end(),
                                      [&](const char* c) { return std::strcmp(c, v.choice) == 0; });
             if (!known) return reject(std::string("'") + v.choice + "' is not one of its choices");
@@ -220,7 +222,9 @@ concept HasStats = requires(const T& t) {
 };
 
 template <class T>
-concept HasParamsHook = requires(T& t) { t.onParamsChanged(); };
+concept HasParamsHook = requires(T& t) {
+  t.onParamsChanged();
+};
 
 template <class T>
 const mrpb_stats_extension* statsExtension() {

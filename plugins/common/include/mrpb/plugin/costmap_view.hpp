@@ -18,7 +18,9 @@ class CostmapView {
   double originX() const { return v_.origin_x; }
   double originY() const { return v_.origin_y; }
 
-  bool contains(int mx, int my) const { return mx >= 0 && my >= 0 && mx < width() && my < height(); }
+  bool contains(int mx, int my) const {
+    return mx >= 0 && my >= 0 && mx < width() && my < height();
+  }
   // floor((w - o) / res), as costmap_2d's worldToMap; false when outside the map.
   bool worldToMap(double wx, double wy, int& mx, int& my) const {
     mx = static_cast<int>(std::floor((wx - v_.origin_x) / v_.resolution));

@@ -1,0 +1,51 @@
+// The host's side of one planner instance: creation, typed parameters, timed plan() calls and
+// the per-call statistics a plugin offers. Every value that comes back is the caller's to check.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrpb/planner.h"
+#include "mrpb/plugin_loader.hpp"
+
+namespace mrpb {
+
+class PlannerInstance {
+ public:
+  // Creates an instance (all parameters at their defaults). Throws mrpb::Error if create fails.
+  PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot);
+  ~PlannerInstance();
+  PlannerInstance(const PlannerInstance&) = delete;
+  PlannerInstance& operator=(const PlannerInstance&) = delete;
+
+  const PlannerType& type() const { return *type_; }
+
+  // Parses, checks and sets one parameter; throws mrpb::Error naming it on any failure.
+  void setParam(std::string_view key, std::string_view text);
+  // Every declared parameter with its current value as text (defaults included).
+  const std::map<std::string, std::string>& paramValues() const { return values_; }
+
+  mrpb_status reset(std::uint64_t seed);
+  mrpb_status setGlobalPath(std::span<const mrpb_pose2> path);
+  // Calls plan() and returns its status; `seconds` receives the call's wall-clock time.
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd, double& seconds);
+  std::string lastError();
+
+  // Per-call statistics (MRPB_EXT_STATS), empty when the plugin offers none.
+  const std::vector<std::string>& statNames() const { return stat_names_; }
+  void readStats(std::vector<double>& values);
+
+ private:
+  std::shared_ptr<PlannerType> type_;
+  mrpb_planner* planner_ = nullptr;
+  std::map<std::string, std::string> values_;
+  const mrpb_stats_extension* stats_ = nullptr;
+  std::vector<std::string> stat_names_;
+};
+
+}  // namespace mrpb

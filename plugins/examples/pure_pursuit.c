@@ -1,0 +1,252 @@
+/*
+ * pure_pursuit: a small but real local planner written in plain C against mrpb/planner.h alone.
+ * It follows the global path with pure pursuit, slows down in front of obstacles that the local
+ * costmap shows on the arc it is about to drive, stops short of them, and turns on the spot
+ * toward the goal yaw at the end. It is the reference for writing a plugin without C++.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mrpb/planner.h"
+
+typedef struct pp_params {
+  double lookahead;        /* m */
+  double max_speed;        /* m/s */
+  double slow_distance;    /* m: start slowing when an obstacle is this close along the arc */
+  double stop_distance;    /* m: stop when it is this close */
+  double rotate_threshold; /* rad: turn on the spot when the carrot is this far off heading */
+  double goal_tolerance;   /* m */
+  double yaw_gain;         /* 1/s */
+} pp_params;
+
+struct mrpb_planner {
+  mrpb_robot robot;
+  pp_params params;
+  mrpb_pose2* path;
+  uint32_t path_count;
+  uint32_t nearest; /* index of the path pose nearest the robot, only moves forward */
+  char error[160];
+};
+
+static const mrpb_param_info kParams[] = {
+    {sizeof(mrpb_param_info), "lookahead", MRPB_PARAM_DOUBLE, 0.6, 0.1, 5.0, "m",
+     "Distance from the robot to the carrot point on the path.", NULL, 0},
+    {sizeof(mrpb_param_info), "max_speed", MRPB_PARAM_DOUBLE, 0.5, 0.05, 2.0, "m/s",
+     "Cruise speed, further capped by the robot's limit.", NULL, 0},
+    {sizeof(mrpb_param_info), "slow_distance", MRPB_PARAM_DOUBLE, 1.2, 0.1, 5.0, "m",
+     "Obstacle distance along the arc below which the robot slows down.", NULL, 0},
+    {sizeof(mrpb_param_info), "stop_distance", MRPB_PARAM_DOUBLE, 0.15, 0.0, 2.0, "m",
+     "Obstacle distance along the arc below which the robot stops.", NULL, 0},
+    {sizeof(mrpb_param_info), "rotate_threshold", MRPB_PARAM_DOUBLE, 0.9, 0.1, 3.1416, "rad",
+     "Heading error to the carrot above which the robot turns in place.", NULL, 0},
+    {sizeof(mrpb_param_info), "goal_tolerance", MRPB_PARAM_DOUBLE, 0.1, 0.01, 1.0, "m",
+     "Distance to the goal below which only the yaw is corrected.", NULL, 0},
+    {sizeof(mrpb_param_info), "yaw_gain", MRPB_PARAM_DOUBLE, 1.5, 0.1, 10.0, "1/s",
+     "Proportional gain of the final turn on the spot.", NULL, 0},
+};
+#define PP_PARAM_COUNT (sizeof(kParams) / sizeof(kParams[0]))
+
+static double* param_slot(pp_params* p, const char* key) {
+  if (strcmp(key, "lookahead") == 0) return &p->lookahead;
+  if (strcmp(key, "max_speed") == 0) return &p->max_speed;
+  if (strcmp(key, "slow_distance") == 0) return &p->slow_distance;
+  if (strcmp(key, "stop_distance") == 0) return &p->stop_distance;
+  if (strcmp(key, "rotate_threshold") == 0) return &p->rotate_threshold;
+  if (strcmp(key, "goal_tolerance") == 0) return &p->goal_tolerance;
+  if (strcmp(key, "yaw_gain") == 0) return &p->yaw_gain;
+  return NULL;
+}
+
+static double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+static double wrap(double a) {
+  while (a > M_PI) a -= 2.0 * M_PI;
+  while (a < -M_PI) a += 2.0 * M_PI;
+  return a;
+}
+
+static mrpb_planner* pp_create(const mrpb_planner_descriptor* self, const mrpb_robot* robot,
+                               const mrpb_host* host) {
+  mrpb_planner* p = (mrpb_planner*)calloc(1, sizeof(mrpb_planner));
+  uint32_t i;
+  (void)self;
+  (void)host;
+  if (p == NULL) return NULL;
+  p->robot = *robot;
+  for (i = 0; i < PP_PARAM_COUNT; ++i)
+    *param_slot(&p->params, kParams[i].key) = kParams[i].default_value;
+  return p;
+}
+
+static void pp_destroy(mrpb_planner* p) {
+  if (p == NULL) return;
+  free(p->path);
+  free(p);
+}
+
+static mrpb_status pp_set_param(mrpb_planner* p, const char* key, const mrpb_param_value* v) {
+  double* slot = param_slot(&p->params, key);
+  if (slot == NULL) {
+    snprintf(p->error, sizeof p->error, "unknown parameter '%s'", key);
+    return MRPB_STATUS_UNKNOWN_PARAM;
+  }
+  if (v->kind != MRPB_PARAM_DOUBLE) {
+    snprintf(p->error, sizeof p->error, "parameter '%s' expects a real number", key);
+    return MRPB_STATUS_INVALID_ARGUMENT;
+  }
+  *slot = v->real;
+  return MRPB_STATUS_OK;
+}
+
+static mrpb_status pp_reset(mrpb_planner* p, uint64_t seed) {
+  (void)seed; /* deterministic: no randomness */
+  free(p->path);
+  p->path = NULL;
+  p->path_count = 0;
+  p->nearest = 0;
+  p->error[0] = '\0';
+  return MRPB_STATUS_OK;
+}
+
+static mrpb_status pp_set_global_path(mrpb_planner* p, const mrpb_path_view* path) {
+  mrpb_pose2* copy = NULL;
+  if (path->count > 0) {
+    copy = (mrpb_pose2*)malloc(path->count * sizeof(mrpb_pose2));
+    if (copy == NULL) {
+      snprintf(p->error, sizeof p->error, "out of memory for a %u-pose path", path->count);
+      return MRPB_STATUS_ERROR;
+    }
+    memcpy(copy, path->poses, path->count * sizeof(mrpb_pose2));
+  }
+  free(p->path);
+  p->path = copy;
+  p->path_count = path->count;
+  p->nearest = 0;
+  return MRPB_STATUS_OK;
+}
+
+/* Whether a disc of the robot's radius centred at (x, y) touches a lethal or unknown cell. */
+static int disc_blocked(const mrpb_costmap_view* map, double x, double y, double radius) {
+  int r = (int)ceil(radius / map->resolution);
+  int cx = (int)floor((x - map->origin_x) / map->resolution);
+  int cy = (int)floor((y - map->origin_y) / map->resolution);
+  int dx, dy;
+  for (dy = -r; dy <= r; ++dy) {
+    for (dx = -r; dx <= r; ++dx) {
+      int mx = cx + dx, my = cy + dy;
+      uint8_t c;
+      if (dx * dx + dy * dy > r * r) continue;
+      if (mx < 0 || my < 0 || mx >= (int)map->width || my >= (int)map->height) continue;
+      c = map->data[(size_t)my * map->width + (size_t)mx];
+      if (c == MRPB_COST_LETHAL) return 1;
+    }
+  }
+  return 0;
+}
+
+/* Free distance along the arc of curvature k from the pose, up to `horizon`. */
+static double free_arc_length(const mrpb_costmap_view* map, mrpb_pose2 pose, double k,
+                              double radius, double horizon) {
+  double step = map->resolution, s;
+  for (s = step; s <= horizon; s += step) {
+    double th = pose.theta + k * s, x, y;
+    if (fabs(k) < 1e-9) {
+      x = pose.x + s * cos(pose.theta);
+      y = pose.y + s * sin(pose.theta);
+    } else {
+      x = pose.x + (sin(th) - sin(pose.theta)) / k;
+      y = pose.y - (cos(th) - cos(pose.theta)) / k;
+    }
+    if (disc_blocked(map, x, y, radius)) return s - step;
+  }
+  return horizon;
+}
+
+/* Advances `nearest` and returns the carrot: the first pose at least `lookahead` away. */
+static mrpb_pose2 carrot(mrpb_planner* p, mrpb_pose2 pose) {
+  uint32_t i, best = p->nearest;
+  double best_d = INFINITY;
+  for (i = p->nearest; i < p->path_count && i < p->nearest + 200; ++i) {
+    double d = hypot(p->path[i].x - pose.x, p->path[i].y - pose.y);
+    if (d < best_d) best_d = d, best = i;
+  }
+  p->nearest = best;
+  for (i = best; i < p->path_count; ++i)
+    if (hypot(p->path[i].x - pose.x, p->path[i].y - pose.y) >= p->params.lookahead)
+      return p->path[i];
+  return p->path[p->path_count - 1];
+}
+
+static mrpb_status pp_plan(mrpb_planner* p, const mrpb_observation* obs, mrpb_command* cmd) {
+  const double dt = p->robot.control_period;
+  mrpb_pose2 pose = obs->pose, target;
+  double dist_goal = hypot(obs->goal.x - pose.x, obs->goal.y - pose.y);
+  double v = 0.0, w = 0.0, dx, dy, heading_err;
+  if (p->path_count == 0) {
+    snprintf(p->error, sizeof p->error, "no global path yet");
+    return MRPB_STATUS_NO_COMMAND;
+  }
+  if (dist_goal < p->params.goal_tolerance) {
+    w = p->params.yaw_gain * wrap(obs->goal.theta - pose.theta);
+  } else {
+    target = carrot(p, pose);
+    dx = cos(pose.theta) * (target.x - pose.x) + sin(pose.theta) * (target.y - pose.y);
+    dy = -sin(pose.theta) * (target.x - pose.x) + cos(pose.theta) * (target.y - pose.y);
+    heading_err = atan2(dy, dx);
+    if (fabs(heading_err) > p->params.rotate_threshold) {
+      w = heading_err > 0 ? p->robot.max_omega : -p->robot.max_omega;
+    } else {
+      double k = 2.0 * dy / (dx * dx + dy * dy);
+      double free_len =
+          free_arc_length(&obs->local_costmap, pose, k, p->robot.radius, p->params.slow_distance);
+      double scale = clampd((free_len - p->params.stop_distance) /
+                                (p->params.slow_distance - p->params.stop_distance),
+                            0.0, 1.0);
+      v = fmin(p->params.max_speed, p->robot.max_vx) * scale;
+      v = fmin(v, dist_goal); /* arrive gently */
+      w = k * v;
+    }
+  }
+  /* Respect the acceleration limits from the measured velocity. */
+  v = clampd(v, obs->velocity.vx - p->robot.acc_vx * dt, obs->velocity.vx + p->robot.acc_vx * dt);
+  w = clampd(w, obs->velocity.omega - p->robot.acc_omega * dt,
+             obs->velocity.omega + p->robot.acc_omega * dt);
+  cmd->velocity.vx = clampd(v, 0.0, p->robot.max_vx);
+  cmd->velocity.vy = 0.0;
+  cmd->velocity.omega = clampd(w, -p->robot.max_omega, p->robot.max_omega);
+  return MRPB_STATUS_OK;
+}
+
+static const char* pp_last_error(mrpb_planner* p) { return p->error; }
+
+static const void* pp_get_extension(mrpb_planner* p, const char* id) {
+  (void)p;
+  (void)id;
+  return NULL;
+}
+
+static const mrpb_planner_descriptor kDescriptor = {
+    sizeof(mrpb_planner_descriptor),
+    MRPB_PLANNER_ABI_MAJOR,
+    MRPB_PLANNER_ABI_MINOR,
+    "pure_pursuit_c",
+    "Pure pursuit (C example)",
+    "1.0.0",
+    "Pure pursuit on the global path that slows and stops for costmap obstacles; plain C.",
+    (uint32_t)PP_PARAM_COUNT,
+    kParams,
+    pp_create,
+    pp_destroy,
+    pp_set_param,
+    pp_reset,
+    pp_set_global_path,
+    pp_plan,
+    pp_last_error,
+    pp_get_extension,
+};
+
+MRPB_PLUGIN_EXPORT const mrpb_planner_descriptor* mrpb_planner_entry_v1(uint32_t index) {
+  return index == 0 ? &kDescriptor : NULL;
+}

@@ -1,0 +1,21 @@
+# Plugins for tests only; built into tests/plugins, away from the default search path.
+set(MRPB_TEST_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
+function(mrpb_test_plugin name behaviour id)
+  add_library(${name} MODULE misbehaving.c)
+  target_link_libraries(${name} PRIVATE mrpb::planner_api)
+  target_compile_definitions(${name} PRIVATE MRPB_TEST_BEHAVIOUR="${behaviour}"
+    MRPB_TEST_PLANNER_ID="${id}" ${ARGN})
+  set_target_properties(${name} PROPERTIES PREFIX "lib" C_VISIBILITY_PRESET hidden)
+endfunction()
+mrpb_test_plugin(test_no_entry NO_ENTRY no_entry MRPB_TEST_NO_ENTRY)
+mrpb_test_plugin(test_abi_v2 ABI_V2 abi_v2 MRPB_TEST_ENTRY_V2)
+mrpb_test_plugin(test_small_struct SMALL_STRUCT small_struct)
+mrpb_test_plugin(test_duplicate_id DUPLICATE_ID pure_pursuit_c)
+mrpb_test_plugin(test_crash CRASH test_crash)
+mrpb_test_plugin(test_hang HANG test_hang)
+mrpb_test_plugin(test_nan NAN_COMMAND test_nan)
+
+add_library(test_two_planners MODULE two_planners.cpp)
+target_link_libraries(test_two_planners PRIVATE mrpb::planner_api)
+set_target_properties(test_two_planners PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+mrpb_warnings(test_two_planners)

@@ -1,0 +1,107 @@
+/*
+ * Test plugins that break the contract in one way each, selected by MRPB_TEST_BEHAVIOUR:
+ *   NO_ENTRY      exports no entry symbol (not a plugin)
+ *   ABI_V2        exports only the entry of ABI major 2
+ *   SMALL_STRUCT  declares a descriptor smaller than ABI 1.0's
+ *   DUPLICATE_ID  reuses the id of the C example plugin
+ *   CRASH         dereferences NULL in plan() on the third call
+ *   HANG          loops forever in plan() on the third call
+ *   NAN_COMMAND   returns a NaN velocity on the third call
+ * Otherwise they drive straight ahead at 0.3 m/s, so an episode runs until the fault.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mrpb/planner.h"
+
+#define BEHAVIOUR_IS(name) (strcmp(MRPB_TEST_BEHAVIOUR, #name) == 0)
+
+struct mrpb_planner {
+  int calls;
+};
+
+static mrpb_planner* t_create(const mrpb_planner_descriptor* d, const mrpb_robot* r,
+                              const mrpb_host* h) {
+  (void)d, (void)r, (void)h;
+  return (mrpb_planner*)calloc(1, sizeof(mrpb_planner));
+}
+static void t_destroy(mrpb_planner* p) { free(p); }
+static mrpb_status t_set_param(mrpb_planner* p, const char* k, const mrpb_param_value* v) {
+  (void)p, (void)k, (void)v;
+  return MRPB_STATUS_UNKNOWN_PARAM;
+}
+static mrpb_status t_reset(mrpb_planner* p, uint64_t seed) {
+  (void)seed;
+  p->calls = 0;
+  return MRPB_STATUS_OK;
+}
+static mrpb_status t_set_global_path(mrpb_planner* p, const mrpb_path_view* path) {
+  (void)p, (void)path;
+  return MRPB_STATUS_OK;
+}
+static mrpb_status t_plan(mrpb_planner* p, const mrpb_observation* obs, mrpb_command* cmd) {
+  volatile int* null_ptr = NULL;
+  (void)obs;
+  if (++p->calls >= 3) {
+    if (BEHAVIOUR_IS(CRASH)) *null_ptr = 1;
+    if (BEHAVIOUR_IS(HANG))
+      for (;;) {
+      }
+    if (BEHAVIOUR_IS(NAN_COMMAND)) {
+      cmd->velocity.vx = NAN;
+      return MRPB_STATUS_OK;
+    }
+  }
+  cmd->velocity.vx = 0.3;
+  return MRPB_STATUS_OK;
+}
+static const char* t_last_error(mrpb_planner* p) {
+  (void)p;
+  return "";
+}
+static const void* t_get_extension(mrpb_planner* p, const char* id) {
+  (void)p, (void)id;
+  return NULL;
+}
+
+static const mrpb_planner_descriptor kDescriptor = {sizeof(mrpb_planner_descriptor),
+                                                    MRPB_PLANNER_ABI_MAJOR,
+                                                    MRPB_PLANNER_ABI_MINOR,
+                                                    MRPB_TEST_PLANNER_ID,
+                                                    "test planner",
+                                                    "0.0.1",
+                                                    "Misbehaves on purpose, for tests.",
+                                                    0,
+                                                    NULL,
+                                                    t_create,
+                                                    t_destroy,
+                                                    t_set_param,
+                                                    t_reset,
+                                                    t_set_global_path,
+                                                    t_plan,
+                                                    t_last_error,
+                                                    t_get_extension};
+
+static const mrpb_planner_descriptor* entry(uint32_t index) {
+  static mrpb_planner_descriptor small;
+  if (index != 0) return NULL;
+  if (BEHAVIOUR_IS(SMALL_STRUCT)) {
+    small = kDescriptor;
+    small.struct_size = 16;
+    return &small;
+  }
+  return &kDescriptor;
+}
+
+#if defined(MRPB_TEST_ENTRY_V2)
+MRPB_PLUGIN_EXPORT const mrpb_planner_descriptor* mrpb_planner_entry_v2(uint32_t index) {
+  return entry(index);
+}
+#elif !defined(MRPB_TEST_NO_ENTRY)
+MRPB_PLUGIN_EXPORT const mrpb_planner_descriptor* mrpb_planner_entry_v1(uint32_t index) {
+  return entry(index);
+}
+#else
+MRPB_PLUGIN_EXPORT int mrpb_not_a_planner(void) { return entry(0) != NULL; }
+#endif
