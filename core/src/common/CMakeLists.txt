@@ -1,1 +1,1 @@
-target_sources(mrpb_core PRIVATE version.cpp)
+target_sources(mrpb_core PRIVATE version.cpp atomic_file.cpp)
