@@ -1,10 +1,16 @@
-// The subcommands of `mrpb`. Each is defined in its own file, <name>_command.cpp.
+// The subcommands of `mrpb`. Each is defined in its own file, <name>_command.cpp, and registers
+// its options and callback on the app; callbacks throw mrpb::Error on bad input.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 namespace mrpb::cli {
 
-// Each registers its subcommand (options and callback) on the app.
+void addPluginsCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
+void addRecordCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
+void addSuiteCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
 
 }  // namespace mrpb::cli

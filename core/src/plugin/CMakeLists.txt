@@ -1,1 +1,1 @@
-target_sources(mrpb_core PRIVATE plugin_loader.cpp planner_instance.cpp)
+target_sources(mrpb_core PRIVATE plugin_loader.cpp planner_instance.cpp param_file.cpp)

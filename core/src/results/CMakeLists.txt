@@ -1,1 +1,1 @@
-# Sources of mrpb_core for this concern: target_sources(mrpb_core PRIVATE ...)
+target_sources(mrpb_core PRIVATE machine_info.cpp progress.cpp record_codec.cpp results_db.cpp run_output.cpp suite.cpp)

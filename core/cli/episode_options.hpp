@@ -1,0 +1,44 @@
+// The options that name one episode (planner, parameters, scenario and test or map and poses),
+// shared by `mrpb run` and `mrpb record`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrpb/episode.hpp"
+#include "mrpb/plugin_loader.hpp"
+#include "mrpb/run_output.hpp"
+
+namespace mrpb::cli {
+
+struct EpisodeOptions {
+  std::string planner;
+  std::string scenario;
+  std::string test = "1";
+  std::vector<std::string> plugin_files;
+  std::string map, prior;
+  std::vector<double> start, goal;
+  std::vector<std::string> params;
+  std::string params_file;
+  std::uint64_t seed = 1;
+  double time_limit = 0.0;
+  bool track_pedestrians = false;
+};
+
+void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o);
+
+// Everything an episode needs, resolved and validated (throws mrpb::Error).
+struct PreparedEpisode {
+  PluginRegistry registry;  // keeps the plugin loaded
+  EpisodeDef def;
+  RunInfo info;
+  std::unique_ptr<PlannerInstance> planner;
+};
+
+std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o);
+
+}  // namespace mrpb::cli

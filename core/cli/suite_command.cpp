@@ -1,0 +1,146 @@
+// `mrpb suite`: every (planner, scenario, test, seed) episode, in parallel worker processes,
+// into the results database; reruns resume.
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mrpb/error.hpp"
+#include "mrpb/scenario.hpp"
+#include "mrpb/results_db.hpp"
+#include "mrpb/suite.hpp"
+
+namespace mrpb::cli {
+
+namespace {
+
+struct SuiteOptions {
+  std::string planners;
+  std::string scenarios = "builtin";
+  std::vector<std::string> params;
+  std::vector<std::string> params_files;
+  std::vector<std::string> plugin_files;
+  std::vector<std::uint64_t> seeds = {1};
+  std::string db = "mrpb-results.db";
+  std::string name = "suite";
+  std::string shard = "1/1";
+  int jobs = 1;
+  double wall_limit = 600.0;
+  bool track_pedestrians = false;
+  bool quiet = false;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// "[planner:]rest": the planner prefix is optional when the suite has one planner.
+std::pair<std::string, std::string> splitPlannerPrefix(const std::string& text, const SuiteDef& def,
+                                                       const char* option) {
+  auto colon = text.find(':');
+  auto eq = text.find('=');
+  if (colon != std::string::npos && (eq == std::string::npos || colon < eq))
+    return {text.substr(0, colon), text.substr(colon + 1)};
+  if (def.planners.size() != 1)
+    throw Error(std::string(option) + " '" + text + "': name the planner as PLANNER:" +
+                (std::string(option) == "--param" ? "key=value" : "FILE") + " when the suite has several");
+  return {def.planners.front().planner_id, text};
+}
+
+PlannerConfig& configOf(SuiteDef& def, const std::string& planner, const std::string& text) {
+  for (auto& c : def.planners)
+    if (c.planner_id == planner) return c;
+  throw Error("'" + text + "': planner '" + planner + "' is not in --planners");
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  int k = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof())
+    throw Error("--shard '" + text + "': expected K/N, e.g. 2/8");
+  return {k, n};
+}
+
+SuiteDef suiteDef(const SuiteOptions& o) {
+  SuiteDef def;
+  def.name = o.name;
+  for (const auto& id : splitList(o.planners)) def.planners.push_back({id, {}});
+  if (def.planners.empty()) throw Error("--planners: expected a comma-separated list of planner ids");
+  for (const auto& f : o.params_files) {
+    auto [planner, file] = splitPlannerPrefix(f, def, "--params");
+    std::string named = planner;
+    ParamList list = loadParamFile(file, &named);
+    auto& c = configOf(def, planner, f);
+    c.params.insert(c.params.end(), list.begin(), list.end());
+  }
+  for (const auto& p : o.params) {
+    auto [planner, kv] = splitPlannerPrefix(p, def, "--param");
+    configOf(def, planner, p).params.push_back(parseParamAssignment(kv));
+  }
+  const auto builtin = builtinScenarioDir();
+  for (const auto& spec : splitList(o.scenarios))
+    for (const auto& file : resolveScenarios(spec, builtin)) def.scenarios.push_back(file);
+  if (def.scenarios.empty()) throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
+  def.seeds = o.seeds;
+  def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
+  def.db = o.db;
+  def.jobs = o.jobs;
+  std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
+  def.episode_wall_limit = o.wall_limit;
+  def.track_pedestrians = o.track_pedestrians;
+  def.progress = !o.quiet;
+  return def;
+}
+
+}  // namespace
+
+void addSuiteCommand(CLI::App& app) {
+  auto o = std::make_shared<SuiteOptions>();
+  auto* cmd = app.add_subcommand("suite", "Run every planner on every test of the scenarios, into a results database");
+  cmd->add_option("--planners", o->planners, "Comma-separated planner ids")->required();
+  cmd->add_option("--scenarios", o->scenarios, "Comma list of builtin | NAME | FILE | DIR")->capture_default_str();
+  cmd->add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
+  cmd->add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
+  cmd->add_option("--plugin", o->plugin_files, "Also load this plugin file")->check(CLI::ExistingFile);
+  cmd->add_option("--seeds", o->seeds, "Comma-separated episode seeds")->delimiter(',')->capture_default_str();
+  cmd->add_option("--db", o->db, "Results database (SQLite)")->capture_default_str();
+  cmd->add_option("--name", o->name, "Suite name stored with each episode")->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--shard", o->shard, "Run only the K-th of N deterministic shards (K/N)")->capture_default_str();
+  cmd->add_option("--wall-limit", o->wall_limit, "Wall-clock seconds per episode before it counts as a hang")
+      ->capture_default_str();
+  cmd->add_flag("--track-pedestrians", o->track_pedestrians, "Give planners the pedestrians as moving obstacles");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([o] {
+    const SuiteDef def = suiteDef(*o);
+    const SuiteSummary s = runSuite(def);
+    std::printf("suite '%s': %d episodes in this shard, %d already done, %d run: %d succeeded, %d failed\n",
+                def.name.c_str(), s.total, s.skipped, s.ran, s.succeeded, s.failed);
+    std::printf("results: %s\n", def.db.c_str());
+  });
+}
+
+void addMergeCommand(CLI::App& app) {
+  auto into = std::make_shared<std::string>();
+  auto from = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("merge", "Join results databases (e.g. the shards of one suite)");
+  cmd->add_option("--into", *into, "Database to merge into (created if missing)")->required();
+  cmd->add_option("databases", *from, "Databases to merge from")->required()->check(CLI::ExistingFile);
+  cmd->callback([into, from] {
+    ResultsDb db(*into);
+    for (const auto& f : *from) {
+      int n = db.mergeFrom(f);
+      std::printf("%s: %d new episodes\n", f.c_str(), n);
+    }
+    std::printf("%s: %d episodes\n", into->c_str(), db.episodeCount());
+  });
+}
+
+}  // namespace mrpb::cli

@@ -1,0 +1,105 @@
+// One closed-loop episode, as DESIGN.md "One episode, as data flows": the world steps at a fixed
+// rate, the laser feeds a rolling local costmap and the global costmap, the global planner
+// replans at a set rate, and the planner is called (and timed) once per control period.
+// Simulated time never depends on wall-clock time: the same definition, seed and planner give
+// the same trajectory bit for bit (only the compute times c_i vary).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrpb/costmap.hpp"
+#include "mrpb/episode_log.hpp"
+#include "mrpb/global_planner.hpp"
+#include "mrpb/laser.hpp"
+#include "mrpb/metrics.hpp"
+#include "mrpb/planner_instance.hpp"
+#include "mrpb/world.hpp"
+
+namespace mrpb {
+
+enum class Outcome {
+  kSuccess,         // goal within the tolerances
+  kCollision,       // the robot touched static geometry or a pedestrian
+  kTimeout,         // simulated time ran past the limit
+  kNoProgress,      // the remaining global path did not shrink for no_progress_timeout
+  kPlannerError,    // plan() or set_global_path() returned MRPB_STATUS_ERROR
+  kInvalidCommand,  // a NaN or infinite command; the robot was stopped
+  kCrash,           // the worker process died (set by the suite, never by runEpisode)
+  kHang,            // the worker exceeded its wall-clock limit (set by the suite)
+};
+
+// "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash",
+// "hang": the names results and reports use.
+std::string_view outcomeName(Outcome outcome);
+// The inverse; throws mrpb::Error for an unknown name.
+Outcome outcomeFromName(std::string_view name);
+
+struct EpisodeDef {
+  OccupancyGrid truth;  // ground-truth geometry (obstacle: occupancy >= 100)
+  OccupancyGrid prior;  // the map the planner stack is given (may have unknown areas)
+  std::vector<Pedestrian> pedestrians;
+  Pose2 start;
+  Pose2 goal;
+
+  RobotDef robot;
+  LaserDef laser;
+  CostmapDef local_costmap = CostmapDef::local();
+  CostmapDef global_costmap = CostmapDef::global();
+  GlobalPlannerDef global_planner;
+  MetricsDef metrics;
+
+  double sim_step = 0.01;        // s, world step
+  double control_period = 0.2;   // s between plan() calls
+  double replan_period = 1.0;    // s between global plans
+  double time_limit = 0.0;       // s; 0 = 4 x shortest path / max speed + 30 s
+  double no_progress_timeout = 15.0;  // s
+  double goal_xy_tolerance = 0.2;     // m
+  double goal_yaw_tolerance = 0.1;    // rad
+  // Hand the planner the pedestrians' true discs and velocities as moving obstacles. Off by
+  // default, as in MRPB, where planners saw pedestrians only through the laser.
+  bool track_pedestrians = false;
+  std::uint64_t seed = 1;
+};
+
+// What the planner was shown and answered at one call; for recorders and debuggers.
+struct CallView {
+  const mrpb_observation& observation;
+  std::span<const mrpb_pose2> new_global_path;  // non-empty when set_global_path preceded
+  const mrpb_command& command;
+};
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::kTimeout;
+  std::string detail;  // why it ended, in words
+  std::vector<LogRow> log;
+  std::vector<std::string> stat_names;     // the planner's per-call statistics
+  std::vector<std::vector<double>> stats;  // one vector per log row
+  std::vector<int> call_status;            // mrpb_status of each plan() call
+  Metrics metrics;
+  double shortest_path_length = 0.0;  // m, global planner on the truth at the start
+  double time_limit = 0.0;            // s, as applied
+  int no_command_calls = 0;           // plan() returned NO_COMMAND
+  int limit_violations = 0;           // commands beyond velocity or acceleration limits
+  std::vector<CollisionEvent> collisions;
+  double wall_time = 0.0;  // s spent in runEpisode
+};
+
+struct EpisodeHooks {
+  std::function<void(const CallView&)> on_call;  // after each plan()
+};
+
+// Runs one episode with `planner` (reset with def.seed first). Throws mrpb::Error only for an
+// invalid definition (e.g. start or goal off the map); every planner failure is an outcome.
+EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner,
+                         const EpisodeHooks& hooks = {});
+
+// The plugin-facing robot description of a RobotDef and control period.
+mrpb_robot toPluginRobot(const RobotDef& robot, double control_period);
+
+}  // namespace mrpb

@@ -1,0 +1,16 @@
+// Episode records as text, for the pipe from a suite's worker process to its parent.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "mrpb/results_db.hpp"
+
+namespace mrpb {
+
+// JSON; doubles round-trip exactly, infinities included.
+std::string encodeRecord(const EpisodeRecord& record);
+// The inverse; the metrics are recomputed from the log with `metrics_def`. Throws mrpb::Error.
+EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def);
+
+}  // namespace mrpb

@@ -1,0 +1,70 @@
+// The results database (SQLite): every episode of every suite, with its planner, full
+// parameter set, scenario, seed, the mrpb revision and machine, every metric, and the raw
+// per-call log so any metric can be recomputed. Schema: docs/results-database.md.
+// Each episode is written in its own transaction, so a killed suite loses only the episodes in
+// flight, and an episode's key makes reruns skip what is done.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mrpb/episode.hpp"
+#include "mrpb/machine_info.hpp"
+
+struct sqlite3;
+
+namespace mrpb {
+
+// What identifies an episode across runs: same key, same episode (it is skipped on resume).
+struct EpisodeKey {
+  std::string planner_id;
+  std::string config_id;  // stable hash of the full parameter set
+  std::string scenario;
+  std::string test;
+  std::uint64_t seed = 1;
+
+  std::string text() const;  // "planner/config/scenario/test/seed"
+};
+
+struct EpisodeRecord {
+  EpisodeKey key;
+  std::string suite;
+  std::string planner_version;
+  std::map<std::string, std::string> params;  // full parameter set, defaults included
+  std::string scenario_file;
+  std::string family;  // static | partially_unknown | dynamic
+  std::string started, finished;  // ISO 8601
+  EpisodeResult result;
+};
+
+// A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
+std::string configId(const std::map<std::string, std::string>& params);
+
+class ResultsDb {
+ public:
+  // Opens or creates the database file and its schema. Throws mrpb::Error naming the file.
+  explicit ResultsDb(const std::filesystem::path& file);
+  ~ResultsDb();
+  ResultsDb(const ResultsDb&) = delete;
+  ResultsDb& operator=(const ResultsDb&) = delete;
+
+  // The keys (EpisodeKey::text) of the episodes already stored.
+  std::set<std::string> doneKeys();
+  // Stores one episode with its calls in one transaction; a key already present is left as is.
+  void insert(const EpisodeRecord& record, const MachineInfo& machine);
+  // Copies every episode of `other` whose key is not here yet; returns how many.
+  int mergeFrom(const std::filesystem::path& other);
+  int episodeCount();
+
+ private:
+  void exec(const char* sql);
+  sqlite3* db_ = nullptr;
+  std::filesystem::path file_;
+};
+
+}  // namespace mrpb

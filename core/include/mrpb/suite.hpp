@@ -1,0 +1,49 @@
+// Suites: every (planner configuration, scenario, test, seed) episode, each in its own worker
+// process so that a crash or hang of a plugin fails that episode only, run in parallel, with
+// every result committed to the results database as it arrives. Rerunning the same suite skips
+// the episodes already stored; --shard K/N runs a deterministic 1/N of them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mrpb/param_file.hpp"
+
+namespace mrpb {
+
+// One planner with one parameter set (the sweep engine makes many of these).
+struct PlannerConfig {
+  std::string planner_id;
+  ParamList params;  // only the overrides; the database records the full set
+};
+
+struct SuiteDef {
+  std::string name = "suite";
+  std::vector<PlannerConfig> planners;
+  std::vector<std::filesystem::path> scenarios;  // scenario files
+  std::vector<std::uint64_t> seeds = {1};
+  std::vector<std::filesystem::path> plugin_files;  // loaded besides the search path
+  std::filesystem::path db = "mrpb-results.db";
+  int jobs = 1;
+  int shard_index = 1;  // K of --shard K/N, 1-based
+  int shard_count = 1;  // N
+  double episode_wall_limit = 600.0;  // s of wall-clock per episode before it counts as a hang
+  bool track_pedestrians = false;
+  bool progress = true;  // draw a progress bar on stderr when it is a terminal
+};
+
+struct SuiteSummary {
+  int total = 0;    // episodes of this shard
+  int skipped = 0;  // already in the database
+  int ran = 0;
+  int succeeded = 0;
+  int failed = 0;  // any outcome but success
+};
+
+// Throws mrpb::Error before anything runs when a planner, parameter or scenario is invalid.
+SuiteSummary runSuite(const SuiteDef& def);
+
+}  // namespace mrpb

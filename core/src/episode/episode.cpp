@@ -1,0 +1,333 @@
+#include "mrpb/episode.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "mrpb/distance_field.hpp"
+#include "mrpb/error.hpp"
+#include "mrpb/global_planner.hpp"
+
+namespace mrpb {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::array<std::string_view, 8> kOutcomeNames = {
+    "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash", "hang"};
+
+// Progress must beat the best remaining length by this much to count (m).
+constexpr double kProgressMargin = 0.05;
+
+double pathLength(std::span<const Pose2> path) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) s += distance(path[i - 1], path[i]);
+  return s;
+}
+
+// Time until two discs moving at constant velocity touch; 0 if they overlap, inf if never.
+double timeToCollision(Vec2 dp, Vec2 dv, double radius_sum) {
+  double c = dp.x * dp.x + dp.y * dp.y - radius_sum * radius_sum;
+  if (c <= 0.0) return 0.0;
+  double a = dv.x * dv.x + dv.y * dv.y;
+  double b = dp.x * dv.x + dp.y * dv.y;
+  if (a <= 0.0 || b >= 0.0) return kInf;
+  double disc = b * b - a * c;
+  if (disc < 0.0) return kInf;
+  return (-b - std::sqrt(disc)) / a;
+}
+
+mrpb_pose2 toC(const Pose2& p) { return {p.x, p.y, p.theta}; }
+
+mrpb_costmap_view viewOf(const CostGrid& g) {
+  return {sizeof(mrpb_costmap_view), static_cast<uint32_t>(g.info.width),
+          static_cast<uint32_t>(g.info.height), g.info.resolution, g.info.origin_x,
+          g.info.origin_y, g.data.data()};
+}
+
+mrpb_scan_view viewOf(const LaserScan& s) {
+  return {sizeof(mrpb_scan_view), static_cast<uint32_t>(s.ranges.size()), s.angle_min,
+          s.angle_increment, s.range_min, s.range_max, toC(s.origin), s.ranges.data()};
+}
+
+class EpisodeRunner {
+ public:
+  EpisodeRunner(const EpisodeDef& def, PlannerInstance& planner, const EpisodeHooks& hooks)
+      : def_(def),
+        planner_(planner),
+        hooks_(hooks),
+        world_(worldDef(def)),
+        laser_(def.laser, def.truth),
+        truth_field_(def.truth),
+        local_(def.local_costmap, &def.prior),
+        global_(def.global_costmap, &def.prior),
+        global_planner_(def.global_planner) {
+    steps_per_call_ = static_cast<int>(std::lround(def.control_period / def.sim_step));
+    if (steps_per_call_ < 1 || std::abs(steps_per_call_ * def.sim_step - def.control_period) > 1e-9)
+      throw Error("episode: control_period must be a whole number of sim steps");
+  }
+
+  EpisodeResult run() {
+    auto wall0 = std::chrono::steady_clock::now();
+    result_.shortest_path_length = shortestPathLength();
+    result_.time_limit = def_.time_limit > 0.0
+                             ? def_.time_limit
+                             : 4.0 * result_.shortest_path_length / def_.robot.v_max + 30.0;
+    result_.stat_names = planner_.statNames();
+    if (planner_.reset(def_.seed) != MRPB_STATUS_OK) {
+      finish(Outcome::kPlannerError, "reset() failed: " + planner_.lastError());
+    }
+    while (!done_) tick();
+    result_.collisions = world_.collisions();
+    result_.metrics = computeMetrics(result_.log, def_.metrics, result_.outcome == Outcome::kSuccess);
+    result_.wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return std::move(result_);
+  }
+
+ private:
+  static WorldDef worldDef(const EpisodeDef& def) {
+    WorldDef w;
+    w.truth = def.truth;
+    w.pedestrians = def.pedestrians;
+    w.robot = def.robot;
+    w.start = def.start;
+    w.time_step = def.sim_step;
+    return w;
+  }
+
+  // The length of the global planner's path on the inflated truth: the yardstick for timeouts,
+  // SPL and the path-length ratio. Falls back to the straight line when there is none.
+  double shortestPathLength() {
+    CostmapDef d = def_.global_costmap;
+    d.obstacle_layer = false;
+    d.resolution = def_.truth.info.resolution;
+    LayeredCostmap truth_costmap(d, &def_.truth);
+    truth_costmap.update(def_.start, nullptr);
+    std::vector<Pose2> path;
+    GlobalPlanner gp(def_.global_planner);
+    if (gp.makePlan(truth_costmap.grid(), def_.start, def_.goal, path) && path.size() > 1)
+      return pathLength(path);
+    return distance(def_.start, def_.goal);
+  }
+
+  void finish(Outcome outcome, std::string detail) {
+    if (done_) return;
+    done_ = true;
+    result_.outcome = outcome;
+    result_.detail = std::move(detail);
+  }
+
+  bool atGoal(const Pose2& p) const {
+    return distance(p, def_.goal) <= def_.goal_xy_tolerance &&
+           std::abs(normalizeAngle(p.theta - def_.goal.theta)) <= def_.goal_yaw_tolerance;
+  }
+
+  void tick() {
+    const double t = world_.time();
+    const Pose2 pose = world_.robotPose();
+    if (atGoal(pose)) return finish(Outcome::kSuccess, "goal reached");
+    if (t >= result_.time_limit) return finish(Outcome::kTimeout, "time limit reached");
+    laser_.scan(pose, world_.pedestrianStates(), scan_);
+    local_.update(pose, &scan_);
+    global_.update(pose, &scan_);
+    bool new_path = false;
+    if (t >= next_replan_) {
+      next_replan_ = t + def_.replan_period - 1e-9;
+      new_path = replan(pose);
+      if (done_) return;
+    }
+    prunePath(pose);
+    trackProgress(t);
+    if (t - last_progress_time_ >= def_.no_progress_timeout)
+      return finish(Outcome::kNoProgress, "no progress toward the goal for " +
+                                              std::to_string(def_.no_progress_timeout) + " s");
+    callPlanner(t, pose, new_path);
+  }
+
+  // Returns whether a new path was handed to the planner.
+  bool replan(const Pose2& pose) {
+    std::vector<Pose2> path;
+    if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty()) return false;
+    plan_ = std::move(path);
+    nearest_ = 0;
+    prunePath(pose);
+    fillPrunedView();
+    if (planner_.setGlobalPath(pruned_c_) == MRPB_STATUS_ERROR) {
+      finish(Outcome::kPlannerError, "set_global_path() failed: " + planner_.lastError());
+      return false;
+    }
+    return true;
+  }
+
+  // Moves `nearest_` to the plan pose closest to the robot, searching a bounded stretch ahead so
+  // that a path passing near itself cannot make the robot skip ahead.
+  void prunePath(const Pose2& pose) {
+    std::size_t best = nearest_;
+    double best_d = kInf;
+    const std::size_t end = std::min(plan_.size(), nearest_ + 400);
+    for (std::size_t i = nearest_; i < end; ++i) {
+      double d = distance(plan_[i], pose);
+      if (d < best_d) best_d = d, best = i;
+    }
+    nearest_ = best;
+  }
+
+  void fillPrunedView() {
+    pruned_c_.clear();
+    for (std::size_t i = nearest_; i < plan_.size(); ++i) pruned_c_.push_back(toC(plan_[i]));
+  }
+
+  void trackProgress(double t) {
+    if (plan_.empty()) return;
+    std::span<const Pose2> rest(plan_.begin() + static_cast<std::ptrdiff_t>(nearest_), plan_.end());
+    double remaining = pathLength(rest) + distance(world_.robotPose(), rest.front());
+    if (remaining < best_remaining_ - kProgressMargin) {
+      best_remaining_ = remaining;
+      last_progress_time_ = t;
+    }
+  }
+
+  void fillMovingObstacles() {
+    moving_.clear();
+    if (!def_.track_pedestrians) return;
+    for (const PedestrianState& p : world_.pedestrianStates())
+      moving_.push_back({p.position.x, p.position.y, p.velocity.x, p.velocity.y, p.radius});
+  }
+
+  mrpb_observation observation(double t, const Pose2& pose) {
+    fillPrunedView();
+    fillMovingObstacles();
+    const Twist2 vel = world_.robotVelocity();
+    mrpb_observation obs{};
+    obs.struct_size = sizeof(mrpb_observation);
+    obs.time = t;
+    obs.pose = toC(pose);
+    obs.velocity = {vel.v, 0.0, vel.omega};
+    obs.goal = toC(def_.goal);
+    obs.local_costmap = viewOf(local_.grid());
+    obs.scan = viewOf(scan_);
+    obs.global_path = {sizeof(mrpb_path_view), static_cast<uint32_t>(pruned_c_.size()),
+                       pruned_c_.empty() ? nullptr : pruned_c_.data()};
+    obs.moving_obstacle_count = static_cast<uint32_t>(moving_.size());
+    obs.moving_obstacles = moving_.empty() ? nullptr : moving_.data();
+    return obs;
+  }
+
+  void callPlanner(double t, const Pose2& pose, bool new_path) {
+    const mrpb_observation obs = observation(t, pose);
+    mrpb_command cmd{};
+    double seconds = 0.0;
+    const mrpb_status status = planner_.plan(obs, cmd, seconds);
+    if (hooks_.on_call) {
+      std::span<const mrpb_pose2> fresh = new_path ? std::span<const mrpb_pose2>(pruned_c_)
+                                                   : std::span<const mrpb_pose2>();
+      hooks_.on_call(CallView{obs, fresh, cmd});
+    }
+    logRow(t, pose, seconds, status);
+    if (status == MRPB_STATUS_ERROR)
+      return finish(Outcome::kPlannerError, "plan() failed: " + planner_.lastError());
+    Twist2 command{cmd.velocity.vx, cmd.velocity.omega};
+    if (status != MRPB_STATUS_OK) {
+      ++result_.no_command_calls;
+      command = {};
+    } else if (!std::isfinite(command.v) || !std::isfinite(command.omega) ||
+               !std::isfinite(cmd.velocity.vy)) {
+      world_.setCommand({});
+      return finish(Outcome::kInvalidCommand, "plan() returned a NaN or infinite velocity");
+    }
+    if (beyondLimits(command)) ++result_.limit_violations;
+    world_.setCommand(command);
+    world_.advance(def_.control_period);
+    if (!world_.collisions().empty()) {
+      const CollisionEvent& c = world_.collisions().front();
+      finish(Outcome::kCollision, c.kind == CollisionEvent::Kind::kStatic
+                                      ? "collision with static geometry"
+                                      : "collision with pedestrian " + std::to_string(c.pedestrian));
+    }
+  }
+
+  // Velocity bounds, and the change from the measured velocity over one period.
+  bool beyondLimits(const Twist2& c) const {
+    const RobotDef& r = def_.robot;
+    const Twist2 now = world_.robotVelocity();
+    const double tol = 1e-6, dt = def_.control_period;
+    return c.v > r.v_max + tol || c.v < r.v_min - tol || std::abs(c.omega) > r.omega_max + tol ||
+           std::abs(c.v - now.v) > r.acc_linear * dt + tol ||
+           std::abs(c.omega - now.omega) > r.acc_angular * dt + tol;
+  }
+
+  void logRow(double t, const Pose2& pose, double seconds, mrpb_status status) {
+    const Twist2 vel = world_.robotVelocity();
+    LogRow row{t, pose.x, pose.y, pose.theta, vel.v, vel.omega, 0.0, seconds};
+    row.d = truth_field_.distanceAt(pose.x, pose.y);
+    const Vec2 robot_v{vel.v * std::cos(pose.theta), vel.v * std::sin(pose.theta)};
+    for (const PedestrianState& p : world_.pedestrianStates()) {
+      const Vec2 dp{p.position.x - pose.x, p.position.y - pose.y};
+      const double surface = std::hypot(dp.x, dp.y) - p.radius;
+      row.d = std::min(row.d, surface);
+      row.person_d = std::min(row.person_d, surface);
+      row.ttc = std::min(row.ttc, timeToCollision(dp, {p.velocity.x - robot_v.x, p.velocity.y - robot_v.y},
+                                                  p.radius + def_.robot.radius));
+    }
+    result_.log.push_back(row);
+    result_.call_status.push_back(static_cast<int>(status));
+    if (!result_.stat_names.empty()) {
+      planner_.readStats(stat_values_);
+      result_.stats.push_back(stat_values_);
+    }
+  }
+
+  const EpisodeDef& def_;
+  PlannerInstance& planner_;
+  const EpisodeHooks& hooks_;
+  World world_;
+  Laser laser_;
+  DistanceField truth_field_;
+  LayeredCostmap local_;
+  LayeredCostmap global_;
+  GlobalPlanner global_planner_;
+  int steps_per_call_ = 1;
+
+  LaserScan scan_;
+  std::vector<Pose2> plan_;
+  std::size_t nearest_ = 0;
+  std::vector<mrpb_pose2> pruned_c_;
+  std::vector<mrpb_moving_obstacle> moving_;
+  std::vector<double> stat_values_;
+  double next_replan_ = 0.0;
+  double best_remaining_ = kInf;
+  double last_progress_time_ = 0.0;
+  bool done_ = false;
+  EpisodeResult result_;
+};
+
+}  // namespace
+
+std::string_view outcomeName(Outcome outcome) { return kOutcomeNames[static_cast<int>(outcome)]; }
+
+Outcome outcomeFromName(std::string_view name) {
+  for (std::size_t i = 0; i < kOutcomeNames.size(); ++i)
+    if (kOutcomeNames[i] == name) return static_cast<Outcome>(i);
+  throw Error("unknown outcome '" + std::string(name) + "'");
+}
+
+mrpb_robot toPluginRobot(const RobotDef& r, double control_period) {
+  mrpb_robot robot = mrpb_robot_default();
+  robot.radius = r.radius;
+  robot.max_vx = r.v_max;
+  robot.min_vx = r.v_min;
+  robot.max_omega = r.omega_max;
+  robot.acc_vx = r.acc_linear;
+  robot.acc_omega = r.acc_angular;
+  robot.control_period = control_period;
+  return robot;
+}
+
+EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner, const EpisodeHooks& hooks) {
+  return EpisodeRunner(def, planner, hooks).run();
+}
+
+}  // namespace mrpb

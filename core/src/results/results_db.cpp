@@ -1,0 +1,259 @@
+#include "mrpb/results_db.hpp"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "mrpb/error.hpp"
+#include "mrpb/metric_fields.hpp"
+#include "mrpb/version.hpp"
+
+namespace mrpb {
+
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS episodes (
+  id INTEGER PRIMARY KEY,
+  key TEXT NOT NULL UNIQUE,
+  suite TEXT NOT NULL,
+  planner_id TEXT NOT NULL,
+  planner_version TEXT NOT NULL,
+  config_id TEXT NOT NULL,
+  params_json TEXT NOT NULL,
+  scenario TEXT NOT NULL,
+  scenario_file TEXT NOT NULL,
+  family TEXT NOT NULL,
+  test TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  outcome TEXT NOT NULL,
+  detail TEXT NOT NULL,
+  d_o REAL, p_o REAL, T REAL, C REAL, f_ps REAL, f_vs REAL, S REAL,
+  metrics_json TEXT NOT NULL,
+  shortest_path_length REAL,
+  time_limit REAL,
+  no_command_calls INTEGER,
+  limit_violations INTEGER,
+  stat_names_json TEXT NOT NULL,
+  wall_time REAL,
+  started TEXT NOT NULL,
+  finished TEXT NOT NULL,
+  mrpb_version TEXT NOT NULL,
+  git_revision TEXT NOT NULL,
+  hostname TEXT NOT NULL,
+  cpu_model TEXT NOT NULL,
+  cores INTEGER NOT NULL
+);
+CREATE TABLE IF NOT EXISTS calls (
+  episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
+  i INTEGER NOT NULL,
+  t REAL, x REAL, y REAL, theta REAL, v REAL, omega REAL, d REAL, c REAL,
+  person_d REAL, ttc REAL,
+  status INTEGER,
+  stats_json TEXT,
+  PRIMARY KEY (episode_id, i)
+) WITHOUT ROWID;
+CREATE INDEX IF NOT EXISTS episodes_by_planner ON episodes(planner_id, scenario, test);
+)sql";
+
+// SQLite has no infinity literal in JSON or REAL columns we want to read back portably: store
+// non-finite values as NULL.
+void bindReal(sqlite3_stmt* s, int i, double v) {
+  if (std::isfinite(v))
+    sqlite3_bind_double(s, i, v);
+  else
+    sqlite3_bind_null(s, i);
+}
+
+void bindText(sqlite3_stmt* s, int i, const std::string& v) {
+  sqlite3_bind_text(s, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+}
+
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql, const std::filesystem::path& file) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+      throw Error(file.string() + ": " + sqlite3_errmsg(db));
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  sqlite3_stmt* get() { return stmt_; }
+
+ private:
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+nlohmann::json metricsJson(const Metrics& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricField& f : metricFields(m))
+    j[f.name] = std::isfinite(f.value) ? nlohmann::json(f.value) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace
+
+std::string EpisodeKey::text() const {
+  return planner_id + "/" + config_id + "/" + scenario + "/" + test + "/" + std::to_string(seed);
+}
+
+std::string configId(const std::map<std::string, std::string>& params) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0x1f) * 1099511628211ull;  // separator, so "a=bc" differs from "ab=c"
+  };
+  for (const auto& [k, v] : params) mix(k), mix(v);
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return std::string(buf, 12);
+}
+
+ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+    std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    throw Error(file.string() + ": cannot open results database: " + why);
+  }
+  sqlite3_busy_timeout(db_, 10000);
+  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+  exec(kSchema);
+}
+
+ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+
+void ResultsDb::exec(const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string why = err != nullptr ? err : "unknown error";
+    sqlite3_free(err);
+    throw Error(file_.string() + ": " + why);
+  }
+}
+
+std::set<std::string> ResultsDb::doneKeys() {
+  std::set<std::string> keys;
+  Statement s(db_, "SELECT key FROM episodes", file_);
+  while (sqlite3_step(s.get()) == SQLITE_ROW)
+    keys.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)));
+  return keys;
+}
+
+int ResultsDb::episodeCount() {
+  Statement s(db_, "SELECT COUNT(*) FROM episodes", file_);
+  sqlite3_step(s.get());
+  return sqlite3_column_int(s.get(), 0);
+}
+
+void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    Statement e(db_,
+                "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
+                " params_json, scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o,"
+                " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, time_limit,"
+                " no_command_calls, limit_violations, stat_names_json, wall_time, started, finished,"
+                " mrpb_version, git_revision, hostname, cpu_model, cores) VALUES (?,?,?,?,?,?,?,?,?,"
+                "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                file_);
+    const EpisodeResult& res = r.result;
+    const Metrics& m = res.metrics;
+    sqlite3_stmt* s = e.get();
+    int i = 1;
+    bindText(s, i++, r.key.text());
+    bindText(s, i++, r.suite);
+    bindText(s, i++, r.key.planner_id);
+    bindText(s, i++, r.planner_version);
+    bindText(s, i++, r.key.config_id);
+    bindText(s, i++, nlohmann::json(r.params).dump());
+    bindText(s, i++, r.key.scenario);
+    bindText(s, i++, r.scenario_file);
+    bindText(s, i++, r.family);
+    bindText(s, i++, r.key.test);
+    sqlite3_bind_int64(s, i++, static_cast<sqlite3_int64>(r.key.seed));
+    bindText(s, i++, std::string(outcomeName(res.outcome)));
+    bindText(s, i++, res.detail);
+    for (double v : {m.d_o, m.p_o, m.T, m.C, m.f_ps, m.f_vs, m.S}) bindReal(s, i++, v);
+    bindText(s, i++, metricsJson(m).dump());
+    bindReal(s, i++, res.shortest_path_length);
+    bindReal(s, i++, res.time_limit);
+    sqlite3_bind_int(s, i++, res.no_command_calls);
+    sqlite3_bind_int(s, i++, res.limit_violations);
+    bindText(s, i++, nlohmann::json(res.stat_names).dump());
+    bindReal(s, i++, res.wall_time);
+    bindText(s, i++, r.started);
+    bindText(s, i++, r.finished);
+    bindText(s, i++, std::string(version()));
+    bindText(s, i++, std::string(gitRevision()));
+    bindText(s, i++, machine.hostname);
+    bindText(s, i++, machine.cpu_model);
+    sqlite3_bind_int(s, i++, machine.cores);
+    if (sqlite3_step(s) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
+    if (sqlite3_changes(db_) == 0) {  // already stored by an earlier run
+      exec("COMMIT");
+      return;
+    }
+    const sqlite3_int64 id = sqlite3_last_insert_rowid(db_);
+    Statement c(db_,
+                "INSERT INTO calls (episode_id, i, t, x, y, theta, v, omega, d, c, person_d, ttc,"
+                " status, stats_json) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                file_);
+    for (std::size_t k = 0; k < res.log.size(); ++k) {
+      const LogRow& row = res.log[k];
+      sqlite3_stmt* cs = c.get();
+      sqlite3_bind_int64(cs, 1, id);
+      sqlite3_bind_int64(cs, 2, static_cast<sqlite3_int64>(k));
+      int j = 3;
+      for (double v : {row.t, row.x, row.y, row.theta, row.v, row.omega, row.d, row.c, row.person_d, row.ttc})
+        bindReal(cs, j++, v);
+      sqlite3_bind_int(cs, j++, k < res.call_status.size() ? res.call_status[k] : 0);
+      if (k < res.stats.size())
+        bindText(cs, j++, nlohmann::json(res.stats[k]).dump());
+      else
+        sqlite3_bind_null(cs, j++);
+      if (sqlite3_step(cs) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
+      sqlite3_reset(cs);
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+int ResultsDb::mergeFrom(const std::filesystem::path& other) {
+  if (!std::filesystem::exists(other)) throw Error(other.string() + ": no such results database");
+  const int before = episodeCount();
+  std::string attach = "ATTACH DATABASE '" + other.string() + "' AS other";
+  exec(attach.c_str());
+  try {
+    exec("BEGIN IMMEDIATE");
+    // Copy new episodes, then their calls, mapping the other file's ids through the unique key.
+    exec(
+        "INSERT INTO episodes (key, suite, planner_id, planner_version, config_id, params_json,"
+        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, f_vs, S,"
+        " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
+        " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
+        " cpu_model, cores) SELECT key, suite, planner_id, planner_version, config_id, params_json,"
+        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, f_vs, S,"
+        " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
+        " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
+        " cpu_model, cores FROM other.episodes WHERE key NOT IN (SELECT key FROM main.episodes)");
+    exec(
+        "INSERT OR IGNORE INTO calls SELECT me.id, oc.i, oc.t, oc.x, oc.y, oc.theta, oc.v, oc.omega,"
+        " oc.d, oc.c, oc.person_d, oc.ttc, oc.status, oc.stats_json FROM other.calls oc"
+        " JOIN other.episodes oe ON oe.id = oc.episode_id JOIN main.episodes me ON me.key = oe.key");
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_exec(db_, "DETACH DATABASE other", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec("DETACH DATABASE other");
+  return episodeCount() - before;
+}
+
+}  // namespace mrpb
