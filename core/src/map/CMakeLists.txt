@@ -1,1 +1,1 @@
-target_sources(mrpb_core PRIVATE map_io.cpp pgm.cpp)
+target_sources(mrpb_core PRIVATE distance_field.cpp map_io.cpp pgm.cpp)
