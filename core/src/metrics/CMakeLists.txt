@@ -1,1 +1,1 @@
-# Sources of mrpb_core for this concern: target_sources(mrpb_core PRIVATE ...)
+target_sources(mrpb_core PRIVATE episode_log.cpp metrics.cpp)
