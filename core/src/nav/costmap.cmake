@@ -1,0 +1,8 @@
+# The costmaps (costmap_2d semantics): static, obstacle and inflation layers over a master grid.
+target_sources(mrpb_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_footprint.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_static_layer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_obstacle_layer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_inflation_layer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/costmap_layered.cpp)

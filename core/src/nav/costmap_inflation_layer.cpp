@@ -1,0 +1,118 @@
+#include "costmap_inflation_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mrpb::costmap {
+
+std::uint8_t inflationCost(double distance_cells, double resolution, double inscribed_radius,
+                           double cost_scaling_factor) {
+  if (distance_cells == 0.0) return kCostLethal;
+  const double d = distance_cells * resolution;
+  if (d <= inscribed_radius) return kCostInscribed;
+  const double factor = std::exp(-cost_scaling_factor * (d - inscribed_radius));
+  return static_cast<std::uint8_t>((kCostInscribed - 1) * factor);
+}
+
+InflationLayer::InflationLayer(const CostmapDef& def, double inscribed_radius)
+    : def_(def),
+      cell_radius_(
+          static_cast<int>(std::max(0.0, std::ceil(def.inflation_radius / def.resolution)))),
+      table_size_(cell_radius_ + 2) {
+  const auto n = static_cast<std::size_t>(table_size_ * table_size_);
+  std::vector<double> distances(n);
+  cost_table_.resize(n);
+  for (int dx = 0; dx < table_size_; ++dx) {
+    for (int dy = 0; dy < table_size_; ++dy) {
+      const double d = std::hypot(static_cast<double>(dx), static_cast<double>(dy));
+      distances[tableIndex(dx, dy)] = d;
+      cost_table_[tableIndex(dx, dy)] =
+          inflationCost(d, def.resolution, inscribed_radius, def.cost_scaling_factor);
+    }
+  }
+  // One bin per distinct distance within the radius, as costmap_2d's map keyed by distance.
+  std::vector<double> within;
+  for (double d : distances) {
+    if (d <= cell_radius_) within.push_back(d);
+  }
+  std::sort(within.begin(), within.end());
+  within.erase(std::unique(within.begin(), within.end()), within.end());
+  bin_table_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = std::lower_bound(within.begin(), within.end(), distances[i]);
+    bin_table_[i] = distances[i] <= cell_radius_ ? static_cast<int>(it - within.begin()) : -1;
+  }
+  bins_.resize(within.size());
+}
+
+void InflationLayer::updateBounds(WorldBounds& bounds) {
+  const WorldBounds previous = last_bounds_;
+  last_bounds_ = bounds;
+  if (first_update_) {
+    first_update_ = false;
+    constexpr double kHuge = std::numeric_limits<float>::max();
+    bounds = {-kHuge, -kHuge, kHuge, kHuge};
+    return;
+  }
+  const double r = def_.inflation_radius;
+  bounds.min_x = std::min(previous.min_x, bounds.min_x) - r;
+  bounds.min_y = std::min(previous.min_y, bounds.min_y) - r;
+  bounds.max_x = std::max(previous.max_x, bounds.max_x) + r;
+  bounds.max_y = std::max(previous.max_y, bounds.max_y) + r;
+}
+
+void InflationLayer::enqueue(int index, int x, int y, int src_x, int src_y) {
+  if (seen_[static_cast<std::size_t>(index)] == generation_) return;
+  const int bin = bin_table_[tableIndex(std::abs(x - src_x), std::abs(y - src_y))];
+  if (bin < 0) return;
+  bins_[static_cast<std::size_t>(bin)].push_back({index, x, y, src_x, src_y});
+}
+
+void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
+  if (cell_radius_ == 0 || box.empty()) return;
+  const GridInfo& info = master.info;
+  if (seen_.size() != info.size()) seen_.assign(info.size(), 0);
+  if (++generation_ == 0) {  // wrapped: stale stamps could alias the new generation
+    std::fill(seen_.begin(), seen_.end(), 0);
+    generation_ = 1;
+  }
+  // Obstacles up to one radius outside the box reach into it.
+  const int x0 = std::max(0, box.x0 - cell_radius_);
+  const int y0 = std::max(0, box.y0 - cell_radius_);
+  const int x1 = std::min(info.width, box.x1 + cell_radius_);
+  const int y1 = std::min(info.height, box.y1 + cell_radius_);
+  std::vector<Cell>& seeds = bins_.front();
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const int index = static_cast<int>(info.index(x, y));
+      if (master.data[static_cast<std::size_t>(index)] == kCostLethal) {
+        seeds.push_back({index, x, y, x, y});
+      }
+    }
+  }
+
+  std::uint8_t* costs = master.data.data();
+  const int w = info.width;
+  for (std::vector<Cell>& bin : bins_) {
+    // The bin may grow while it is walked (a neighbour at the same distance).
+    for (std::size_t i = 0; i < bin.size(); ++i) {
+      const Cell c = bin[i];
+      if (seen_[static_cast<std::size_t>(c.index)] == generation_) continue;
+      seen_[static_cast<std::size_t>(c.index)] = generation_;
+      const std::uint8_t cost =
+          cost_table_[tableIndex(std::abs(c.x - c.src_x), std::abs(c.y - c.src_y))];
+      std::uint8_t& out = costs[c.index];
+      const bool takes_unknown = def_.inflate_unknown ? cost > kCostFree : cost >= kCostInscribed;
+      out = (out == kCostUnknown && takes_unknown) ? cost : std::max(out, cost);
+      if (c.x > 0) enqueue(c.index - 1, c.x - 1, c.y, c.src_x, c.src_y);
+      if (c.y > 0) enqueue(c.index - w, c.x, c.y - 1, c.src_x, c.src_y);
+      if (c.x < w - 1) enqueue(c.index + 1, c.x + 1, c.y, c.src_x, c.src_y);
+      if (c.y < info.height - 1) enqueue(c.index + w, c.x, c.y + 1, c.src_x, c.src_y);
+    }
+  }
+  // Cells queued into an already walked bin are dropped, as in costmap_2d.
+  for (std::vector<Cell>& bin : bins_) bin.clear();
+}
+
+}  // namespace mrpb::costmap

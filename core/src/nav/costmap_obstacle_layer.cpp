@@ -1,0 +1,124 @@
+#include "costmap_obstacle_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "costmap_raytrace.hpp"
+
+namespace mrpb::costmap {
+namespace {
+
+// laser_geometry keeps returns in [range_min, range_max); the obstacle layer's inf_is_valid
+// callback first turns +inf into range_max minus this (a tenth of a millimetre).
+constexpr double kInfEpsilon = 1e-4;
+// raytraceFreespace pulls an end point clipped at the far map edge back inside by this.
+constexpr double kFarEdgeInset = 0.001;
+
+// costmap_2d's cellDistance.
+int cellDistance(double world_dist, double resolution) {
+  return static_cast<int>(std::max(0.0, std::ceil(world_dist / resolution)));
+}
+
+// Clips the ray origin -> end to the map rectangle, in the order and with the arithmetic of
+// costmap_2d's raytraceFreespace (the far edges are exclusive).
+Vec2 clipToMap(const Vec2& o, Vec2 w, const GridInfo& info) {
+  const double a = w.x - o.x;
+  const double b = w.y - o.y;
+  const double end_x = info.origin_x + info.width * info.resolution;
+  const double end_y = info.origin_y + info.height * info.resolution;
+  if (w.x < info.origin_x) w = {info.origin_x, o.y + b * ((info.origin_x - o.x) / a)};
+  if (w.y < info.origin_y) w = {o.x + a * ((info.origin_y - o.y) / b), info.origin_y};
+  if (w.x > end_x) w = {end_x - kFarEdgeInset, o.y + b * ((end_x - o.x) / a)};
+  if (w.y > end_y) w = {o.x + a * ((end_y - o.y) / b), end_y - kFarEdgeInset};
+  return w;
+}
+
+}  // namespace
+
+ObstacleLayer::ObstacleLayer(const CostmapDef& def, const GridInfo& master_info, Polygon footprint)
+    : def_(def),
+      default_value_(def.track_unknown_space ? kCostUnknown : kCostFree),
+      footprint_(std::move(footprint)) {
+  grid_ = CostGrid(master_info, default_value_);
+}
+
+void ObstacleLayer::updateBounds(const Pose2& robot, const LaserScan* scan, WorldBounds& bounds) {
+  if (def_.rolling_window) {
+    scrollTo(grid_, robot.x - rollingSizeX(grid_.info) / 2, robot.y - rollingSizeY(grid_.info) / 2,
+             default_value_);
+  }
+  if (scan != nullptr) {
+    projectScan(*scan);
+    const Vec2 origin{scan->origin.x, scan->origin.y};
+    raytraceFreespace(origin, bounds);
+    markReturns(origin, bounds);
+  }
+  if (def_.footprint_clearing) {
+    placed_footprint_ = placeFootprint(footprint_, robot);
+    for (const Vec2& p : placed_footprint_) bounds.touch(p.x, p.y);
+  }
+}
+
+void ObstacleLayer::projectScan(const LaserScan& scan) {
+  points_.clear();
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    double r = scan.ranges[i];
+    if (std::isinf(r) && r > 0.0) r = scan.range_max - kInfEpsilon;
+    if (!(r >= scan.range_min && r < scan.range_max)) continue;  // also drops NaN
+    const double angle = scan.origin.theta + scan.angleOf(i);
+    points_.push_back({scan.origin.x + r * std::cos(angle), scan.origin.y + r * std::sin(angle)});
+  }
+}
+
+void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
+  const GridInfo& info = grid_.info;
+  int x0 = 0;
+  int y0 = 0;
+  if (!worldToMap(info, origin.x, origin.y, x0, y0)) return;
+  bounds.touch(origin.x, origin.y);
+  const int max_cells = cellDistance(def_.raytrace_range, info.resolution);
+  std::uint8_t* cells = grid_.data.data();
+  auto clear = [cells](int index) { cells[index] = kCostFree; };
+  for (const Vec2& p : points_) {
+    const Vec2 w = clipToMap(origin, p, info);
+    int x1 = 0;
+    int y1 = 0;
+    if (!worldToMap(info, w.x, w.y, x1, y1)) continue;
+    raytraceLine(clear, x0, y0, x1, y1, info.width, max_cells);
+    // The bounds grow by the ray end, truncated to the raytrace range.
+    const double dx = w.x - origin.x;
+    const double dy = w.y - origin.y;
+    const double scale = std::min(1.0, def_.raytrace_range / std::hypot(dx, dy));
+    bounds.touch(origin.x + dx * scale, origin.y + dy * scale);
+  }
+}
+
+void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
+  const double range_sq = def_.obstacle_range * def_.obstacle_range;
+  for (const Vec2& p : points_) {
+    const double dx = p.x - origin.x;
+    const double dy = p.y - origin.y;
+    if (dx * dx + dy * dy >= range_sq) continue;
+    int mx = 0;
+    int my = 0;
+    if (!worldToMap(grid_.info, p.x, p.y, mx, my)) continue;
+    grid_.at(mx, my) = kCostLethal;
+    bounds.touch(p.x, p.y);
+  }
+}
+
+void ObstacleLayer::updateCosts(CostGrid& master, const CellBox& box) {
+  if (def_.footprint_clearing) fillConvexPolygon(grid_, placed_footprint_, kCostFree);
+  for (int y = box.y0; y < box.y1; ++y) {
+    const std::uint8_t* in = &grid_.data[grid_.info.index(0, y)];
+    std::uint8_t* out = &master.data[master.info.index(0, y)];
+    for (int x = box.x0; x < box.x1; ++x) {
+      const std::uint8_t v = in[x];
+      if (v == kCostUnknown) continue;
+      if (out[x] == kCostUnknown || out[x] < v) out[x] = v;
+    }
+  }
+}
+
+}  // namespace mrpb::costmap
