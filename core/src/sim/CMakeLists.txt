@@ -1,1 +1,2 @@
-# Sources of mrpb_core for this concern: target_sources(mrpb_core PRIVATE ...)
+# The simulator: world (Box2D), pedestrian scripts, simulated laser.
+target_sources(mrpb_core PRIVATE pedestrian.cpp world.cpp laser.cpp)

@@ -1,0 +1,58 @@
+// The simulated planar laser: exact ray casts against the ground-truth grid's obstacle cells
+// (isObstacleCell) and the pedestrians' discs.
+#pragma once
+
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "mrpb/grid.hpp"
+#include "mrpb/laser_scan.hpp"
+#include "mrpb/world.hpp"
+
+namespace mrpb {
+
+// Defaults: the paper's sensor (Hokuyo-like, 270 deg at 0.25 deg, 0.1 .. 30 m).
+struct LaserDef {
+  int beam_count = 1081;
+  double angle_min = -0.75 * std::numbers::pi;  // rad, first beam, relative to the pose
+  double angle_max = 0.75 * std::numbers::pi;   // rad, last beam
+  double range_min = 0.1;   // m: returns closer than this are reported as -infinity (REP 117)
+  double range_max = 30.0;  // m: no return within this is +infinity
+  // Zero-mean Gaussian noise added to each return (m, standard deviation); 0 = exact.
+  double noise_stddev = 0.0;
+  std::uint64_t noise_seed = 0;
+};
+
+class Laser {
+ public:
+  // Throws mrpb::Error on an invalid definition or grid.
+  Laser(const LaserDef& def, const OccupancyGrid& truth);
+
+  // One scan from `sensor` (map frame). A range is the distance to the entry point of the first
+  // obstacle cell or pedestrian disc along the beam. With noise on, each call draws fresh noise
+  // from the laser's generator, so a Laser must not be shared between threads then.
+  void scan(const Pose2& sensor, std::span<const PedestrianState> pedestrians,
+            LaserScan& out) const;
+
+  const LaserDef& def() const { return def_; }
+
+ private:
+  double castGrid(double ox, double oy, double dx, double dy) const;
+  void castPedestrian(const Pose2& sensor, const PedestrianState& p,
+                      std::vector<float>& ranges) const;
+
+  LaserDef def_;
+  double angle_increment_ = 0.0;
+  GridInfo info_;
+  // Per cell: Chebyshev distance (in cells, saturated at 255) to the nearest obstacle cell, so
+  // a ray can jump across the square of free cells around it in one step.
+  std::vector<std::uint8_t> clearance_;
+  std::vector<double> beam_cos_;
+  std::vector<double> beam_sin_;
+  mutable std::mt19937_64 noise_rng_;
+};
+
+}  // namespace mrpb

@@ -1,0 +1,95 @@
+// The simulated world: ground truth of an episode. Box2D 2.4 holds the static geometry (the
+// truth map's obstacle cells merged into rectangles), the robot (a dynamic disc driven as a
+// differential drive) and the pedestrians (kinematic discs that follow their scripts exactly).
+// Time advances in fixed steps; contacts of the robot become collision events.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mrpb/geometry.hpp"
+#include "mrpb/grid.hpp"
+#include "mrpb/pedestrian.hpp"
+
+namespace mrpb {
+
+// A cell of the ground truth is an obstacle when its occupancy is >= 100; unknown (-1) is free.
+inline bool isObstacleCell(std::int8_t occupancy) { return occupancy >= kOccupancyOccupied; }
+
+// A block of cells [x, x + width) x [y, y + height) in map (cell) coordinates.
+struct CellRect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
+// Partitions the obstacle cells into disjoint axis-aligned rectangles, greedily: in row-major
+// order each obstacle cell not yet covered starts a rectangle grown first along x, then along y
+// while every cell of the next row is an uncovered obstacle.
+std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid);
+
+// Differential-drive robot with a circular footprint (paper, Table I).
+struct RobotDef {
+  double radius = 0.17;         // m
+  double v_min = -0.2;          // m/s
+  double v_max = 0.55;          // m/s
+  double omega_max = 1.0;       // rad/s, |omega| <= omega_max
+  double acc_linear = 2.5;      // m/s^2, |dv/dt| <= acc_linear
+  double acc_angular = 3.2;     // rad/s^2, |domega/dt| <= acc_angular
+};
+
+struct WorldDef {
+  OccupancyGrid truth;                  // ground truth; obstacle cells as isObstacleCell()
+  std::vector<Pedestrian> pedestrians;  // scripts in the map frame, time 0 = episode start
+  RobotDef robot;
+  Pose2 start;                          // robot pose at time 0, at rest
+  double time_step = 0.01;              // s per step
+};
+
+// A pedestrian's disc at the current time (from its script: exact, never drifted).
+struct PedestrianState {
+  Vec2 position;  // m, map frame
+  Vec2 velocity;  // m/s, map frame
+  double radius = 0.0;
+};
+
+struct CollisionEvent {
+  enum class Kind { kStatic, kPedestrian };
+  double time = 0.0;    // s: start of the step whose contact test found the touch
+  Kind kind = Kind::kStatic;
+  int pedestrian = -1;  // index into WorldDef::pedestrians for kPedestrian, else -1
+  Vec2 point;           // m, map frame: the contact point
+};
+
+class World {
+ public:
+  // Throws mrpb::Error on an invalid definition (limits, time step, pedestrian scripts).
+  explicit World(WorldDef def);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // The velocity the drive moves toward from the next step on (clamped to the limits there).
+  void setCommand(const Twist2& command);
+  // One fixed step: the drive's (v, omega) moves toward the command by at most acc * dt,
+  // pedestrians move along their scripts, Box2D integrates and resolves contacts.
+  void step();
+  // Whole steps covering `seconds` (throws mrpb::Error if it is not a multiple of time_step).
+  void advance(double seconds);
+
+  double time() const;
+  Pose2 robotPose() const;      // theta in [-pi, pi)
+  Twist2 robotVelocity() const;  // the drive's body-frame (v, omega), before contact response
+  const std::vector<CollisionEvent>& collisions() const;
+  const std::vector<PedestrianState>& pedestrianStates() const;
+  const WorldDef& def() const;
+  std::size_t staticRectangleCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mrpb

@@ -1,0 +1,204 @@
+// Ray casting works in cell units (the grid's origin at 0, one cell = 1), so a cell's index is
+// the floor of a coordinate. Each cell stores its Chebyshev clearance k: the (2k - 1)-cell
+// square centred on it holds no obstacle, so a ray leaves that square in one step. The exit
+// face fixes the next cell exactly (an Amanatides-Woo step when k = 1); the first obstacle
+// cell is thus found at the parameter where the ray enters it, as a plain grid traversal would.
+#include "mrpb/laser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "mrpb/error.hpp"
+
+namespace mrpb {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error("laser definition: " + what);
+}
+
+// Chebyshev distance transform (two chamfer passes with unit weights are exact for it),
+// saturated at 255 cells.
+std::vector<std::uint8_t> chebyshevClearance(const OccupancyGrid& grid) {
+  const int w = grid.info.width;
+  const int h = grid.info.height;
+  constexpr int kFar = 255;
+  std::vector<int> d(grid.info.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = isObstacleCell(grid.data[i]) ? 0 : kFar;
+  const auto relax = [&](int x, int y, int nx, int ny) {
+    if (nx < 0 || ny < 0 || nx >= w || ny >= h) return;
+    int& v = d[grid.info.index(x, y)];
+    v = std::min(v, d[grid.info.index(nx, ny)] + 1);
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int dx = -1; dx <= 1; ++dx) relax(x, y, x + dx, y - 1);
+      relax(x, y, x - 1, y);
+    }
+  }
+  for (int y = h - 1; y >= 0; --y) {
+    for (int x = w - 1; x >= 0; --x) {
+      for (int dx = -1; dx <= 1; ++dx) relax(x, y, x + dx, y + 1);
+      relax(x, y, x + 1, y);
+    }
+  }
+  std::vector<std::uint8_t> out(d.size());
+  std::transform(d.begin(), d.end(), out.begin(),
+                 [](int v) { return static_cast<std::uint8_t>(std::min(v, kFar)); });
+  return out;
+}
+
+// Parameter interval [enter, exit] of the ray o + t d inside the box [0, w] x [0, h].
+bool clipToBox(double ox, double oy, double dx, double dy, double w, double h, double& enter,
+               double& exit) {
+  enter = 0.0;
+  exit = kInf;
+  const auto slab = [&](double o, double d, double size) {
+    if (d == 0.0) return o >= 0.0 && o <= size;
+    double t0 = (0.0 - o) / d;
+    double t1 = (size - o) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    exit = std::min(exit, t1);
+    return enter <= exit;
+  };
+  return slab(ox, dx, w) && slab(oy, dy, h);
+}
+
+}  // namespace
+
+Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
+    : def_(def), info_(truth.info), noise_rng_(def.noise_seed) {
+  require(def.beam_count >= 1, "beam_count must be >= 1");
+  require(std::isfinite(def.angle_min) && std::isfinite(def.angle_max) &&
+              def.angle_max >= def.angle_min && def.angle_max - def.angle_min <= kTwoPi,
+          "needs angle_min <= angle_max within one turn");
+  require(def.range_min >= 0.0 && def.range_max > def.range_min && std::isfinite(def.range_max),
+          "needs 0 <= range_min < range_max < inf");
+  require(def.noise_stddev >= 0.0, "noise_stddev must be >= 0");
+  require(truth.info.resolution > 0.0, "grid resolution must be > 0");
+  require(truth.data.size() == truth.info.size(), "grid data size must be width * height");
+  angle_increment_ =
+      def.beam_count > 1 ? (def.angle_max - def.angle_min) / (def.beam_count - 1) : 0.0;
+  clearance_ = chebyshevClearance(truth);
+  beam_cos_.resize(static_cast<std::size_t>(def.beam_count));
+  beam_sin_.resize(beam_cos_.size());
+  for (std::size_t i = 0; i < beam_cos_.size(); ++i) {
+    const double a = def.angle_min + static_cast<double>(i) * angle_increment_;
+    beam_cos_[i] = std::cos(a);
+    beam_sin_[i] = std::sin(a);
+  }
+}
+
+double Laser::castGrid(double ox, double oy, double dx, double dy) const {
+  const int w = info_.width;
+  const int h = info_.height;
+  double t = 0.0;
+  double t_leave = 0.0;
+  if (!clipToBox(ox, oy, dx, dy, w, h, t, t_leave)) return kInf;
+  const double t_max = std::min(t_leave, def_.range_max / info_.resolution);
+  if (t > t_max) return kInf;
+  int cx = std::clamp(static_cast<int>(std::floor(ox + t * dx)), 0, w - 1);
+  int cy = std::clamp(static_cast<int>(std::floor(oy + t * dy)), 0, h - 1);
+  // A zero component never reaches a face: its inverse is +inf whatever the sign of zero.
+  const bool pos_x = dx >= 0.0;
+  const bool pos_y = dy >= 0.0;
+  const double inv_x = dx != 0.0 ? 1.0 / dx : kInf;
+  const double inv_y = dy != 0.0 ? 1.0 / dy : kInf;
+  for (;;) {
+    const int k = clearance_[info_.index(cx, cy)];
+    if (k == 0) return t;
+    const double tx = ((pos_x ? cx + k : cx - k + 1) - ox) * inv_x;
+    const double ty = ((pos_y ? cy + k : cy - k + 1) - oy) * inv_y;
+    if (tx < ty) {
+      t = tx;
+      cx = pos_x ? cx + k : cx - k;
+      cy = std::clamp(static_cast<int>(std::floor(oy + t * dy)), cy - k + 1, cy + k - 1);
+    } else {
+      t = ty;
+      cy = pos_y ? cy + k : cy - k;
+      cx = std::clamp(static_cast<int>(std::floor(ox + t * dx)), cx - k + 1, cx + k - 1);
+    }
+    if (t > t_max || cx < 0 || cy < 0 || cx >= w || cy >= h) return kInf;
+  }
+}
+
+void Laser::castPedestrian(const Pose2& sensor, const PedestrianState& p,
+                           std::vector<float>& ranges) const {
+  const double mx = p.position.x - sensor.x;
+  const double my = p.position.y - sensor.y;
+  const double dist2 = mx * mx + my * my;
+  const double r2 = p.radius * p.radius;
+  const int n = def_.beam_count;
+  if (dist2 <= r2) {  // the sensor is inside the disc: every beam returns at once
+    std::fill(ranges.begin(), ranges.end(), 0.0f);
+    return;
+  }
+  // Beams whose angle lies within the disc's angular half-width of its bearing (one beam of
+  // slack each side for rounding; the exact intersection test decides).
+  const double half = std::asin(p.radius / std::sqrt(dist2));
+  double lo = std::atan2(my, mx) - sensor.theta - half - def_.angle_min;
+  lo -= kTwoPi * std::floor(lo / kTwoPi);
+  const double c = std::cos(sensor.theta);
+  const double s = std::sin(sensor.theta);
+  for (const double start : {lo, lo - kTwoPi}) {
+    int j0 = 0;
+    int j1 = n - 1;
+    if (angle_increment_ > 0.0) {
+      j0 = std::max(j0, static_cast<int>(std::ceil(start / angle_increment_)) - 1);
+      j1 = std::min(j1, static_cast<int>(std::floor((start + 2.0 * half) / angle_increment_)) + 1);
+    }
+    for (int j = j0; j <= j1; ++j) {
+      const auto i = static_cast<std::size_t>(j);
+      const double ux = c * beam_cos_[i] - s * beam_sin_[i];
+      const double uy = s * beam_cos_[i] + c * beam_sin_[i];
+      const double along = mx * ux + my * uy;
+      const double disc = r2 - (dist2 - along * along);
+      if (along <= 0.0 || disc < 0.0) continue;
+      const auto hit = static_cast<float>(along - std::sqrt(disc));
+      ranges[i] = std::min(ranges[i], hit);
+    }
+    if (angle_increment_ == 0.0) break;
+  }
+}
+
+void Laser::scan(const Pose2& sensor, std::span<const PedestrianState> pedestrians,
+                 LaserScan& out) const {
+  out.origin = sensor;
+  out.angle_min = def_.angle_min;
+  out.angle_increment = angle_increment_;
+  out.range_min = def_.range_min;
+  out.range_max = def_.range_max;
+  out.ranges.resize(static_cast<std::size_t>(def_.beam_count));
+  const double ox = (sensor.x - info_.origin_x) / info_.resolution;
+  const double oy = (sensor.y - info_.origin_y) / info_.resolution;
+  const double c = std::cos(sensor.theta);
+  const double s = std::sin(sensor.theta);
+  for (std::size_t i = 0; i < out.ranges.size(); ++i) {
+    const double dx = c * beam_cos_[i] - s * beam_sin_[i];
+    const double dy = s * beam_cos_[i] + c * beam_sin_[i];
+    out.ranges[i] = static_cast<float>(castGrid(ox, oy, dx, dy) * info_.resolution);
+  }
+  for (const PedestrianState& p : pedestrians) castPedestrian(sensor, p, out.ranges);
+  const double sigma = def_.noise_stddev;
+  std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
+  for (float& r : out.ranges) {
+    if (!std::isfinite(r)) continue;
+    double noisy = r;
+    if (sigma > 0.0) noisy += noise(noise_rng_);
+    if (noisy > def_.range_max) {
+      r = std::numeric_limits<float>::infinity();
+    } else if (noisy < def_.range_min) {
+      r = -std::numeric_limits<float>::infinity();
+    } else {
+      r = static_cast<float>(noisy);
+    }
+  }
+}
+
+}  // namespace mrpb
