@@ -17,6 +17,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr int kFar = 255;  // clearance saturation, cells
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw Error("laser definition: " + what);
@@ -27,7 +28,6 @@ void require(bool ok, const std::string& what) {
 std::vector<std::uint8_t> chebyshevClearance(const OccupancyGrid& grid) {
   const int w = grid.info.width;
   const int h = grid.info.height;
-  constexpr int kFar = 255;
   std::vector<int> d(grid.info.size());
   for (std::size_t i = 0; i < d.size(); ++i) d[i] = isObstacleCell(grid.data[i]) ? 0 : kFar;
   const auto relax = [&](int x, int y, int nx, int ny) {

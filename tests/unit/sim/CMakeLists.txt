@@ -1,0 +1,5 @@
+mrpb_add_test(mrpb_sim_tests SOURCES
+  pedestrian_test.cpp
+  rect_merge_test.cpp
+  world_test.cpp
+  laser_test.cpp)
