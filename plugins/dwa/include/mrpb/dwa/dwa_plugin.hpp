@@ -1,0 +1,46 @@
+// The DWA planner as an mrpb plugin class (see mrpb/planner.hpp); the module exports it with
+// MRPB_PLANNER_PLUGIN(mrpb::dwa::Dwa).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "mrpb/dwa/dwa_planner.hpp"
+#include "mrpb/planner.hpp"
+
+namespace mrpb::dwa {
+
+class Dwa {
+ public:
+  static constexpr const char* kId = "dwa";
+  static constexpr const char* kName = "DWA (dwa_local_planner)";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Dynamic window approach as ROS dwa_local_planner, with MRPB's parameters as defaults.";
+
+  using Params = mrpb::dwa::Params;
+  static const mrpb::ParamSchema<Params>& schema();
+
+  Dwa(const mrpb_robot& robot, const mrpb::Host& host);
+  void reset(std::uint64_t seed);
+  void setGlobalPath(const mrpb_path_view& path);
+  // Throws mrpb::NoCommand when no trajectory is admissible.
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
+  // mode (0 sampling, 1 stop and rotate, 2 goal reached), samples in the window, trajectories
+  // generated, valid ones, best cost (-7 when none).
+  std::span<const mrpb::Stat> stats() const { return stats_; }
+
+  Params params;
+
+ private:
+  mrpb::Host host_;
+  DwaPlanner planner_;
+  std::array<mrpb::Stat, 5> stats_{{{"mode", 0.0},
+                                    {"samples", 0.0},
+                                    {"generated", 0.0},
+                                    {"valid_samples", 0.0},
+                                    {"best_cost", -7.0}}};
+};
+
+}  // namespace mrpb::dwa

@@ -1,0 +1,33 @@
+// The robot footprint as costmap_2d builds it, and its cost on a costmap as
+// base_local_planner's CostmapModel lays it down (polygon edges rasterised, interior unseen).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "mrpb/plugin/costmap_view.hpp"
+
+namespace mrpb::dwa {
+
+struct Point2 {
+  double x, y;
+};
+
+// costmap_2d makeFootprintFromRadius (a 16-gon with a vertex at angle 0) followed by
+// padFootprint: each coordinate moves `padding` away from 0 by its sign.
+std::vector<Point2> circleFootprint(double radius, double padding);
+
+// Cell values as CostmapModel::pointCost: 255 -> -2, 254 -> -1, else the cost.
+double pointCost(const mrpb::plugin::CostmapView& map, int mx, int my);
+
+// The largest pointCost on the Bresenham line between two cells, or the first negative one.
+double lineCost(const mrpb::plugin::CostmapView& map, int x0, int y0, int x1, int y1);
+
+// CostmapModel::footprintCost of the robot-frame polygon `footprint`, scaled by `scale` about
+// the centre and placed at (x, y, theta): the maximum over its edges, or -1 when the centre or a
+// vertex is off the map or an edge touches a lethal or unknown cell. With fewer than 3 points,
+// only the centre cell counts, and 253 also fails.
+double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, double theta,
+                     double scale, std::span<const Point2> footprint);
+
+}  // namespace mrpb::dwa
