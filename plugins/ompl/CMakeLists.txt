@@ -1,1 +1,33 @@
-# Plugin: ompl
+# Plugin: ompl — OMPL-guided local planners (ompl_geometric, ompl_control).
+find_package(ompl REQUIRED)
+
+# The testable planner code; the MODULE, the unit tests and the benchmark link it.
+# Only ompl_runtime, geometric_solver and control_solver include OMPL headers.
+add_library(mrpb_ompl_local STATIC
+  src/distance_field.cpp
+  src/clearance_checker.cpp
+  src/unicycle.cpp
+  src/local_path.cpp
+  src/tracking_controller.cpp
+  src/scene.cpp
+  src/ompl_runtime.cpp
+  src/geometric_solver.cpp
+  src/control_solver.cpp
+  src/geometric_planner.cpp
+  src/control_planner.cpp)
+target_include_directories(mrpb_ompl_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mrpb_ompl_local SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api PRIVATE ${OMPL_LIBRARIES})
+set_target_properties(mrpb_ompl_local PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mrpb_warnings(mrpb_ompl_local)
+
+mrpb_add_planner_plugin(mrpb_ompl SOURCES src/plugin.cpp LIBS mrpb_ompl_local)
+
+# mrpb_bench is defined after the plugins; link it once the whole tree is configured.
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_ompl_link_bench)
+function(mrpb_ompl_link_bench)
+  if(TARGET mrpb_bench)
+    target_link_libraries(mrpb_bench PRIVATE mrpb_ompl_local)
+  endif()
+endfunction()

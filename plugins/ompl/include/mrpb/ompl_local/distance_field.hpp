@@ -1,0 +1,54 @@
+// Euclidean distance from every local-costmap cell to the nearest obstacle cell, for the
+// clearance checks of the OMPL planners (Felzenszwalb & Huttenlocher, ToC 8(19), 2012).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mrpb/planner.h"
+
+namespace mrpb::ompl_local {
+
+// Which costmap cells count as obstacles.
+struct ObstacleRuleDef {
+  int lethal_threshold = MRPB_COST_LETHAL;  // cells >= this (and != unknown) are obstacles
+  bool unknown_is_obstacle = true;          // whether MRPB_COST_UNKNOWN cells are obstacles
+};
+
+// D(q) = min_p (q - p)^2 + f(p) for one line of samples, in cells^2. Entries of f at or above
+// kFarSquared are "no obstacle"; a line without any gives kFarSquared everywhere.
+void squaredDistance1d(std::span<const double> f, std::span<double> d);
+
+inline constexpr double kFarSquared = 1e20;
+
+class DistanceField {
+ public:
+  // Recomputes the field for a costmap view (copied; the view may die afterwards).
+  void build(const mrpb_costmap_view& view, const ObstacleRuleDef& rule);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double resolution() const { return resolution_; }
+  double originX() const { return origin_x_; }
+  double originY() const { return origin_y_; }
+  bool containsPoint(double wx, double wy) const;
+
+  // Distance in m between the centre of cell (mx, my) and the nearest obstacle cell centre;
+  // about 1e10 cells when the map holds no obstacle.
+  double cellDistance(int mx, int my) const {
+    return distance_[static_cast<std::size_t>(my) * width_ + mx];
+  }
+  // Bilinear interpolation of the cell-centre distances at a world point, m; 0 off the map.
+  double clearance(double wx, double wy) const;
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  double resolution_ = 1.0;
+  double origin_x_ = 0.0;
+  double origin_y_ = 0.0;
+  std::vector<double> distance_;
+};
+
+}  // namespace mrpb::ompl_local

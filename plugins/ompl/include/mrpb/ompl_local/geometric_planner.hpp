@@ -1,0 +1,54 @@
+// ompl_geometric: plans a geometric OMPL path in the local window to the lookahead point of
+// the global path and tracks it with regulated pure pursuit.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mrpb/ompl_local/geometric_solver.hpp"
+#include "mrpb/ompl_local/scene.hpp"
+#include "mrpb/ompl_local/tracking_controller.hpp"
+#include "mrpb/planner.hpp"
+
+namespace mrpb::ompl_local {
+
+class GeometricPlanner {
+ public:
+  static constexpr const char* kId = "ompl_geometric";
+  static constexpr const char* kName = "OMPL geometric planner + regulated pure pursuit";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Plans in the local costmap with an OMPL geometric planner (RRTConnect, RRT*, BIT*, PRM*) "
+      "and tracks the path with regulated pure pursuit.";
+
+  struct Params : SceneDef, GeometricSolverDef, TrackingDef {
+    double replan_period = 0.0;  // s between replans of a still valid path; 0 = every call
+  };
+  static const ParamSchema<Params>& schema();
+
+  GeometricPlanner(const mrpb_robot& robot, const Host& host);
+  void reset(std::uint64_t seed);
+  void setGlobalPath(const mrpb_path_view& path);
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
+  std::span<const Stat> stats() const { return stats_; }
+
+  Params params;
+
+ private:
+  bool needsReplan(const mrpb_observation& obs, const Scene& scene) const;
+  // Plans anew; false when no solution makes progress (the old path is then kept).
+  bool replan(const mrpb_observation& obs, const Scene& scene);
+
+  mrpb_robot robot_;
+  Host host_;
+  std::uint64_t seed_ = 0;
+  std::uint64_t solves_ = 0;
+  std::vector<mrpb_pose2> global_path_;
+  TrackingController tracker_;
+  double planned_at_ = 0.0;
+  std::array<Stat, 6> stats_{};
+};
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,58 @@
+// One geometric OMPL query in the local window: from the robot pose to a local goal, in SE2,
+// Reeds-Shepp or Dubins space, with a planner and an objective chosen by name.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrpb/ompl_local/clearance_checker.hpp"
+#include "mrpb/ompl_local/local_path.hpp"
+#include "mrpb/planner.hpp"
+
+namespace mrpb::ompl_local {
+
+inline const std::vector<const char*> kGeometricPlanners = {"RRTConnect", "RRTstar", "BITstar",
+                                                            "PRMstar"};
+inline const std::vector<const char*> kStateSpaces = {"se2", "reeds_shepp", "dubins"};
+inline const std::vector<const char*> kObjectives = {"length", "clearance"};
+
+struct GeometricSolverDef {
+  std::string planner = "RRTConnect";  // one of kGeometricPlanners
+  std::string space = "se2";           // one of kStateSpaces
+  double turning_radius = 0.3;         // m, Reeds-Shepp and Dubins
+  std::string objective = "length";    // one of kObjectives
+  double clearance_weight = 1.0;       // clearance objective: weight of the clearance term
+  double preferred_clearance = 0.3;    // m of free space beyond the radius that costs nothing
+  double range = 0.0;                  // m, tree extension step; 0 = OMPL's 0.2 * extent
+  double goal_bias = 0.05;             // RRTstar
+  double rewire_factor = 1.1;          // RRTstar, BITstar, PRMstar's k-nearest factor
+  int samples_per_batch = 100;         // BITstar
+  int iterations = 2000;               // termination checks (about one per planner iteration)
+  double time_budget = 0.0;            // s of wall clock on top of the iterations; 0 = none
+  bool simplify = true;                // shortcut and smooth the solution
+  double goal_tolerance = 0.1;         // m from the local goal's position
+  double check_step = 0.05;            // m between motion validity checks
+  double path_spacing = 0.05;          // m between the poses of the returned path
+};
+
+struct GeometricQuery {
+  mrpb_pose2 start{};
+  mrpb_pose2 goal{};
+  std::uint32_t seed = 1;  // OMPL's generator seed for this query
+};
+
+struct GeometricSolution {
+  std::vector<PathPoint> path;
+  bool exact = false;   // reached the goal region (else the closest approach)
+  long iterations = 0;  // termination checks used
+  double cost = 0.0;    // objective cost of the returned path
+};
+
+// Bounds are the checker's map window. Throws mrpb::Error on an unknown name.
+std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
+                                                const GeometricQuery& query,
+                                                const ClearanceChecker& checker, const Host& host);
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,173 @@
+#include "mrpb/ompl_local/control_solver.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include "mrpb/error.hpp"
+#include "ompl_runtime.hpp"
+
+namespace mrpb::ompl_local {
+
+namespace {
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+constexpr int kPose = 0;      // SE2 component of the compound state
+constexpr int kVelocity = 1;  // (v, omega) component
+
+class PositionProjection : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, double cell)
+      : ob::ProjectionEvaluator(space), cell_(cell) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override { cellSizes_ = {cell_, cell_}; }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const auto* p = se2Of(state, kPose);
+    out[0] = p->getX();
+    out[1] = p->getY();
+  }
+
+ private:
+  double cell_;
+};
+
+UnicycleState unpack(const ob::State* state) {
+  const auto* c = state->as<ob::CompoundState>();
+  const auto* p = c->as<ob::SE2StateSpace::StateType>(kPose);
+  const auto* v = c->as<ob::RealVectorStateSpace::StateType>(kVelocity);
+  return {p->getX(), p->getY(), p->getYaw(), v->values[0], v->values[1]};
+}
+
+void pack(const UnicycleState& s, ob::State* state) {
+  auto* c = state->as<ob::CompoundState>();
+  c->as<ob::SE2StateSpace::StateType>(kPose)->setXY(s.x, s.y);
+  c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(s.theta);
+  c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[0] = s.v;
+  c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[1] = s.omega;
+}
+
+ob::StateSpacePtr makeSpace(const ControlSolverDef& def, const VelocityLimits& limits,
+                            const DistanceField& field) {
+  auto pose = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds pb(2);
+  pb.setLow(0, field.originX());
+  pb.setLow(1, field.originY());
+  pb.setHigh(0, field.originX() + field.width() * field.resolution());
+  pb.setHigh(1, field.originY() + field.height() * field.resolution());
+  pose->setBounds(pb);
+  auto velocity = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds vb(2);
+  vb.setLow(0, limits.min_v);
+  vb.setHigh(0, limits.max_v);
+  vb.setLow(1, -limits.max_omega);
+  vb.setHigh(1, limits.max_omega);
+  velocity->setBounds(vb);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(pose, 1.0);
+  space->addSubspace(velocity, def.velocity_weight);
+  space->registerDefaultProjection(
+      std::make_shared<PositionProjection>(space.get(), def.projection_cell));
+  return space;
+}
+
+oc::ControlSpacePtr makeControls(const ob::StateSpacePtr& space, const VelocityLimits& limits) {
+  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds cb(2);
+  cb.setLow(0, limits.min_v);
+  cb.setHigh(0, limits.max_v);
+  cb.setLow(1, -limits.max_omega);
+  cb.setHigh(1, limits.max_omega);
+  controls->setBounds(cb);
+  return controls;
+}
+
+ob::PlannerPtr makePlanner(const ControlSolverDef& def, const oc::SpaceInformationPtr& si) {
+  if (def.planner == "SST") {
+    auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(def.goal_bias);
+    p->setSelectionRadius(def.selection_radius);
+    p->setPruningRadius(def.pruning_radius);
+    return p;
+  }
+  if (def.planner == "KPIECE1") {
+    auto p = std::make_shared<oc::KPIECE1>(si);
+    p->setGoalBias(def.goal_bias);
+    p->setBorderFraction(def.border_fraction);
+    return p;
+  }
+  throw Error("ompl_control: parameter 'planner': unknown planner '" + def.planner + "'");
+}
+
+ControlSolution toSolution(oc::PathControl& path, const ob::ProblemDefinition& pdef) {
+  ControlSolution out;
+  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+    const auto* u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>();
+    out.controls.push_back({u->values[0], u->values[1], path.getControlDuration(i)});
+  }
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    out.states.push_back(unpack(path.getState(i)));
+  out.exact = pdef.hasExactSolution();
+  const UnicycleState& last = out.states.back();
+  const auto* goal = pdef.getGoal()->as<ob::GoalState>()->getState();
+  const auto* g = se2Of(goal, kPose);
+  out.goal_distance = std::hypot(last.x - g->getX(), last.y - g->getY());
+  return out;
+}
+
+}  // namespace
+
+std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const ControlQuery& query,
+                                            const VelocityLimits& limits,
+                                            const ClearanceChecker& checker, const Host& host) {
+  OmplSolveLock lock(host, query.seed);
+  auto space = makeSpace(def, limits, checker.field());
+  auto si = std::make_shared<oc::SpaceInformation>(space, makeControls(space, limits));
+  const int substeps = def.integration_substeps;
+  si->setStatePropagator([limits, substeps](const ob::State* from, const oc::Control* control,
+                                            double duration, ob::State* to) {
+    const auto* u = control->as<oc::RealVectorControlSpace::ControlType>();
+    pack(propagate(unpack(from), u->values[0], u->values[1], duration, substeps, limits), to);
+  });
+  si->setStateValidityChecker(std::make_shared<ClearanceValidity>(si, checker, kPose));
+  si->setPropagationStepSize(query.control_period / def.steps_per_period);
+  si->setMinMaxControlDuration(
+      static_cast<unsigned>(def.steps_per_period),
+      static_cast<unsigned>(def.steps_per_period * def.max_control_periods));
+  si->setup();
+
+  ob::ScopedState<> start(space), goal(space);
+  pack(query.start, start.get());
+  pack({query.goal.x, query.goal.y, query.goal.theta, 0.0, 0.0}, goal.get());
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  auto goal_region = std::make_shared<PositionGoal>(si, kPose);
+  goal_region->setState(goal);
+  goal_region->setThreshold(def.goal_tolerance);
+  pdef->setGoal(goal_region);
+
+  auto planner = makePlanner(def, si);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  SolveBudget budget(def.iterations, def.time_budget);
+  const ob::PlannerStatus status = planner->solve(budget.condition());
+  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    return std::nullopt;
+  }
+  auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
+  if (path == nullptr || path->getControlCount() == 0) return std::nullopt;
+  ControlSolution out = toSolution(*path, *pdef);
+  out.iterations = budget.used();
+  return out;
+}
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,101 @@
+#include "ompl_runtime.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <string>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
+
+namespace mrpb::ompl_local {
+
+namespace {
+
+namespace ob = ompl::base;
+
+// OMPL's single console sink, forwarding to the host of the solve in progress (if any).
+class HostOutputHandler : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    if (host_ == nullptr) return;
+    const mrpb_log_level l = level >= ompl::msg::LOG_ERROR  ? MRPB_LOG_ERROR
+                             : level >= ompl::msg::LOG_WARN ? MRPB_LOG_WARNING
+                                                            : MRPB_LOG_DEBUG;
+    host_->log(l, "OMPL: " + text);
+  }
+  const Host* host_ = nullptr;
+};
+
+std::mutex& solveMutex() {
+  static std::mutex m;
+  return m;
+}
+
+HostOutputHandler& handler() {
+  static HostOutputHandler* h = [] {
+    auto* created = new HostOutputHandler();  // lives as long as OMPL may log
+    ompl::msg::useOutputHandler(created);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    return created;
+  }();
+  return *h;
+}
+
+}  // namespace
+
+OmplSolveLock::OmplSolveLock(const Host& host, std::uint32_t seed) {
+  solveMutex().lock();
+  HostOutputHandler& h = handler();
+  // Reseeding after the first RNG exists makes OMPL log an error that is expected here: the
+  // generator is reseeded all the same, and every RNG of this solve is created after it.
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  h.host_ = &host;
+}
+
+OmplSolveLock::~OmplSolveLock() {
+  handler().host_ = nullptr;
+  solveMutex().unlock();
+}
+
+SolveBudget::SolveBudget(int iterations, double seconds)
+    : count_(std::make_shared<long>(0)),
+      condition_([count = count_, iterations] { return ++*count > iterations; }) {
+  if (seconds > 0.0) {
+    condition_ = ob::plannerOrTerminationCondition(condition_,
+                                                   ob::timedPlannerTerminationCondition(seconds));
+  }
+}
+
+const ob::SE2StateSpace::StateType* se2Of(const ob::State* state, int component) {
+  if (component < 0) return state->as<ob::SE2StateSpace::StateType>();
+  return state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(component);
+}
+
+ClearanceValidity::ClearanceValidity(const ob::SpaceInformationPtr& si,
+                                     const ClearanceChecker& checker, int se2_component)
+    : ob::StateValidityChecker(si), checker_(checker), component_(se2_component) {
+  specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+}
+
+bool ClearanceValidity::isValid(const ob::State* state) const {
+  const auto* s = se2Of(state, component_);
+  return si_->satisfiesBounds(state) && checker_.isValid(s->getX(), s->getY());
+}
+
+double ClearanceValidity::clearance(const ob::State* state) const {
+  const auto* s = se2Of(state, component_);
+  return checker_.slack(s->getX(), s->getY());
+}
+
+PositionGoal::PositionGoal(const ob::SpaceInformationPtr& si, int se2_component)
+    : ob::GoalState(si), component_(se2_component) {}
+
+double PositionGoal::distanceGoal(const ob::State* state) const {
+  const auto* s = se2Of(state, component_);
+  const auto* g = se2Of(state_, component_);
+  return std::hypot(s->getX() - g->getX(), s->getY() - g->getY());
+}
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,71 @@
+// What both OMPL solvers share: exclusive, seeded, quiet access to OMPL's process-wide state,
+// an iteration budget, and the costmap clearance as OMPL validity and goal classes.
+// Private to the plugin: one of the few headers that include OMPL.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include "mrpb/ompl_local/clearance_checker.hpp"
+#include "mrpb/planner.hpp"
+
+namespace mrpb::ompl_local {
+
+// Held for the whole of one solve. OMPL seeds every new RNG from one process-wide generator,
+// so the lock serialises solves of all instances in the process, reseeds that generator with
+// `seed` and routes OMPL's log (warnings and errors) to `host` while held. Every OMPL object
+// that draws random numbers must be created under the lock: the solvers build theirs afresh.
+class OmplSolveLock {
+ public:
+  OmplSolveLock(const Host& host, std::uint32_t seed);
+  ~OmplSolveLock();
+  OmplSolveLock(const OmplSolveLock&) = delete;
+  OmplSolveLock& operator=(const OmplSolveLock&) = delete;
+};
+
+// A deterministic budget: OMPL planners test their termination condition once per iteration,
+// so counting those tests bounds the work exactly. An optional wall-clock limit (seconds > 0)
+// also stops the solve, at the price of repeatability.
+class SolveBudget {
+ public:
+  SolveBudget(int iterations, double seconds);
+  const ompl::base::PlannerTerminationCondition& condition() const { return condition_; }
+  long used() const { return *count_; }
+
+ private:
+  std::shared_ptr<long> count_;
+  ompl::base::PlannerTerminationCondition condition_;
+};
+
+// Where the SE2 part of a state is: the state itself, or one component of a compound state.
+const ompl::base::SE2StateSpace::StateType* se2Of(const ompl::base::State* state, int component);
+
+class ClearanceValidity : public ompl::base::StateValidityChecker {
+ public:
+  ClearanceValidity(const ompl::base::SpaceInformationPtr& si, const ClearanceChecker& checker,
+                    int se2_component);
+  bool isValid(const ompl::base::State* state) const override;
+  double clearance(const ompl::base::State* state) const override;
+
+ private:
+  const ClearanceChecker& checker_;
+  int component_;
+};
+
+// Reached when the position is within the threshold; the heading is free (it is only the
+// sampled goal state's heading).
+class PositionGoal : public ompl::base::GoalState {
+ public:
+  PositionGoal(const ompl::base::SpaceInformationPtr& si, int se2_component);
+  double distanceGoal(const ompl::base::State* state) const override;
+
+ private:
+  int component_;
+};
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,6 @@
+// The mrpb_ompl plugin library: both OMPL planners behind the C ABI.
+#include "mrpb/ompl_local/control_planner.hpp"
+#include "mrpb/ompl_local/geometric_planner.hpp"
+#include "mrpb/planner.hpp"
+
+MRPB_PLANNER_PLUGIN(mrpb::ompl_local::GeometricPlanner, mrpb::ompl_local::ControlPlanner)
