@@ -1,0 +1,232 @@
+// The MRPB 1.0 repository layout -> scenario files (mapping: ../shared/mrpb/README.md).
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "gazebo_world.hpp"
+#include "mrpb/error.hpp"
+#include "mrpb/map_io.hpp"
+#include "mrpb/scenario.hpp"
+#include "mrpb/scenario_import.hpp"
+
+namespace mrpb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MrpbEntry {
+  const char* name;
+  ScenarioFamily family;
+  const char* truth;  // maps/<truth>; nullptr: generated open space
+  const char* prior;  // map10cm/<prior>; nullptr: the truth
+  const char* world;  // worlds/<world>.world
+  const char* description;
+};
+
+// The paper's scenarios (a)-(h), the partially unknown and the dynamic ones.
+constexpr MrpbEntry kEntries[] = {
+    {"office02", ScenarioFamily::kStatic, "office02", "office02", "office02",
+     "MRPB (a): indoor office, 29.4 x 21.9 m"},
+    {"shopping_mall", ScenarioFamily::kStatic, "shopping_mall", "shopping_mall", "shopping_mall",
+     "MRPB (b): shopping mall, 35.2 x 35.3 m"},
+    {"maze", ScenarioFamily::kStatic, "maze", "maze", "maze", "MRPB (c): maze, 23.7 x 25.5 m"},
+    {"room02", ScenarioFamily::kStatic, "room02", "room02", "room02",
+     "MRPB (d): family house with dense obstacles"},
+    {"office01add", ScenarioFamily::kStatic, "office01add", "office01add", "office01add",
+     "MRPB (e): family house with dense obstacles (table legs, furniture)"},
+    {"narrow_graph", ScenarioFamily::kStatic, "narrow_graph", "narrow_graph", "narrow_graph",
+     "MRPB (f): narrow passage with continuous U-turns"},
+    {"track", ScenarioFamily::kStatic, "track", "track", "track",
+     "MRPB (g): narrow passage with an acute (~135 deg) turn"},
+    {"office02_partially_unknown", ScenarioFamily::kPartiallyUnknown, "office02",
+     "office02_partially_unknown", "office02",
+     "MRPB partially unknown (a): office02 with a 13.0 x 7.7 m unknown rectangle in the prior"},
+    {"shopping_mall_partially_unknown", ScenarioFamily::kPartiallyUnknown, "shopping_mall",
+     "shopping_mall_partially_unknown", "shopping_mall",
+     "MRPB partially unknown (b): shopping mall with an unknown rectangle in the prior"},
+    {"office02_dynamic", ScenarioFamily::kDynamic, "office02", "office02", "office02_dynamic",
+     "MRPB dynamic (a): office02 with 2 walking people"},
+    {"shopping_mall_dynamic", ScenarioFamily::kDynamic, "shopping_mall", "shopping_mall",
+     "shopping_mall_dynamic", "MRPB dynamic (b): shopping mall, 2 people in the T corridor"},
+    {"six_people", ScenarioFamily::kDynamic, nullptr, nullptr, "six_people",
+     "MRPB (h): open space crossed by 6 walking people"},
+};
+
+// The area six_people's people and robot use (README), and the free margin around it.
+constexpr double kOpenSpaceArea[4] = {-4.0, -5.0, 4.0, 10.0};
+constexpr double kOpenSpaceMargin = 2.0;
+constexpr double kOpenSpaceResolution = 0.05;
+
+fs::path requireFile(const fs::path& p) {
+  if (!fs::is_regular_file(p)) throw Error(p.string() + ": expected this MRPB file (not found)");
+  return p;
+}
+
+// config.txt: "# Test N" blocks of ROS launch <arg name="initial_pose_x" default="..."/> lines.
+std::vector<ScenarioTest> readConfig(const fs::path& file) {
+  std::ifstream in(requireFile(file));
+  static const std::regex kArg(R"re(<arg\s+name\s*=\s*"(\w+)"\s+default\s*=\s*"([^"]*)"\s*/>)re");
+  static const std::regex kTest(R"(#\s*Test\s*(\d+))");
+  std::vector<std::map<std::string, double>> blocks;
+  std::vector<int> block_lines;
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    std::smatch m;
+    if (std::regex_search(line, m, kTest)) {
+      blocks.emplace_back();
+      block_lines.push_back(line_no);
+    } else if (std::regex_search(line, m, kArg)) {
+      if (blocks.empty())
+        throw Error(file.string() + ":" + std::to_string(line_no) +
+                    ": expected a '# Test N' line before the first <arg>");
+      try {
+        std::size_t used = 0;
+        blocks.back()[m[1]] = std::stod(m[2], &used);
+        if (used != static_cast<std::size_t>(m[2].length()))
+          throw std::invalid_argument("trailing text");
+      } catch (const std::exception&) {
+        throw Error(file.string() + ":" + std::to_string(line_no) + ": " + std::string(m[1]) +
+                    ": expected a number, got '" + std::string(m[2]) + "'");
+      }
+    }
+  }
+  std::vector<ScenarioTest> tests;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    auto get = [&](const char* key) {
+      auto it = blocks[i].find(key);
+      if (it == blocks[i].end()) {
+        throw Error(file.string() + ":" + std::to_string(block_lines[i]) +
+                    ": test block lacks <arg name=\"" + key + "\">");
+      }
+      return it->second;
+    };
+    tests.push_back({"test" + std::to_string(i + 1),
+                     {get("initial_pose_x"), get("initial_pose_y"), get("initial_pose_a")},
+                     {get("goal_pose_x"), get("goal_pose_y"), get("goal_pose_a")},
+                     std::nullopt});
+  }
+  if (tests.empty()) throw Error(file.string() + ": expected at least one '# Test N' block");
+  return tests;
+}
+
+// An all-free map covering the open-space area, the pedestrians and the tests, with a margin.
+fs::path writeOpenSpace(const fs::path& out_dir, const std::vector<Pedestrian>& peds,
+                        const std::vector<ScenarioTest>& tests) {
+  double x0 = kOpenSpaceArea[0], y0 = kOpenSpaceArea[1], x1 = kOpenSpaceArea[2],
+         y1 = kOpenSpaceArea[3];
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  };
+  for (const Pedestrian& p : peds) {
+    for (const PedestrianWaypoint& w : p.waypoints) grow(w.position.x, w.position.y);
+  }
+  for (const ScenarioTest& t : tests) grow(t.start.x, t.start.y), grow(t.goal.x, t.goal.y);
+  GridInfo info;
+  info.resolution = kOpenSpaceResolution;
+  info.origin_x = std::floor(x0 - kOpenSpaceMargin);
+  info.origin_y = std::floor(y0 - kOpenSpaceMargin);
+  info.width =
+      static_cast<int>(std::ceil((x1 + kOpenSpaceMargin - info.origin_x) / info.resolution));
+  info.height =
+      static_cast<int>(std::ceil((y1 + kOpenSpaceMargin - info.origin_y) / info.resolution));
+  fs::create_directories(out_dir / "maps");
+  const fs::path yaml = out_dir / "maps" / "six_people.yaml";
+  saveMap(OccupancyGrid(info, kOccupancyFree), yaml);
+  return yaml;
+}
+
+// How well the world's shapes agree with the truth map: the share of shape cells that have an
+// occupied truth cell within one cell. A check on both the pose chain and the map.
+double agreement(const scenario::GazeboWorld& world, const OccupancyGrid& truth) {
+  OccupancyGrid shapes(truth.info, kOccupancyFree);
+  scenario::rasterize(world, shapes);
+  long total = 0, matched = 0;
+  for (int y = 0; y < shapes.info.height; ++y) {
+    for (int x = 0; x < shapes.info.width; ++x) {
+      if (shapes.at(x, y) != kOccupancyOccupied) continue;
+      ++total;
+      bool hit = false;
+      for (int dy = -1; dy <= 1 && !hit; ++dy) {
+        for (int dx = -1; dx <= 1 && !hit; ++dx) {
+          hit =
+              truth.info.contains(x + dx, y + dy) && truth.at(x + dx, y + dy) == kOccupancyOccupied;
+        }
+      }
+      matched += hit ? 1 : 0;
+    }
+  }
+  return total == 0 ? 1.0 : static_cast<double>(matched) / static_cast<double>(total);
+}
+
+std::string worldReport(const scenario::GazeboWorld& w, const fs::path& file,
+                        const std::optional<OccupancyGrid>& truth, const MrpbImportDef& def) {
+  std::ostringstream s;
+  s << "  world " << file.filename().string() << ": " << w.rectangles.size() << " boxes and "
+    << w.discs.size() << " cylinders cut at " << def.laser_height << " m, " << w.shapes_off_plane
+    << " shapes above/below that plane, " << w.actors.size() << " actors";
+  if (truth)
+    s << "; " << std::lround(100.0 * agreement(w, *truth))
+      << "% of their cells are occupied in the 5 cm map";
+  s << (def.world_geometry ? " (added to the truth)" : " (not used: the 5 cm map is the truth)");
+  for (const std::string& m : w.meshes) s << "\n  mesh not used as geometry: " << m;
+  for (const std::string& u : w.unsupported) s << "\n  shape not used: " << u;
+  for (const std::string& warn : w.warnings) s << "\n  warning: " << warn;
+  return s.str();
+}
+
+Scenario describe(const MrpbEntry& e, const fs::path& dir, const fs::path& out_dir,
+                  const MrpbImportDef& def, std::vector<std::string>& log) {
+  Scenario s;
+  s.name = e.name;
+  s.family = e.family;
+  s.description = e.description;
+  s.tests = readConfig(dir / "map10cm" / e.name / "config.txt");
+  const fs::path world_file = requireFile(dir / "worlds" / (std::string(e.world) + ".world"));
+  const scenario::GazeboWorld world =
+      scenario::readGazeboWorld(world_file, def.laser_height, def.pedestrian_radius);
+  if (e.family == ScenarioFamily::kDynamic) s.pedestrians = world.actors;
+  std::optional<OccupancyGrid> truth;
+  if (e.truth != nullptr) {
+    s.sources.truth_map = requireFile(dir / "maps" / e.truth / "map.yaml");
+    truth = loadMap(s.sources.truth_map);
+  } else {
+    s.sources.truth_map = writeOpenSpace(out_dir, s.pedestrians, s.tests);
+  }
+  if (e.prior != nullptr) s.sources.prior_map = requireFile(dir / "map10cm" / e.prior / "map.yaml");
+  if (def.world_geometry) {
+    s.sources.truth_world = world_file;
+    s.sources.laser_height = def.laser_height;
+  }
+  log.push_back(s.name + ": " + std::to_string(s.tests.size()) + " tests, " +
+                std::to_string(s.pedestrians.size()) + " pedestrians (disc radius " +
+                std::to_string(def.pedestrian_radius).substr(0, 4) + " m)");
+  log.push_back(worldReport(world, world_file, truth, def));
+  return s;
+}
+
+}  // namespace
+
+MrpbImportResult importMrpb(const fs::path& mrpb_dir, const fs::path& out_dir,
+                            const MrpbImportDef& def) {
+  for (const char* sub : {"maps", "map10cm", "worlds"}) {
+    if (!fs::is_directory(mrpb_dir / sub)) {
+      throw Error(mrpb_dir.string() + ": expected an MRPB repository layout with " + sub + "/");
+    }
+  }
+  fs::create_directories(out_dir);
+  MrpbImportResult result;
+  for (const MrpbEntry& e : kEntries) {
+    const Scenario s = describe(e, fs::absolute(mrpb_dir), fs::absolute(out_dir), def, result.log);
+    const fs::path file = out_dir / (s.name + ".yaml");
+    saveScenario(s, file);
+    loadScenario(file);  // every start and goal free in the truth, every path resolvable
+    result.scenario_files.push_back(file);
+  }
+  return result;
+}
+
+}  // namespace mrpb

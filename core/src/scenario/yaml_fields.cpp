@@ -1,0 +1,105 @@
+#include "yaml_fields.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "mrpb/error.hpp"
+
+namespace mrpb::scenario {
+
+void YamlFields::fail(const YAML::Node& node, const std::string& field,
+                      const std::string& expected) const {
+  std::ostringstream msg;
+  msg << file_.string();
+  if (node.IsDefined() && node.Mark().line >= 0) msg << ":" << node.Mark().line + 1;
+  msg << ": " << field << ": expected " << expected;
+  throw Error(msg.str());
+}
+
+YAML::Node YamlFields::require(const YAML::Node& map, const std::string& key,
+                               const std::string& field) const {
+  YAML::Node child = map[key];
+  if (!child.IsDefined() || child.IsNull()) {
+    fail(map, field.empty() ? key : field + "." + key, "a value (missing)");
+  }
+  return child;
+}
+
+void YamlFields::requireMap(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsMap()) fail(node, field, "a map of keys");
+}
+
+void YamlFields::requireSequence(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence()) fail(node, field, "a list");
+}
+
+void YamlFields::allowOnly(const YAML::Node& map, const std::string& field,
+                           const std::string& keys) const {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (("," + keys + ",").find("," + key + ",") == std::string::npos) {
+      fail(kv.first, field.empty() ? key : field + "." + key, "one of the keys " + keys);
+    }
+  }
+}
+
+double YamlFields::number(const YAML::Node& node, const std::string& field) const {
+  double v = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v)) {
+    fail(node, field, "a finite number");
+  }
+  return v;
+}
+
+double YamlFields::positive(const YAML::Node& node, const std::string& field) const {
+  const double v = number(node, field);
+  if (!(v > 0.0)) fail(node, field, "a positive number");
+  return v;
+}
+
+int YamlFields::integer(const YAML::Node& node, const std::string& field) const {
+  int v = 0;
+  if (!node.IsScalar() || !YAML::convert<int>::decode(node, v)) fail(node, field, "an integer");
+  return v;
+}
+
+bool YamlFields::boolean(const YAML::Node& node, const std::string& field) const {
+  bool v = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) fail(node, field, "true or false");
+  return v;
+}
+
+std::string YamlFields::text(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsScalar()) fail(node, field, "a string");
+  return node.Scalar();
+}
+
+std::vector<double> YamlFields::numbers(const YAML::Node& node, const std::string& field,
+                                        std::size_t n, const std::string& shape) const {
+  if (!node.IsSequence() || node.size() != n) fail(node, field, shape);
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
+  }
+  return v;
+}
+
+std::filesystem::path YamlFields::path(const YAML::Node& node, const std::string& field) const {
+  const std::filesystem::path p = text(node, field);
+  if (p.empty()) fail(node, field, "a file path");
+  const std::filesystem::path full =
+      p.is_absolute() ? p : std::filesystem::absolute(file_).parent_path() / p;
+  if (!std::filesystem::is_regular_file(full)) {
+    fail(node, field, "an existing file (" + full.lexically_normal().string() + " not found)");
+  }
+  return full.lexically_normal();
+}
+
+std::optional<double> YamlFields::optionalNumber(const YAML::Node& map, const std::string& key,
+                                                 const std::string& field) const {
+  const YAML::Node child = map[key];
+  if (!child.IsDefined()) return std::nullopt;
+  return number(child, field.empty() ? key : field + "." + key);
+}
+
+}  // namespace mrpb::scenario
