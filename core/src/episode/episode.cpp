@@ -64,9 +64,8 @@ class EpisodeRunner {
         local_(def.local_costmap, &def.prior),
         global_(def.global_costmap, &def.prior),
         global_planner_(def.global_planner) {
-    steps_per_call_ = static_cast<int>(std::lround(def.control_period / def.sim_step));
-    if (steps_per_call_ < 1 || std::abs(steps_per_call_ * def.sim_step - def.control_period) > 1e-9)
-      throw Error("episode: control_period must be a whole number of sim steps");
+    requireOnMap(def.start, "start");
+    requireOnMap(def.goal, "goal");
   }
 
   EpisodeResult run() {
@@ -81,7 +80,10 @@ class EpisodeRunner {
     }
     while (!done_) tick();
     result_.collisions = world_.collisions();
-    result_.metrics = computeMetrics(result_.log, def_.metrics, result_.outcome == Outcome::kSuccess);
+    MetricsDef md = def_.metrics;
+    md.shortest_path_length = result_.shortest_path_length;
+    md.max_speed = def_.robot.v_max;
+    result_.metrics = computeMetrics(result_.log, md, result_.outcome == Outcome::kSuccess);
     result_.wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return std::move(result_);
@@ -96,6 +98,13 @@ class EpisodeRunner {
     w.start = def.start;
     w.time_step = def.sim_step;
     return w;
+  }
+
+  void requireOnMap(const Pose2& p, const char* what) const {
+    const GridInfo& g = def_.truth.info;
+    if (!g.contains(g.worldToMapX(p.x), g.worldToMapY(p.y)))
+      throw Error(std::string("episode: ") + what + " (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                  ") is outside the map");
   }
 
   // The length of the global planner's path on the inflated truth: the yardstick for timeouts,
@@ -262,7 +271,7 @@ class EpisodeRunner {
   void logRow(double t, const Pose2& pose, double seconds, mrpb_status status) {
     const Twist2 vel = world_.robotVelocity();
     LogRow row{t, pose.x, pose.y, pose.theta, vel.v, vel.omega, 0.0, seconds};
-    row.d = truth_field_.distanceAt(pose.x, pose.y);
+    row.d = truth_field_.distance(pose.x, pose.y);
     const Vec2 robot_v{vel.v * std::cos(pose.theta), vel.v * std::sin(pose.theta)};
     for (const PedestrianState& p : world_.pedestrianStates()) {
       const Vec2 dp{p.position.x - pose.x, p.position.y - pose.y};
@@ -289,7 +298,6 @@ class EpisodeRunner {
   LayeredCostmap local_;
   LayeredCostmap global_;
   GlobalPlanner global_planner_;
-  int steps_per_call_ = 1;
 
   LaserScan scan_;
   std::vector<Pose2> plan_;

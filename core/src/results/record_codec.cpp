@@ -80,7 +80,8 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"no_command_calls", res.no_command_calls},
             {"limit_violations", res.limit_violations},
             {"collisions", collisions},
-            {"wall_time", real(res.wall_time)}};
+            {"wall_time", real(res.wall_time)},
+            {"max_speed", r.max_speed}};
   return j.dump();
 }
 
@@ -120,6 +121,7 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
     res.wall_time = real(j.at("wall_time"));
     MetricsDef md = metrics_def;
     md.shortest_path_length = res.shortest_path_length;
+    md.max_speed = j.at("max_speed");
     res.metrics = computeMetrics(res.log, md, res.outcome == Outcome::kSuccess);
     return r;
   } catch (const json::exception& e) {

@@ -83,7 +83,7 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
 
 void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& r, const RunInfo& info) {
   std::filesystem::create_directories(dir);
-  writeMrpbLog(dir / "log.txt", r.log);
+  writeEpisodeLog(dir / "log.txt", r.log, LogFormat::kMrpb);
   writeAtomically(dir / "log.csv", csvWithStats(r));
   writeAtomically(dir / "summary.json", summaryJson(r, info));
 }

@@ -85,6 +85,7 @@ EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Jo
   PlannerInstance planner(config.type, toPluginRobot(ed.robot, ed.control_period));
   for (const auto& [k, v] : config.params) planner.setParam(k, v);
   r.result = runEpisode(ed, planner);
+  r.max_speed = ed.robot.v_max;
   r.finished = timestampNow();
   return r;
 }
