@@ -1,0 +1,170 @@
+// End to end: real episodes on the MRPB scenarios (by map and poses) and on small made-up scenes,
+// through the real plugins, the loader and the episode runner.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "mrpb/episode.hpp"
+#include "mrpb/episode_setup.hpp"
+#include "mrpb/map_io.hpp"
+#include "mrpb/observation_log.hpp"
+#include "mrpb/plugin_loader.hpp"
+#include "mrpb/scenario.hpp"
+#include "mrpb_test_data.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+const std::filesystem::path kPlugins = MRPB_PLUGIN_BUILD_DIR;
+const std::filesystem::path kTestPlugins = MRPB_TEST_PLUGIN_DIR;
+
+struct MrpbTest {
+  const char* map;
+  mrpb::Pose2 start, goal;  // from map10cm/<map>/config.txt
+};
+
+mrpb::EpisodeDef mrpbEpisode(const std::filesystem::path& data, const MrpbTest& t) {
+  mrpb::EpisodeDef def;
+  def.truth = mrpb::loadMap(data / "maps" / t.map / "map.yaml");
+  def.prior = mrpb::loadMap(data / "map10cm" / t.map / "map.yaml");
+  def.start = t.start;
+  def.goal = t.goal;
+  return def;
+}
+
+class ClosedLoop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    registry.loadDirectories({kPlugins});
+    registry.loadFile(kTestPlugins / "libtest_two_planners.so");
+    registry.loadFile(kTestPlugins / "libtest_nan.so");
+  }
+  mrpb::EpisodeResult run(const mrpb::EpisodeDef& def, const std::string& planner,
+                          const mrpb::ParamList& params = {}, const mrpb::EpisodeHooks& hooks = {}) {
+    mrpb::PlannerInstance p(registry.get(planner), mrpb::toPluginRobot(def.robot, def.control_period));
+    for (const auto& [k, v] : params) p.setParam(k, v);
+    return mrpb::runEpisode(def, p, hooks);
+  }
+  mrpb::EpisodeDef corridor() {
+    auto dir = mrpb::testing::freshDir("closed-loop");
+    return mrpb::episodeFromScenario(mrpb::loadScenario(mrpb::testing::writeCorridorScenario(dir)), 0);
+  }
+  mrpb::PluginRegistry registry;
+};
+
+class DwaOnMrpb : public ClosedLoop, public ::testing::WithParamInterface<MrpbTest> {};
+
+TEST_P(DwaOnMrpb, ReachesTheGoalSafelyInPlausibleTime) {
+  MRPB_REQUIRE_DATA(data);
+  const mrpb::EpisodeResult r = run(mrpbEpisode(data, GetParam()), "dwa");
+  ASSERT_EQ(r.outcome, mrpb::Outcome::kSuccess) << r.detail;
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_GT(r.metrics.d_o, 0.17);
+  EXPECT_GT(r.metrics.T, r.shortest_path_length / 0.55);
+  EXPECT_LT(r.metrics.T, 2.0 * r.shortest_path_length / 0.55);
+  EXPECT_GT(r.metrics.S, 0.9 * r.shortest_path_length);
+  EXPECT_GT(r.metrics.C, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    StaticTests, DwaOnMrpb,
+    ::testing::Values(MrpbTest{"office02", {-12.547, 8.542, 0.0}, {13.059, 1.702, 0.0}},
+                      MrpbTest{"maze", {8.671, -12.264, 1.571}, {2.881, 10.824, 3.142}},
+                      MrpbTest{"narrow_graph", {3.902, -5.128, 1.571}, {4.564, -0.358, -1.571}}),
+    [](const auto& info) { return std::string(info.param.map); });
+
+TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
+  MRPB_REQUIRE_DATA(data);
+  const MrpbTest t{"room02", {3.395, 6.140, 0.0}, {-4.187, -3.091, -3.140}};
+  const mrpb::EpisodeResult a = run(mrpbEpisode(data, t), "dwa");
+  const mrpb::EpisodeResult b = run(mrpbEpisode(data, t), "dwa");
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    EXPECT_EQ(a.log[i].x, b.log[i].x);
+    EXPECT_EQ(a.log[i].y, b.log[i].y);
+    EXPECT_EQ(a.log[i].theta, b.log[i].theta);
+    EXPECT_EQ(a.log[i].v, b.log[i].v);
+    EXPECT_EQ(a.log[i].d, b.log[i].d);
+  }
+}
+
+TEST_F(ClosedLoop, ThePlainCPluginDrivesAnEpisode) {
+  const mrpb::EpisodeResult r = run(corridor(), "pure_pursuit_c");
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kSuccess) << r.detail;
+  EXPECT_GT(r.metrics.S, 5.5);
+}
+
+TEST_F(ClosedLoop, DrivingIntoAWallIsACollision) {
+  mrpb::EpisodeDef def = corridor();
+  def.start.theta = 1.5708;  // facing the side wall
+  const mrpb::EpisodeResult r = run(def, "forward_cxx");
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kCollision);
+  ASSERT_FALSE(r.collisions.empty());
+  EXPECT_EQ(r.collisions.front().kind, mrpb::CollisionEvent::Kind::kStatic);
+}
+
+TEST_F(ClosedLoop, APedestrianWalkingIntoTheRobotIsAPedestrianCollision) {
+  mrpb::EpisodeDef def = corridor();
+  def.start = {4.0, 1.5, 0.0};
+  def.pedestrians.push_back({"walker", 0.25, false, {{0.0, {6.0, 1.5}}, {10.0, {1.0, 1.5}}}});
+  const mrpb::EpisodeResult r = run(def, "forward_cxx", {{"speed", "0.0"}});
+  ASSERT_EQ(r.outcome, mrpb::Outcome::kCollision) << r.detail;
+  EXPECT_EQ(r.collisions.front().kind, mrpb::CollisionEvent::Kind::kPedestrian);
+  EXPECT_LT(r.metrics.person_d_min, 0.5);  // the pedestrian is in d_i
+  EXPECT_LT(r.metrics.ttc_min, 5.0);
+}
+
+TEST_F(ClosedLoop, StandingStillEndsAsNoProgress) {
+  const mrpb::EpisodeResult r = run(corridor(), "forward_cxx", {{"speed", "0.0"}});
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kNoProgress);
+  EXPECT_NEAR(r.log.back().t, 15.0, 0.21);
+}
+
+TEST_F(ClosedLoop, TheTimeLimitEndsAnEpisode) {
+  mrpb::EpisodeDef def = corridor();
+  def.time_limit = 3.0;
+  const mrpb::EpisodeResult r = run(def, "forward_cxx", {{"speed", "0.1"}});
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kTimeout);
+  EXPECT_EQ(r.log.size(), 15u);
+}
+
+TEST_F(ClosedLoop, ANanCommandIsRecordedAndEndsTheEpisode) {
+  const mrpb::EpisodeResult r = run(corridor(), "test_nan");
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kInvalidCommand);
+  EXPECT_EQ(r.log.size(), 3u);
+}
+
+TEST_F(ClosedLoop, AnExceptionInThePluginIsAPlannerError) {
+  const mrpb::EpisodeResult r = run(corridor(), "throwing_cxx");
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kPlannerError);
+  EXPECT_THAT(r.detail, ::testing::HasSubstr("solver exploded"));
+}
+
+TEST_F(ClosedLoop, CommandsBeyondTheLimitsAreCounted) {
+  mrpb::EpisodeDef def = corridor();
+  def.time_limit = 2.0;
+  const mrpb::EpisodeResult r = run(def, "forward_cxx", {{"speed", "0.9"}});  // above 0.55 m/s
+  EXPECT_EQ(r.limit_violations, static_cast<int>(r.log.size()));
+  EXPECT_LE(r.log.back().v, 0.55 + 1e-9);
+}
+
+TEST_F(ClosedLoop, RecordedObservationsRoundTripThroughAFile) {
+  mrpb::ObservationLog log;
+  mrpb::EpisodeHooks hooks;
+  hooks.on_call = [&](const mrpb::CallView& c) { log.add(c); };
+  const mrpb::EpisodeResult r = run(corridor(), "pure_pursuit_c", {}, hooks);
+  ASSERT_EQ(log.size(), r.log.size());
+  auto dir = mrpb::testing::freshDir("obs");
+  log.save(dir / "obs.bin");
+  const mrpb::ObservationLog back = mrpb::ObservationLog::load(dir / "obs.bin");
+  ASSERT_EQ(back.size(), log.size());
+  EXPECT_FALSE(back.newGlobalPath(0).empty());  // the first call follows the first plan
+  const mrpb_observation a = log.observation(5), b = back.observation(5);
+  EXPECT_EQ(a.pose.x, b.pose.x);
+  EXPECT_EQ(a.scan.count, b.scan.count);
+  EXPECT_EQ(a.scan.ranges[500], b.scan.ranges[500]);
+  EXPECT_EQ(a.local_costmap.width, b.local_costmap.width);
+  EXPECT_EQ(0, std::memcmp(a.local_costmap.data, b.local_costmap.data, a.local_costmap.width * a.local_costmap.height));
+  EXPECT_EQ(a.global_path.count, b.global_path.count);
+}
+
+}  // namespace

@@ -1,0 +1,130 @@
+// Suites: isolation of misbehaving plugins, resume after a kill, and shards that merge back.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include "mrpb/results_db.hpp"
+#include "mrpb/suite.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+const std::filesystem::path kTestPlugins = MRPB_TEST_PLUGIN_DIR;
+
+std::map<std::string, std::string> outcomesByPlanner(const std::filesystem::path& db) {
+  std::map<std::string, std::string> out;
+  sqlite3* h = nullptr;
+  sqlite3_open(db.c_str(), &h);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(h, "SELECT planner_id, outcome FROM episodes", -1, &s, nullptr);
+  while (sqlite3_step(s) == SQLITE_ROW)
+    out[reinterpret_cast<const char*>(sqlite3_column_text(s, 0))] = reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return out;
+}
+
+int count(const std::filesystem::path& db, const char* sql) {
+  sqlite3* h = nullptr;
+  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(h);
+    return 0;
+  }
+  sqlite3_busy_timeout(h, 2000);
+  sqlite3_stmt* s = nullptr;
+  int n = 0;
+  if (sqlite3_prepare_v2(h, sql, -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
+    n = sqlite3_column_int(s, 0);
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return n;
+}
+
+mrpb::SuiteDef corridorSuite(const std::filesystem::path& dir, int tests) {
+  mrpb::SuiteDef def;
+  def.scenarios = {mrpb::testing::writeCorridorScenario(dir, tests)};
+  def.db = dir / "results.db";
+  def.progress = false;
+  return def;
+}
+
+TEST(Suite, CrashHangAndNanFailOnlyTheirOwnEpisodes) {
+  auto dir = mrpb::testing::freshDir("suite");
+  mrpb::SuiteDef def = corridorSuite(dir, 1);
+  def.planners = {{"pure_pursuit_c", {}}, {"test_crash", {}}, {"test_hang", {}}, {"test_nan", {}}};
+  def.plugin_files = {kTestPlugins / "libtest_crash.so", kTestPlugins / "libtest_hang.so",
+                      kTestPlugins / "libtest_nan.so"};
+  def.jobs = 2;
+  def.episode_wall_limit = 3.0;
+  const mrpb::SuiteSummary s = mrpb::runSuite(def);
+  EXPECT_EQ(s.ran, 4);
+  EXPECT_EQ(s.succeeded, 1);
+  const auto outcomes = outcomesByPlanner(def.db);
+  EXPECT_EQ(outcomes.at("pure_pursuit_c"), "success");
+  EXPECT_EQ(outcomes.at("test_crash"), "crash");
+  EXPECT_EQ(outcomes.at("test_hang"), "hang");
+  EXPECT_EQ(outcomes.at("test_nan"), "invalid_command");
+}
+
+TEST(Suite, ShardsPartitionTheEpisodesAndMergeBack) {
+  auto dir = mrpb::testing::freshDir("suite");
+  mrpb::SuiteDef def = corridorSuite(dir, 5);
+  def.planners = {{"pure_pursuit_c", {}}};
+  int total = 0;
+  for (int k = 1; k <= 2; ++k) {
+    def.shard_index = k;
+    def.shard_count = 2;
+    def.db = dir / ("shard" + std::to_string(k) + ".db");
+    total += mrpb::runSuite(def).ran;
+  }
+  EXPECT_EQ(total, 5);
+  mrpb::ResultsDb merged(dir / "merged.db");
+  EXPECT_EQ(merged.mergeFrom(dir / "shard1.db") + merged.mergeFrom(dir / "shard2.db"), 5);
+  EXPECT_EQ(count(dir / "merged.db", "SELECT COUNT(DISTINCT test) FROM episodes"), 5);
+}
+
+// Runs `mrpb suite` in its own process group, so the test can kill it with its workers.
+pid_t startSuite(const std::filesystem::path& scenario, const std::filesystem::path& db) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl(MRPB_CLI, MRPB_CLI, "suite", "--planners", "pure_pursuit_c", "--scenarios", scenario.c_str(), "--db",
+          db.c_str(), "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  return pid;
+}
+
+TEST(Suite, AKilledSuiteResumesWithNothingLostOrRepeated) {
+  auto dir = mrpb::testing::freshDir("suite");
+  const auto scenario = mrpb::testing::writeCorridorScenario(dir, 8);
+  const auto db = dir / "results.db";
+  pid_t pid = startSuite(scenario, db);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count(db, "SELECT COUNT(*) FROM episodes") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(-pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const int before = count(db, "SELECT COUNT(*) FROM episodes");
+  ASSERT_GE(before, 2);
+  ASSERT_LT(before, 8) << "the suite finished before it could be killed";
+  const int first_calls = count(db, "SELECT COUNT(*) FROM calls WHERE episode_id = 1");
+
+  pid = startSuite(scenario, db);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM episodes"), 8);
+  EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT key) FROM episodes"), 8);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM calls WHERE episode_id = 1"), first_calls);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM episodes WHERE outcome = 'success'"), 8);
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+mrpb_add_test(mrpb_results_tests SOURCES results_db_test.cpp param_file_test.cpp LIBS SQLite::SQLite3)

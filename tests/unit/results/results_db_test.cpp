@@ -1,0 +1,101 @@
+// The results database keeps every field, skips known keys, and merges shards exactly once.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "mrpb/machine_info.hpp"
+#include "mrpb/record_codec.hpp"
+#include "mrpb/results_db.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+mrpb::EpisodeRecord record(const std::string& test, double t_end) {
+  mrpb::EpisodeRecord r;
+  r.key = {"dwa", mrpb::configId({{"a", "1"}}), "corridor", test, 7};
+  r.suite = "unit";
+  r.planner_version = "1.0";
+  r.params = {{"a", "1"}};
+  r.family = "static";
+  r.started = r.finished = "2026-01-01T00:00:00+0000";
+  r.result.outcome = mrpb::Outcome::kSuccess;
+  r.result.detail = "goal reached";
+  for (int i = 0; i <= 10; ++i) {
+    mrpb::LogRow row{t_end * i / 10.0, 0.1 * i, 0.0, 0.0, 0.5, 0.0, 1.0, 0.001};
+    r.result.log.push_back(row);
+  }
+  r.result.call_status.assign(11, 0);
+  r.result.metrics = mrpb::computeMetrics(r.result.log, {}, true);
+  return r;
+}
+
+double scalar(const std::filesystem::path& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  sqlite3_open(db.c_str(), &h);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
+  double v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_double(s, 0) : -1.0;
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return v;
+}
+
+TEST(ConfigId, IsStableAndOrderInsensitiveButValueSensitive) {
+  EXPECT_EQ(mrpb::configId({{"a", "1"}, {"b", "2"}}), mrpb::configId({{"b", "2"}, {"a", "1"}}));
+  EXPECT_NE(mrpb::configId({{"a", "1"}}), mrpb::configId({{"a", "2"}}));
+  EXPECT_NE(mrpb::configId({{"a", "bc"}}), mrpb::configId({{"ab", "c"}}));
+  EXPECT_EQ(mrpb::configId({}).size(), 12u);
+}
+
+TEST(ResultsDb, StoresMetricsAndCallsAndSkipsKnownKeys) {
+  auto dir = mrpb::testing::freshDir("db");
+  {
+    mrpb::ResultsDb db(dir / "r.db");
+    db.insert(record("test1", 5.0), mrpb::currentMachine());
+    db.insert(record("test1", 9.0), mrpb::currentMachine());  // same key: ignored
+    EXPECT_EQ(db.episodeCount(), 1);
+    EXPECT_EQ(db.doneKeys().count(record("test1", 0).key.text()), 1u);
+  }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT S FROM episodes"), 1.0);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT COUNT(*) FROM calls"), 11.0);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT x FROM calls WHERE i = 10"), 1.0);
+}
+
+TEST(ResultsDb, MergeCopiesOnlyNewEpisodesWithTheirCalls) {
+  auto dir = mrpb::testing::freshDir("db");
+  {
+    mrpb::ResultsDb a(dir / "a.db"), b(dir / "b.db");
+    a.insert(record("test1", 5.0), mrpb::currentMachine());
+    b.insert(record("test1", 5.0), mrpb::currentMachine());
+    b.insert(record("test2", 6.0), mrpb::currentMachine());
+  }
+  mrpb::ResultsDb a(dir / "a.db");
+  EXPECT_EQ(a.mergeFrom(dir / "b.db"), 1);
+  EXPECT_EQ(a.mergeFrom(dir / "b.db"), 0);
+  EXPECT_EQ(a.episodeCount(), 2);
+  EXPECT_DOUBLE_EQ(scalar(dir / "a.db", "SELECT COUNT(*) FROM calls"), 22.0);
+}
+
+TEST(RecordCodec, RoundTripsEveryFieldExactlyIncludingInfinities) {
+  mrpb::EpisodeRecord r = record("test1", 5.0);
+  r.result.log[3].ttc = 0.1 + 0.2;  // not representable in few digits
+  r.result.stat_names = {"samples"};
+  r.result.stats.assign(11, {3.0});
+  r.result.collisions.push_back({1.5, mrpb::CollisionEvent::Kind::kPedestrian, 2, {0.25, -1.0}});
+  mrpb::EpisodeRecord back = mrpb::decodeRecord(mrpb::encodeRecord(r), {});
+  EXPECT_EQ(back.key.text(), r.key.text());
+  EXPECT_EQ(back.params, r.params);
+  ASSERT_EQ(back.result.log.size(), r.result.log.size());
+  EXPECT_EQ(back.result.log[3].ttc, 0.1 + 0.2);
+  EXPECT_TRUE(std::isinf(back.result.log[4].ttc));
+  EXPECT_EQ(back.result.stats, r.result.stats);
+  ASSERT_EQ(back.result.collisions.size(), 1u);
+  EXPECT_EQ(back.result.collisions[0].pedestrian, 2);
+  EXPECT_EQ(back.result.metrics.T, r.result.metrics.T);
+}
+
+TEST(RecordCodec, MalformedTextIsAnError) {
+  EXPECT_THROW(mrpb::decodeRecord("{\"key\": 3}", {}), mrpb::Error);
+}
+
+}  // namespace
