@@ -62,13 +62,6 @@ void InflationLayer::updateBounds(WorldBounds& bounds) {
   bounds.max_y = std::max(previous.max_y, bounds.max_y) + r;
 }
 
-void InflationLayer::enqueue(int index, int x, int y, int src_x, int src_y) {
-  if (seen_[static_cast<std::size_t>(index)] == generation_) return;
-  const int bin = bin_table_[tableIndex(std::abs(x - src_x), std::abs(y - src_y))];
-  if (bin < 0) return;
-  bins_[static_cast<std::size_t>(bin)].push_back({index, x, y, src_x, src_y});
-}
-
 void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
   if (cell_radius_ == 0 || box.empty()) return;
   const GridInfo& info = master.info;
@@ -85,30 +78,28 @@ void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
   std::vector<Cell>& seeds = bins_.front();
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
-      const int index = static_cast<int>(info.index(x, y));
-      if (master.data[static_cast<std::size_t>(index)] == kCostLethal) {
-        seeds.push_back({index, x, y, x, y});
-      }
+      if (master.data[info.index(x, y)] == kCostLethal) seeds.push_back({x, y, x, y});
     }
   }
 
   std::uint8_t* costs = master.data.data();
-  const int w = info.width;
+  const auto w = static_cast<std::size_t>(info.width);
   for (std::vector<Cell>& bin : bins_) {
     // The bin may grow while it is walked (a neighbour at the same distance).
     for (std::size_t i = 0; i < bin.size(); ++i) {
       const Cell c = bin[i];
-      if (seen_[static_cast<std::size_t>(c.index)] == generation_) continue;
-      seen_[static_cast<std::size_t>(c.index)] = generation_;
+      const std::size_t index = info.index(c.x, c.y);
+      if (seen_[index] == generation_) continue;
+      seen_[index] = generation_;
       const std::uint8_t cost =
           cost_table_[tableIndex(std::abs(c.x - c.src_x), std::abs(c.y - c.src_y))];
-      std::uint8_t& out = costs[c.index];
+      std::uint8_t& out = costs[index];
       const bool takes_unknown = def_.inflate_unknown ? cost > kCostFree : cost >= kCostInscribed;
       out = (out == kCostUnknown && takes_unknown) ? cost : std::max(out, cost);
-      if (c.x > 0) enqueue(c.index - 1, c.x - 1, c.y, c.src_x, c.src_y);
-      if (c.y > 0) enqueue(c.index - w, c.x, c.y - 1, c.src_x, c.src_y);
-      if (c.x < w - 1) enqueue(c.index + 1, c.x + 1, c.y, c.src_x, c.src_y);
-      if (c.y < info.height - 1) enqueue(c.index + w, c.x, c.y + 1, c.src_x, c.src_y);
+      if (c.x > 0) enqueue(index - 1, c.x - 1, c.y, c.src_x, c.src_y);
+      if (c.y > 0) enqueue(index - w, c.x, c.y - 1, c.src_x, c.src_y);
+      if (c.x < info.width - 1) enqueue(index + 1, c.x + 1, c.y, c.src_x, c.src_y);
+      if (c.y < info.height - 1) enqueue(index + w, c.x, c.y + 1, c.src_x, c.src_y);
     }
   }
   // Cells queued into an already walked bin are dropped, as in costmap_2d.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "costmap_window.hpp"
@@ -29,13 +30,17 @@ class InflationLayer {
 
  private:
   struct Cell {
-    int index;
     int x, y;
     int src_x, src_y;
   };
 
   int tableIndex(int dx, int dy) const { return dx * table_size_ + dy; }
-  void enqueue(int index, int x, int y, int src_x, int src_y);
+  // Queues an unexpanded cell in its distance bin if it lies within the radius of the source.
+  void enqueue(std::size_t index, int x, int y, int src_x, int src_y) {
+    if (seen_[index] == generation_) return;
+    const int bin = bin_table_[tableIndex(std::abs(x - src_x), std::abs(y - src_y))];
+    if (bin >= 0) bins_[static_cast<std::size_t>(bin)].push_back({x, y, src_x, src_y});
+  }
 
   CostmapDef def_;
   int cell_radius_;

@@ -61,13 +61,29 @@ void ObstacleLayer::updateBounds(const Pose2& robot, const LaserScan* scan, Worl
 }
 
 void ObstacleLayer::projectScan(const LaserScan& scan) {
+  // Beam directions in the sensor frame are cached across scans of the same geometry, as
+  // laser_geometry does, then turned by the sensor heading.
+  if (beam_cos_.size() != scan.ranges.size() || beam_angle_min_ != scan.angle_min ||
+      beam_angle_increment_ != scan.angle_increment) {
+    beam_cos_.resize(scan.ranges.size());
+    beam_sin_.resize(scan.ranges.size());
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      beam_cos_[i] = std::cos(scan.angleOf(i));
+      beam_sin_[i] = std::sin(scan.angleOf(i));
+    }
+    beam_angle_min_ = scan.angle_min;
+    beam_angle_increment_ = scan.angle_increment;
+  }
+  const double c = std::cos(scan.origin.theta);
+  const double s = std::sin(scan.origin.theta);
   points_.clear();
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double r = scan.ranges[i];
     if (std::isinf(r) && r > 0.0) r = scan.range_max - kInfEpsilon;
     if (!(r >= scan.range_min && r < scan.range_max)) continue;  // also drops NaN
-    const double angle = scan.origin.theta + scan.angleOf(i);
-    points_.push_back({scan.origin.x + r * std::cos(angle), scan.origin.y + r * std::sin(angle)});
+    const double bx = r * beam_cos_[i];
+    const double by = r * beam_sin_[i];
+    points_.push_back({scan.origin.x + bx * c - by * s, scan.origin.y + bx * s + by * c});
   }
 }
 
@@ -78,6 +94,7 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
   if (!worldToMap(info, origin.x, origin.y, x0, y0)) return;
   bounds.touch(origin.x, origin.y);
   const int max_cells = cellDistance(def_.raytrace_range, info.resolution);
+  const double range_sq = def_.raytrace_range * def_.raytrace_range;
   std::uint8_t* cells = grid_.data.data();
   auto clear = [cells](int index) { cells[index] = kCostFree; };
   for (const Vec2& p : points_) {
@@ -89,8 +106,13 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
     // The bounds grow by the ray end, truncated to the raytrace range.
     const double dx = w.x - origin.x;
     const double dy = w.y - origin.y;
-    const double scale = std::min(1.0, def_.raytrace_range / std::hypot(dx, dy));
-    bounds.touch(origin.x + dx * scale, origin.y + dy * scale);
+    const double len_sq = dx * dx + dy * dy;
+    if (len_sq <= range_sq) {
+      bounds.touch(w.x, w.y);
+    } else {
+      const double scale = def_.raytrace_range / std::sqrt(len_sq);
+      bounds.touch(origin.x + dx * scale, origin.y + dy * scale);
+    }
   }
 }
 
@@ -110,13 +132,21 @@ void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
 
 void ObstacleLayer::updateCosts(CostGrid& master, const CellBox& box) {
   if (def_.footprint_clearing) fillConvexPolygon(grid_, placed_footprint_, kCostFree);
+  // Locals: byte stores may alias anything, which would keep the loops from vectorising.
+  const auto n = static_cast<std::size_t>(box.x1 - box.x0);
   for (int y = box.y0; y < box.y1; ++y) {
-    const std::uint8_t* in = &grid_.data[grid_.info.index(0, y)];
-    std::uint8_t* out = &master.data[master.info.index(0, y)];
-    for (int x = box.x0; x < box.x1; ++x) {
-      const std::uint8_t v = in[x];
-      if (v == kCostUnknown) continue;
-      if (out[x] == kCostUnknown || out[x] < v) out[x] = v;
+    const std::uint8_t* in = &grid_.data[grid_.info.index(box.x0, y)];
+    std::uint8_t* out = &master.data[master.info.index(box.x0, y)];
+    for (std::size_t i = 0; i < n; ++i) {
+      // Unknown layer cells are skipped; an unknown master cell takes the layer's value: adding
+      // one (255 wraps to 0) makes that a plain max.
+      const std::uint8_t v = in[i];
+      const std::uint8_t m = out[i];
+      const auto merged =
+          static_cast<std::uint8_t>(std::max<std::uint8_t>(static_cast<std::uint8_t>(m + 1),
+                                                           static_cast<std::uint8_t>(v + 1)) -
+                                    1);
+      out[i] = v == kCostUnknown ? m : merged;
     }
   }
 }

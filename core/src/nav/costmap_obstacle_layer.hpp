@@ -32,6 +32,10 @@ class ObstacleLayer {
   Polygon footprint_;
   Polygon placed_footprint_;
   std::vector<Vec2> points_;
+  std::vector<double> beam_cos_;
+  std::vector<double> beam_sin_;
+  double beam_angle_min_ = 0.0;
+  double beam_angle_increment_ = 0.0;
 };
 
 }  // namespace mrpb::costmap

@@ -38,8 +38,11 @@ inline void raytraceLine(Action& at, int x0, int y0, int x1, int y1, int size_x,
   const int offset_dx = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
   const int offset_dy = (dy > 0 ? 1 : (dy < 0 ? -1 : 0)) * size_x;
   const int offset = y0 * size_x + x0;
-  const double dist = std::hypot(static_cast<double>(dx), static_cast<double>(dy));
-  const double scale = dist == 0.0 ? 1.0 : std::min(1.0, max_length / dist);
+  // Only a ray longer than max_length needs the scale (exact integer squares, so the test
+  // agrees with hypot); this keeps a square root and a division off most rays.
+  const double dist_sq = static_cast<double>(dx) * dx + static_cast<double>(dy) * dy;
+  const double max_sq = static_cast<double>(max_length) * max_length;
+  const double scale = dist_sq <= max_sq ? 1.0 : max_length / std::sqrt(dist_sq);
   if (abs_dx >= abs_dy) {
     bresenhamWalk(at, abs_dx, abs_dy, abs_dx / 2, offset_dx, offset_dy, offset,
                   static_cast<int>(scale * abs_dx));

@@ -1,5 +1,6 @@
 #include "costmap_static_layer.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -58,15 +59,17 @@ void StaticLayer::updateCosts(CostGrid& master, const CellBox& box) const {
       sampleAxis(box.x0, box.x1, m.origin_x, m.resolution, s.origin_x, s.resolution, s.width);
   const std::vector<int> sy =
       sampleAxis(box.y0, box.y1, m.origin_y, m.resolution, s.origin_y, s.resolution, s.height);
+  // The sampled columns are increasing, so those on the map form one run [ia, ib).
+  const auto first = std::find_if(sx.begin(), sx.end(), [](int c) { return c >= 0; });
+  const auto ia = static_cast<std::size_t>(first - sx.begin());
+  const auto ib = static_cast<std::size_t>(std::find(first, sx.end(), -1) - sx.begin());
   for (int y = box.y0; y < box.y1; ++y) {
     const int my = sy[static_cast<std::size_t>(y - box.y0)];
     if (my < 0) continue;
     const std::uint8_t* row = &costs_.data[s.index(0, my)];
-    std::uint8_t* out = &master.data[m.index(0, y)];
-    for (int x = box.x0; x < box.x1; ++x) {
-      const int mx = sx[static_cast<std::size_t>(x - box.x0)];
-      if (mx >= 0) out[x] = row[mx];
-    }
+    std::uint8_t* out = &master.data[m.index(box.x0, y)];
+    const int* cols = sx.data();  // a local: byte stores may alias the vector's pointer
+    for (std::size_t i = ia; i < ib; ++i) out[i] = row[cols[i]];
   }
 }
 
