@@ -2,6 +2,7 @@
 // (isObstacleCell) and the pedestrians' discs.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <numbers>
 #include <random>
@@ -47,9 +48,10 @@ class Laser {
   LaserDef def_;
   double angle_increment_ = 0.0;
   GridInfo info_;
-  // Per cell: Chebyshev distance (in cells, saturated at 255) to the nearest obstacle cell, so
-  // a ray can jump across the square of free cells around it in one step.
-  std::vector<std::uint8_t> clearance_;
+  // Per quadrant (bit 0: toward -x, bit 1: toward -y), per cell: the side (cells, saturated at
+  // 255) of the largest obstacle-free square with that cell as its corner, so that a ray can
+  // cross it in one step.
+  std::array<std::vector<std::uint8_t>, 4> free_squares_;
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   mutable std::mt19937_64 noise_rng_;

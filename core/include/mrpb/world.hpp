@@ -32,20 +32,20 @@ std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid);
 
 // Differential-drive robot with a circular footprint (paper, Table I).
 struct RobotDef {
-  double radius = 0.17;         // m
-  double v_min = -0.2;          // m/s
-  double v_max = 0.55;          // m/s
-  double omega_max = 1.0;       // rad/s, |omega| <= omega_max
-  double acc_linear = 2.5;      // m/s^2, |dv/dt| <= acc_linear
-  double acc_angular = 3.2;     // rad/s^2, |domega/dt| <= acc_angular
+  double radius = 0.17;      // m
+  double v_min = -0.2;       // m/s
+  double v_max = 0.55;       // m/s
+  double omega_max = 1.0;    // rad/s, |omega| <= omega_max
+  double acc_linear = 2.5;   // m/s^2, |dv/dt| <= acc_linear
+  double acc_angular = 3.2;  // rad/s^2, |domega/dt| <= acc_angular
 };
 
 struct WorldDef {
   OccupancyGrid truth;                  // ground truth; obstacle cells as isObstacleCell()
   std::vector<Pedestrian> pedestrians;  // scripts in the map frame, time 0 = episode start
   RobotDef robot;
-  Pose2 start;                          // robot pose at time 0, at rest
-  double time_step = 0.01;              // s per step
+  Pose2 start;              // robot pose at time 0, at rest
+  double time_step = 0.01;  // s per step
 };
 
 // A pedestrian's disc at the current time (from its script: exact, never drifted).
@@ -57,7 +57,7 @@ struct PedestrianState {
 
 struct CollisionEvent {
   enum class Kind { kStatic, kPedestrian };
-  double time = 0.0;    // s: start of the step whose contact test found the touch
+  double time = 0.0;  // s: start of the step whose contact test found the touch
   Kind kind = Kind::kStatic;
   int pedestrian = -1;  // index into WorldDef::pedestrians for kPedestrian, else -1
   Vec2 point;           // m, map frame: the contact point
@@ -80,7 +80,7 @@ class World {
   void advance(double seconds);
 
   double time() const;
-  Pose2 robotPose() const;      // theta in [-pi, pi)
+  Pose2 robotPose() const;       // theta in [-pi, pi)
   Twist2 robotVelocity() const;  // the drive's body-frame (v, omega), before contact response
   const std::vector<CollisionEvent>& collisions() const;
   const std::vector<PedestrianState>& pedestrianStates() const;

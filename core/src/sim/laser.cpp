@@ -1,8 +1,10 @@
 // Ray casting works in cell units (the grid's origin at 0, one cell = 1), so a cell's index is
-// the floor of a coordinate. Each cell stores its Chebyshev clearance k: the (2k - 1)-cell
-// square centred on it holds no obstacle, so a ray leaves that square in one step. The exit
-// face fixes the next cell exactly (an Amanatides-Woo step when k = 1); the first obstacle
-// cell is thus found at the parameter where the ray enters it, as a plain grid traversal would.
+// the integer part of a coordinate. A ray heading into quadrant q only meets cells on that side
+// of its current cell, so each cell stores, per quadrant, the side k of the largest obstacle-free
+// square that has the cell as its corner and extends into q. The ray leaves that square in one
+// step through one of its two far faces, and the face fixes the next cell exactly (k = 1 is an
+// Amanatides-Woo step): the first obstacle cell is found at the parameter where the ray enters
+// it, as a plain grid traversal would find it, in far fewer steps across open space.
 #include "mrpb/laser.hpp"
 
 #include <algorithm>
@@ -23,34 +25,25 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw Error("laser definition: " + what);
 }
 
-// Chebyshev distance transform (two chamfer passes with unit weights are exact for it),
-// saturated at 255 cells.
-std::vector<std::uint8_t> chebyshevClearance(const OccupancyGrid& grid) {
-  const int w = grid.info.width;
-  const int h = grid.info.height;
-  std::vector<int> d(grid.info.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = isObstacleCell(grid.data[i]) ? 0 : kFar;
-  const auto relax = [&](int x, int y, int nx, int ny) {
-    if (nx < 0 || ny < 0 || nx >= w || ny >= h) return;
-    int& v = d[grid.info.index(x, y)];
-    v = std::min(v, d[grid.info.index(nx, ny)] + 1);
+// Side of the largest free square with corner cell (x, y) extending toward (sx, sy) (the
+// classic maximal-square recurrence); space beyond the grid is free. Saturates at kFar.
+std::vector<std::uint8_t> freeSquares(const OccupancyGrid& grid, int sx, int sy) {
+  const GridInfo& g = grid.info;
+  std::vector<std::uint8_t> side(g.size());
+  const auto at = [&](int x, int y) -> int {
+    return g.contains(x, y) ? side[g.index(x, y)] : kFar;
   };
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      for (int dx = -1; dx <= 1; ++dx) relax(x, y, x + dx, y - 1);
-      relax(x, y, x - 1, y);
+  for (int j = 0; j < g.height; ++j) {
+    const int y = sy > 0 ? g.height - 1 - j : j;
+    for (int i = 0; i < g.width; ++i) {
+      const int x = sx > 0 ? g.width - 1 - i : i;
+      const std::size_t c = g.index(x, y);
+      if (isObstacleCell(grid.data[c])) continue;  // side 0
+      const int k = 1 + std::min({at(x + sx, y), at(x, y + sy), at(x + sx, y + sy)});
+      side[c] = static_cast<std::uint8_t>(std::min(k, kFar));
     }
   }
-  for (int y = h - 1; y >= 0; --y) {
-    for (int x = w - 1; x >= 0; --x) {
-      for (int dx = -1; dx <= 1; ++dx) relax(x, y, x + dx, y + 1);
-      relax(x, y, x + 1, y);
-    }
-  }
-  std::vector<std::uint8_t> out(d.size());
-  std::transform(d.begin(), d.end(), out.begin(),
-                 [](int v) { return static_cast<std::uint8_t>(std::min(v, kFar)); });
-  return out;
+  return side;
 }
 
 // Parameter interval [enter, exit] of the ray o + t d inside the box [0, w] x [0, h].
@@ -85,7 +78,7 @@ Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
   require(truth.data.size() == truth.info.size(), "grid data size must be width * height");
   angle_increment_ =
       def.beam_count > 1 ? (def.angle_max - def.angle_min) / (def.beam_count - 1) : 0.0;
-  clearance_ = chebyshevClearance(truth);
+  for (int q = 0; q < 4; ++q) free_squares_[q] = freeSquares(truth, q & 1 ? -1 : 1, q & 2 ? -1 : 1);
   beam_cos_.resize(static_cast<std::size_t>(def.beam_count));
   beam_sin_.resize(beam_cos_.size());
   for (std::size_t i = 0; i < beam_cos_.size(); ++i) {
@@ -110,21 +103,28 @@ double Laser::castGrid(double ox, double oy, double dx, double dy) const {
   const bool pos_y = dy >= 0.0;
   const double inv_x = dx != 0.0 ? 1.0 / dx : kInf;
   const double inv_y = dy != 0.0 ? 1.0 / dy : kInf;
+  const std::uint8_t* side = free_squares_[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].data();
   for (;;) {
-    const int k = clearance_[info_.index(cx, cy)];
+    const int k = side[info_.index(cx, cy)];
     if (k == 0) return t;
-    const double tx = ((pos_x ? cx + k : cx - k + 1) - ox) * inv_x;
-    const double ty = ((pos_y ? cy + k : cy - k + 1) - oy) * inv_y;
-    if (tx < ty) {
-      t = tx;
+    // The square spans cells [cx, cx + k) toward +x, (cx - k, cx] toward -x; likewise in y.
+    const int lo_x = pos_x ? cx : cx - k + 1;
+    const int lo_y = pos_y ? cy : cy - k + 1;
+    const double tx = ((pos_x ? cx + k : lo_x) - ox) * inv_x;
+    const double ty = ((pos_y ? cy + k : lo_y) - oy) * inv_y;
+    const bool exit_x = tx < ty;
+    t = exit_x ? tx : ty;
+    if (t > t_max) return kInf;
+    // Up to t_max the ray is inside the grid's box, so coordinates are >= 0 (up to rounding)
+    // and truncation is the floor.
+    if (exit_x) {
       cx = pos_x ? cx + k : cx - k;
-      cy = std::clamp(static_cast<int>(std::floor(oy + t * dy)), cy - k + 1, cy + k - 1);
+      cy = std::clamp(static_cast<int>(oy + t * dy), lo_y, lo_y + k - 1);
     } else {
-      t = ty;
       cy = pos_y ? cy + k : cy - k;
-      cx = std::clamp(static_cast<int>(std::floor(ox + t * dx)), cx - k + 1, cx + k - 1);
+      cx = std::clamp(static_cast<int>(ox + t * dx), lo_x, lo_x + k - 1);
     }
-    if (t > t_max || cx < 0 || cy < 0 || cx >= w || cy >= h) return kInf;
+    if (cx < 0 || cy < 0 || cx >= w || cy >= h) return kInf;
   }
 }
 

@@ -32,11 +32,10 @@ ScriptPoint locate(const Pedestrian& p, double t) {
     return {w.size() - 1, 0.0, false};
   }
   // First waypoint strictly later than t: t lies in [w[k-1].time, w[k].time).
-  const auto later = std::upper_bound(w.begin(), w.end(), t, [](double v, const auto& wp) {
-    return v < wp.time;
-  });
-  const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
-      later - w.begin(), 1, static_cast<std::ptrdiff_t>(w.size()) - 1));
+  const auto later =
+      std::upper_bound(w.begin(), w.end(), t, [](double v, const auto& wp) { return v < wp.time; });
+  const auto k = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(later - w.begin(), 1, static_cast<std::ptrdiff_t>(w.size()) - 1));
   const double span = w[k].time - w[k - 1].time;
   return {k - 1, (t - w[k - 1].time) / span, true};
 }

@@ -8,6 +8,15 @@
 
 #include "mrpb/error.hpp"
 
+// Box2D 2.4 times every phase of every step for b2World::GetProfile, unconditionally. On
+// virtual machines (kvm-clock) each clock read costs ~50 ns and the ~19 reads per step were
+// three quarters of a step's cost. Nothing here reads the profile, so these definitions
+// replace the library's timer (the executable's symbols take precedence over the shared
+// library's, which calls them through its PLT); GetProfile() then reports zeros.
+b2Timer::b2Timer() {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
 namespace mrpb {
 
 std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid) {
@@ -106,7 +115,7 @@ struct World::Impl : b2ContactListener {
     addStaticGeometry();
     addRobot();
     for (std::size_t i = 0; i < def.pedestrians.size(); ++i) addPedestrian(i);
-    updatePedestrianStates();
+    initPedestrianStates();
   }
 
   double time() const { return static_cast<double>(steps) * def.time_step; }
@@ -125,7 +134,8 @@ struct World::Impl : b2ContactListener {
       const double hy = 0.5 * r.height * g.resolution;
       const Vec2 centre{g.origin_x + r.x * g.resolution + hx, g.origin_y + r.y * g.resolution + hy};
       b2PolygonShape box;
-      box.SetAsBox(static_cast<float>(hx - skin), static_cast<float>(hy - skin), toB2(centre), 0.0f);
+      box.SetAsBox(static_cast<float>(hx - skin), static_cast<float>(hy - skin), toB2(centre),
+                   0.0f);
       b2FixtureDef fixture;
       fixture.shape = &box;
       fixture.friction = 0.0f;
@@ -167,12 +177,9 @@ struct World::Impl : b2ContactListener {
     pedestrian_bodies.push_back(body);
   }
 
-  void updatePedestrianStates() {
-    pedestrians.resize(def.pedestrians.size());
-    const double t = time();
-    for (std::size_t i = 0; i < pedestrians.size(); ++i) {
-      const Pedestrian& p = def.pedestrians[i];
-      pedestrians[i] = {p.positionAt(t), p.velocityAt(t), p.radius};
+  void initPedestrianStates() {
+    for (const Pedestrian& p : def.pedestrians) {
+      pedestrians.push_back({p.positionAt(0.0), p.velocityAt(0.0), p.radius});
     }
   }
 
@@ -188,14 +195,15 @@ struct World::Impl : b2ContactListener {
     robot->SetAngularVelocity(static_cast<float>(drive.omega));
   }
 
-  // Velocities that land each pedestrian where its script says at the end of the step; a
-  // script restart is a teleport, not a sweep through the scene.
+  // Velocities that land each pedestrian where its script says at the end of the step (the
+  // states then hold that end); a script restart is a teleport, not a sweep through the scene.
   void drivePedestrians(double t0, double t1) {
     const double dt = def.time_step;
     for (std::size_t i = 0; i < pedestrian_bodies.size(); ++i) {
       const Pedestrian& p = def.pedestrians[i];
       b2Body* body = pedestrian_bodies[i];
       const Vec2 target = p.positionAt(t1);
+      pedestrians[i] = {target, p.velocityAt(t1), p.radius};
       if (scriptRestarts(p, t0, t1)) {
         body->SetTransform(toB2(target), 0.0f);
         body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
@@ -213,7 +221,6 @@ struct World::Impl : b2ContactListener {
     drivePedestrians(t0, t1);
     world.Step(static_cast<float>(def.time_step), 8, 3);
     ++steps;
-    updatePedestrianStates();
   }
 
   void BeginContact(b2Contact* contact) override {
@@ -260,9 +267,7 @@ Pose2 World::robotPose() const {
 
 Twist2 World::robotVelocity() const { return impl_->drive; }
 const std::vector<CollisionEvent>& World::collisions() const { return impl_->collisions; }
-const std::vector<PedestrianState>& World::pedestrianStates() const {
-  return impl_->pedestrians;
-}
+const std::vector<PedestrianState>& World::pedestrianStates() const { return impl_->pedestrians; }
 const WorldDef& World::def() const { return impl_->def; }
 std::size_t World::staticRectangleCount() const { return impl_->rect_count; }
 

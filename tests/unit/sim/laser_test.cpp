@@ -21,7 +21,9 @@ constexpr double kRangeTol = 2e-5;
 
 // Default beams: index 540 looks straight ahead, one index is 0.25 deg.
 constexpr std::size_t kAhead = 540;
-std::size_t beamAt(int degrees) { return static_cast<std::size_t>(static_cast<int>(kAhead) + 4 * degrees); }
+std::size_t beamAt(int degrees) {
+  return static_cast<std::size_t>(static_cast<int>(kAhead) + 4 * degrees);
+}
 
 // 10 x 10 m room, 0.1 m cells, walls one cell thick: free space is x, y in [0.1, 9.9].
 const OccupancyGrid& room() {
@@ -29,7 +31,8 @@ const OccupancyGrid& room() {
   return g;
 }
 
-LaserScan scanOf(const Laser& laser, const Pose2& pose, std::span<const PedestrianState> peds = {}) {
+LaserScan scanOf(const Laser& laser, const Pose2& pose,
+                 std::span<const PedestrianState> peds = {}) {
   LaserScan s;
   laser.scan(pose, peds, s);
   return s;
@@ -82,8 +85,8 @@ TEST(Laser, PedestrianDiscInFront) {
   const LaserScan s = scanOf(laser, {3.0, 4.0, 0.0}, {&p, 1});
   EXPECT_NEAR(s.ranges[kAhead], 1.75, kRangeTol);
   const double a = std::numbers::pi / 720.0;  // one beam off the centre
-  EXPECT_NEAR(s.ranges[kAhead + 1], 2.0 * std::cos(a) - std::sqrt(0.0625 - 4.0 * std::sin(a) * std::sin(a)),
-              kRangeTol);
+  EXPECT_NEAR(s.ranges[kAhead + 1],
+              2.0 * std::cos(a) - std::sqrt(0.0625 - 4.0 * std::sin(a) * std::sin(a)), kRangeTol);
   // The disc subtends asin(0.25 / 2) = 7.18 deg each side: beams 540 +- 28 hit it, no others.
   int changed = 0;
   for (std::size_t i = 0; i < s.ranges.size(); ++i) changed += s.ranges[i] != walls.ranges[i];
@@ -110,8 +113,8 @@ TEST(Laser, ReturnsCloserThanRangeMinAreMinusInfinity) {
   EXPECT_EQ(scanOf(laser, {0.15, 4.0, std::numbers::pi}).ranges[kAhead], -kInf);
   const PedestrianState around{{3.0, 4.0}, {0.0, 0.0}, 0.3};
   const LaserScan inside = scanOf(laser, {3.1, 4.0, 0.0}, {&around, 1});
-  EXPECT_TRUE(std::all_of(inside.ranges.begin(), inside.ranges.end(),
-                          [](float r) { return r == -kInf; }));
+  EXPECT_TRUE(
+      std::all_of(inside.ranges.begin(), inside.ranges.end(), [](float r) { return r == -kInf; }));
 }
 
 TEST(Laser, NothingWithinRangeMaxIsPlusInfinity) {
@@ -124,6 +127,15 @@ TEST(Laser, NothingWithinRangeMaxIsPlusInfinity) {
   OccupancyGrid open = room();
   for (int y = 0; y < 100; ++y) open.at(99, y) = kOccupancyFree;
   EXPECT_EQ(scanOf(Laser({}, open), {3.0, 4.0, 0.0}).ranges[beamAt(0)], kInf);
+}
+
+TEST(Laser, LongRaysAcrossMoreThan255FreeCells) {
+  // 32 x 1.2 m corridor of 4 cm cells, a wall at x = 28 m; the free squares saturate at 255.
+  OccupancyGrid g = testing::freeGrid(800, 30, 0.04, 0.0, 0.0);
+  for (int y = 0; y < 30; ++y) g.at(700, y) = kOccupancyOccupied;
+  const LaserScan s = scanOf(Laser({}, g), {0.5, 0.6, 0.0});
+  EXPECT_NEAR(s.ranges[kAhead], 27.5, kRangeTol);
+  EXPECT_NEAR(s.ranges[kAhead + 1], 27.5 / std::cos(std::numbers::pi / 720.0), kRangeTol);
 }
 
 // The entry parameter of the ray into the cell's square, or +inf (exact slab test).
@@ -282,8 +294,8 @@ TEST(Laser, Office02MatchesBruteForceOverTheWallRectangles) {
   const LaserDef def;
   const Laser laser(def, g);
   const double res = g.info.resolution;
-  for (const Pose2& pose : {Pose2{-12.547, 8.542, 0.0}, Pose2{13.318, -9.619, 1.571},
-                            Pose2{-12.625, -0.305, 0.0}}) {
+  for (const Pose2& pose :
+       {Pose2{-12.547, 8.542, 0.0}, Pose2{13.318, -9.619, 1.571}, Pose2{-12.625, -0.305, 0.0}}) {
     const LaserScan s = scanOf(laser, pose);
     for (std::size_t i = 0; i < s.ranges.size(); ++i) {
       const double a = pose.theta + s.angleOf(i);
