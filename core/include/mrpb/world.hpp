@@ -72,6 +72,7 @@ class World {
   World& operator=(const World&) = delete;
 
   // The velocity the drive moves toward from the next step on (clamped to the limits there).
+  // Throws mrpb::Error on NaN or infinity: the host validates a planner's output first.
   void setCommand(const Twist2& command);
   // One fixed step: the drive's (v, omega) moves toward the command by at most acc * dt,
   // pedestrians move along their scripts, Box2D integrates and resolves contacts.

@@ -127,8 +127,9 @@ struct World::Impl : b2ContactListener {
     b2BodyDef body_def;  // static at the origin
     b2Body* body = world.CreateBody(&body_def);
     // Box2D pads polygons with a skin of b2_polygonRadius: shrink the boxes by it so that the
-    // collision surface is the cells' boundary.
-    const double skin = b2_polygonRadius;
+    // collision surface is the cells' boundary (cells under 2 cm keep half their size and are
+    // padded by the rest of the skin).
+    const double skin = std::min<double>(b2_polygonRadius, 0.25 * g.resolution);
     for (const CellRect& r : rects) {
       const double hx = 0.5 * r.width * g.resolution;
       const double hy = 0.5 * r.height * g.resolution;
@@ -245,7 +246,12 @@ struct World::Impl : b2ContactListener {
 World::World(WorldDef def) : impl_(std::make_unique<Impl>(std::move(def))) {}
 World::~World() = default;
 
-void World::setCommand(const Twist2& command) { impl_->command = command; }
+void World::setCommand(const Twist2& command) {
+  if (!std::isfinite(command.v) || !std::isfinite(command.omega)) {
+    throw Error("World::setCommand: the command (v, omega) must be finite");
+  }
+  impl_->command = command;
+}
 void World::step() { impl_->step(); }
 
 void World::advance(double seconds) {

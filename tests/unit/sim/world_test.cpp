@@ -177,6 +177,7 @@ TEST(World, RejectsBadDefinitionsAndPartialSteps) {
   bad_script.pedestrians = {p};
   EXPECT_THROW(World{bad_script}, Error);
   World w(openFloor());
+  EXPECT_THROW(w.setCommand({std::nan(""), 0.0}), Error);
   EXPECT_THROW(w.advance(0.015), Error);
   EXPECT_THROW(w.advance(-0.01), Error);
   w.advance(0.0);
