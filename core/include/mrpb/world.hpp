@@ -81,8 +81,11 @@ class World {
   void advance(double seconds);
 
   double time() const;
-  Pose2 robotPose() const;       // theta in [-pi, pi)
+  // Box2D's pose, computed in float (about 1e-6 m at 20 m from the origin); theta in [-pi, pi).
+  Pose2 robotPose() const;
   Twist2 robotVelocity() const;  // the drive's body-frame (v, omega), before contact response
+  // One event each time a contact of the robot begins: a robot that stays pressed against one
+  // wall rectangle gives one event, sliding on to the next rectangle another.
   const std::vector<CollisionEvent>& collisions() const;
   const std::vector<PedestrianState>& pedestrianStates() const;
   const WorldDef& def() const;
