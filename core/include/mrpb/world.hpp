@@ -32,20 +32,20 @@ std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid);
 
 // Differential-drive robot with a circular footprint (paper, Table I).
 struct RobotDef {
-  double radius = 0.17;         // m
-  double v_min = -0.2;          // m/s
-  double v_max = 0.55;          // m/s
-  double omega_max = 1.0;       // rad/s, |omega| <= omega_max
-  double acc_linear = 2.5;      // m/s^2, |dv/dt| <= acc_linear
-  double acc_angular = 3.2;     // rad/s^2, |domega/dt| <= acc_angular
+  double radius = 0.17;      // m
+  double v_min = -0.2;       // m/s
+  double v_max = 0.55;       // m/s
+  double omega_max = 1.0;    // rad/s, |omega| <= omega_max
+  double acc_linear = 2.5;   // m/s^2, |dv/dt| <= acc_linear
+  double acc_angular = 3.2;  // rad/s^2, |domega/dt| <= acc_angular
 };
 
 struct WorldDef {
   OccupancyGrid truth;                  // ground truth; obstacle cells as isObstacleCell()
   std::vector<Pedestrian> pedestrians;  // scripts in the map frame, time 0 = episode start
   RobotDef robot;
-  Pose2 start;                          // robot pose at time 0, at rest
-  double time_step = 0.01;              // s per step
+  Pose2 start;              // robot pose at time 0, at rest
+  double time_step = 0.01;  // s per step
 };
 
 // A pedestrian's disc at the current time (from its script: exact, never drifted).
@@ -57,7 +57,7 @@ struct PedestrianState {
 
 struct CollisionEvent {
   enum class Kind { kStatic, kPedestrian };
-  double time = 0.0;    // s: start of the step whose contact test found the touch
+  double time = 0.0;  // s: start of the step whose contact test found the touch
   Kind kind = Kind::kStatic;
   int pedestrian = -1;  // index into WorldDef::pedestrians for kPedestrian, else -1
   Vec2 point;           // m, map frame: the contact point
@@ -72,6 +72,7 @@ class World {
   World& operator=(const World&) = delete;
 
   // The velocity the drive moves toward from the next step on (clamped to the limits there).
+  // Throws mrpb::Error on NaN or infinity: the host validates a planner's output first.
   void setCommand(const Twist2& command);
   // One fixed step: the drive's (v, omega) moves toward the command by at most acc * dt,
   // pedestrians move along their scripts, Box2D integrates and resolves contacts.
@@ -80,8 +81,11 @@ class World {
   void advance(double seconds);
 
   double time() const;
-  Pose2 robotPose() const;      // theta in [-pi, pi)
+  // Box2D's pose, computed in float (about 1e-6 m at 20 m from the origin); theta in [-pi, pi).
+  Pose2 robotPose() const;
   Twist2 robotVelocity() const;  // the drive's body-frame (v, omega), before contact response
+  // One event each time a contact of the robot begins: a robot that stays pressed against one
+  // wall rectangle gives one event, sliding on to the next rectangle another.
   const std::vector<CollisionEvent>& collisions() const;
   const std::vector<PedestrianState>& pedestrianStates() const;
   const WorldDef& def() const;
