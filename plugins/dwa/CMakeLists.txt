@@ -3,6 +3,7 @@ add_library(mrpb_dwa_core STATIC
   src/velocity_window.cpp
   src/trajectory.cpp
   src/footprint.cpp
+  src/occupancy_index.cpp
   src/map_grid.cpp
   src/local_plan.cpp
   src/critics/oscillation_critic.cpp

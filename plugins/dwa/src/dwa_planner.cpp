@@ -64,6 +64,7 @@ void DwaPlanner::configure(const Params& p) {
   obstacle_.configure({p.max_vel_trans, p.scaling_speed, p.max_scaling_factor, p.sum_scores});
   obstacle_.setFootprint(circleFootprint(robot_.radius, p.footprint_padding));
   obstacle_.setCostmap(&map_);
+  obstacle_.prepare();
   for (MapGridCritic* c : {&goal_front_, &alignment_, &path_, &goal_}) c->setCostmap(&map_);
   path_.setScale(res * p.path_distance_bias);
   goal_.setScale(res * p.goal_distance_bias);

@@ -70,28 +70,35 @@ void MapGrid::setLocalGoal(const mrpb::plugin::CostmapView& map,
   propagate(map);
 }
 
-void MapGrid::visit(const mrpb::plugin::CostmapView& map, int from, int to) {
-  if (marked_[to]) return;
-  marked_[to] = 1;
-  const std::uint8_t c = map.cost(to % width_, to / width_);
-  if (c == MRPB_COST_INSCRIBED || c == MRPB_COST_LETHAL || c == MRPB_COST_UNKNOWN) {
-    dist_[to] = obstacleCosts();
-    return;
-  }
-  const double d = dist_[from] + 1.0;
-  if (d < dist_[to]) dist_[to] = d;
-  queue_.push_back(to);
-}
-
 void MapGrid::propagate(const mrpb::plugin::CostmapView& map) {
-  // queue_ is a FIFO read from `head`: every cell enters it at most once.
+  blocked_.resize(dist_.size());
+  for (int my = 0; my < height_; ++my)
+    for (int mx = 0; mx < width_; ++mx) {
+      const std::uint8_t c = map.cost(mx, my);
+      blocked_[my * width_ + mx] =
+          c == MRPB_COST_INSCRIBED || c == MRPB_COST_LETHAL || c == MRPB_COST_UNKNOWN;
+    }
+  const double obstacle = obstacleCosts();
+  // Marks `to`; an obstacle takes the obstacle value and is not expanded. In a FIFO wave of
+  // unit steps the first visit already brings the shortest distance.
+  auto visit = [&](int from, int to) {
+    if (marked_[to]) return;
+    marked_[to] = 1;
+    if (blocked_[to]) {
+      dist_[to] = obstacle;
+      return;
+    }
+    dist_[to] = dist_[from] + 1.0;
+    queue_.push_back(to);
+  };
+  // queue_ is a FIFO read from `head`: every cell enters it at most once (seeds may repeat).
   for (std::size_t head = 0; head < queue_.size(); ++head) {
     const int c = queue_[head];
     const int cx = c % width_, cy = c / width_;
-    if (cx > 0) visit(map, c, c - 1);
-    if (cx < width_ - 1) visit(map, c, c + 1);
-    if (cy > 0) visit(map, c, c - width_);
-    if (cy < height_ - 1) visit(map, c, c + width_);
+    if (cx > 0) visit(c, c - 1);
+    if (cx < width_ - 1) visit(c, c + 1);
+    if (cy > 0) visit(c, c - width_);
+    if (cy < height_ - 1) visit(c, c + width_);
   }
 }
 

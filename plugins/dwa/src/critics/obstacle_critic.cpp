@@ -12,10 +12,27 @@ double ObstacleCritic::scalingFactor(const mrpb_twist2& v, const Settings& s) {
          1.0;
 }
 
+void ObstacleCritic::setFootprint(std::vector<Point2> footprint) {
+  footprint_ = std::move(footprint);
+  circumradius_ = 0.0;
+  for (const Point2& p : footprint_) circumradius_ = std::max(circumradius_, std::hypot(p.x, p.y));
+}
+
+bool ObstacleCritic::surelyFree(const mrpb_pose2& p, double scale) const {
+  if (footprint_.size() < 3) return false;
+  // The margin absorbs rounding in the vertex placement; Bresenham cells stay inside the box
+  // of their end cells.
+  const double r = scale * circumradius_ + 1e-9;
+  int x0, y0, x1, y1;
+  return map_->worldToMap(p.x - r, p.y - r, x0, y0) && map_->worldToMap(p.x + r, p.y + r, x1, y1) &&
+         index_.nonFree(x0, y0, x1, y1) == 0;
+}
+
 double ObstacleCritic::score(const Trajectory& traj) const {
   const double scale = scalingFactor(traj.velocity, settings_);
   double cost = 0.0;
   for (const mrpb_pose2& p : traj.poses) {
+    if (surelyFree(p, scale)) continue;  // adds 0 to a sum, never raises a maximum
     const double edges = footprintCost(*map_, p.x, p.y, p.theta, scale, footprint_);
     if (edges < 0.0) return kFootprintInCollision;
     int mx, my;

@@ -47,6 +47,7 @@ class DwaPlanner {
   const MapGrid& pathGrid() const { return path_grid_; }
   const MapGrid& goalGrid() const { return goal_grid_; }
   const OscillationCritic& oscillation() const { return oscillation_; }
+  double alignmentScale() const { return alignment_.scale(); }
   const StopRotateController& stopRotate() const { return stop_rotate_; }
 
  private:

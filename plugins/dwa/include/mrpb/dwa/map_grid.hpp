@@ -37,12 +37,12 @@ class MapGrid {
   void collectSeeds(const mrpb::plugin::CostmapView& map, std::span<const mrpb_pose2> plan);
   void seed(int index);
   void propagate(const mrpb::plugin::CostmapView& map);
-  void visit(const mrpb::plugin::CostmapView& map, int from, int to);
 
   int width_ = 0, height_ = 0;
   bool seeded_ = false;
   std::vector<double> dist_;
   std::vector<unsigned char> marked_;
+  std::vector<unsigned char> blocked_;  // cost 253, 254 or 255
   std::vector<int> queue_;
   std::vector<int> seeds_;
   std::vector<mrpb_pose2> dense_;

@@ -6,6 +6,7 @@
 
 #include "mrpb/dwa/critics/trajectory_critic.hpp"
 #include "mrpb/dwa/footprint.hpp"
+#include "mrpb/dwa/occupancy_index.hpp"
 
 namespace mrpb::dwa {
 
@@ -22,8 +23,10 @@ class ObstacleCritic : public TrajectoryCritic {
   };
 
   void configure(const Settings& s) { settings_ = s; }
-  void setFootprint(std::vector<Point2> footprint) { footprint_ = std::move(footprint); }
+  void setFootprint(std::vector<Point2> footprint);
   void setCostmap(const mrpb::plugin::CostmapView* map) { map_ = map; }
+  // Indexes the costmap's current contents; call after the map changes and before score().
+  void prepare() { index_.build(*map_); }
 
   // 1 + max_scaling_factor * (|v| - scaling_speed) / (max_vel_trans - scaling_speed) above
   // scaling_speed, else 1.
@@ -31,8 +34,14 @@ class ObstacleCritic : public TrajectoryCritic {
   double score(const Trajectory& traj) const override;
 
  private:
+  // True when every cell the footprint (scaled by `scale`) at `p` can touch is on the map and
+  // free, so that its cost is 0 without rasterising it.
+  bool surelyFree(const mrpb_pose2& p, double scale) const;
+
   Settings settings_;
   std::vector<Point2> footprint_;
+  double circumradius_ = 0.0;  // m, largest vertex distance from the centre
+  OccupancyIndex index_;
   const mrpb::plugin::CostmapView* map_ = nullptr;
 };
 
