@@ -27,22 +27,22 @@ struct DwaScene {
           if (x >= x0 && x <= x1 && y >= y0 && y <= y1) cells[my * kCells + mx] = MRPB_COST_LETHAL;
         }
     };
-    lethal(-3.0, 0.85, 1.8, 0.95);    // corridor walls up to the doorway's wall
+    lethal(-3.0, 0.85, 1.8, 0.95);  // corridor walls up to the doorway's wall
     lethal(-3.0, -0.95, 1.8, -0.85);
-    lethal(1.8, -0.95, 1.9, -0.15);   // the wall across, with a 0.8 m doorway
+    lethal(1.8, -0.95, 1.9, -0.15);  // the wall across, with a 0.8 m doorway
     lethal(1.8, 0.65, 1.9, 3.0);
     lethal(-0.6, -0.85, -0.4, -0.5);  // a box against the lower wall, behind the robot
     // An arc through the doorway's centre (1.85, 0.25): radius (x^2 + y^2) / 2y.
     const double radius = (1.85 * 1.85 + 0.25 * 0.25) / 0.5;
     for (double s = 0.0; s <= 5.0; s += kRes)
-      path.push_back({radius * std::sin(s / radius), radius * (1 - std::cos(s / radius)),
-                      s / radius});
+      path.push_back(
+          {radius * std::sin(s / radius), radius * (1 - std::cos(s / radius)), s / radius});
     obs.struct_size = sizeof(obs);
     obs.pose = {0.0, 0.0, 0.0};
     obs.velocity = {0.4, 0.0, 0.0};
     obs.goal = path.back();
-    obs.local_costmap = {sizeof(mrpb_costmap_view), kCells, kCells, kRes, origin, origin,
-                         cells.data()};
+    obs.local_costmap = {
+        sizeof(mrpb_costmap_view), kCells, kCells, kRes, origin, origin, cells.data()};
     obs.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(path.size()),
                        path.data()};
   }

@@ -12,8 +12,9 @@ namespace {
 
 void requireUsable(const mrpb_costmap_view& m) {
   if (m.data == nullptr || m.width == 0 || m.height == 0 || !(m.resolution > 0.0))
-    throw mrpb::Error("dwa: observation.local_costmap: expected a non-empty costmap with a "
-                      "positive resolution");
+    throw mrpb::Error(
+        "dwa: observation.local_costmap: expected a non-empty costmap with a "
+        "positive resolution");
 }
 
 GoalSettings goalSettings(const Params& p) {
@@ -77,7 +78,8 @@ void DwaPlanner::configure(const Params& p) {
 
 void DwaPlanner::updatePlanAndLocalCosts(const mrpb_pose2& pose, const Params& p) {
   const mrpb_pose2& goal = local_plan_.back();
-  const double sq_dist = (pose.x - goal.x) * (pose.x - goal.x) + (pose.y - goal.y) * (pose.y - goal.y);
+  const double sq_dist =
+      (pose.x - goal.x) * (pose.x - goal.x) + (pose.y - goal.y) * (pose.y - goal.y);
   // The nose is drawn to where it will be before the final turn, not past the goal's yaw.
   front_plan_ = local_plan_;
   const double bearing = std::atan2(goal.y - pose.y, goal.x - pose.x);
@@ -85,7 +87,7 @@ void DwaPlanner::updatePlanAndLocalCosts(const mrpb_pose2& pose, const Params& p
   front_plan_.back().y += p.forward_point_distance * std::sin(bearing);
   const double fpd_sq = p.forward_point_distance * p.forward_point_distance;
   alignment_.setScale(sq_dist > fpd_sq * p.cheat_factor ? map_.resolution() * p.path_distance_bias
-                                                       : 0.0);
+                                                        : 0.0);
   path_grid_.setTargetCells(map_, local_plan_);
   goal_grid_.setLocalGoal(map_, local_plan_);
   goal_front_grid_.setLocalGoal(map_, front_plan_);
@@ -102,9 +104,8 @@ PlanOutcome DwaPlanner::stopAndRotate(const mrpb_observation& obs, const Params&
   PlanOutcome out;
   out.mode = Mode::kStopRotate;
   auto check = [&](const mrpb_twist2& cmd) { return checkCommand(obs.pose, cmd, p); };
-  out.ok = stop_rotate_.computeCommand(goalSettings(p), obs.pose, obs.velocity,
-                                       global_plan_.back(), robot_.control_period, check,
-                                       out.command);
+  out.ok = stop_rotate_.computeCommand(goalSettings(p), obs.pose, obs.velocity, global_plan_.back(),
+                                       robot_.control_period, check, out.command);
   if (!out.ok) out.reason = "dwa: the stop-and-rotate command near the goal is in collision";
   return out;
 }

@@ -74,9 +74,7 @@ Dwa::Dwa(const mrpb_robot& robot, const mrpb::Host& host) : host_(host), planner
 
 void Dwa::reset(std::uint64_t) { planner_.reset(); }
 
-void Dwa::setGlobalPath(const mrpb_path_view& path) {
-  planner_.setPlan({path.poses, path.count});
-}
+void Dwa::setGlobalPath(const mrpb_path_view& path) { planner_.setPlan({path.poses, path.count}); }
 
 mrpb_status Dwa::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   const PlanOutcome out = planner_.plan(obs, params);

@@ -44,7 +44,7 @@ double lineCost(const mrpb::plugin::CostmapView& map, int x0, int y0, int x1, in
   return line;
 }
 
-double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, double theta,
+double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, double ct, double st,
                      double scale, std::span<const Point2> footprint) {
   int cx, cy;
   if (!map.worldToMap(x, y, cx, cy)) return -1.0;
@@ -53,7 +53,6 @@ double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, d
     if (c == MRPB_COST_LETHAL || c == MRPB_COST_INSCRIBED || c == MRPB_COST_UNKNOWN) return -1.0;
     return c;
   }
-  const double ct = std::cos(theta), st = std::sin(theta);
   auto cellOf = [&](const Point2& p, int& mx, int& my) {
     const double px = scale * p.x, py = scale * p.y;
     return map.worldToMap(x + px * ct - py * st, y + px * st + py * ct, mx, my);

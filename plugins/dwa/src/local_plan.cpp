@@ -7,8 +7,8 @@ namespace mrpb::dwa {
 void cutPlanToWindow(std::span<const mrpb_pose2> plan, const mrpb_pose2& robot,
                      const mrpb::plugin::CostmapView& map, std::vector<mrpb_pose2>& out) {
   out.clear();
-  const double half = std::max(map.width() * map.resolution() / 2.0,
-                               map.height() * map.resolution() / 2.0);
+  const double half =
+      std::max(map.width() * map.resolution() / 2.0, map.height() * map.resolution() / 2.0);
   const double sq_threshold = half * half;
   auto sqDist = [&](const mrpb_pose2& p) {
     const double dx = robot.x - p.x, dy = robot.y - p.y;

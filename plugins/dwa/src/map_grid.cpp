@@ -17,7 +17,8 @@ void densifyPlan(std::span<const mrpb_pose2> plan, double resolution,
     if (sq > min_sq) {
       const int steps = static_cast<int>(std::ceil(std::sqrt(sq) / resolution));
       const double sx = dx / steps, sy = dy / steps;
-      for (int j = 1; j < steps; ++j) out.push_back({last.x + j * sx, last.y + j * sy, plan[i].theta});
+      for (int j = 1; j < steps; ++j)
+        out.push_back({last.x + j * sx, last.y + j * sy, plan[i].theta});
     }
     out.push_back(plan[i]);
   }
@@ -26,21 +27,27 @@ void densifyPlan(std::span<const mrpb_pose2> plan, double resolution,
 void MapGrid::resetTo(const mrpb::plugin::CostmapView& map) {
   width_ = map.width();
   height_ = map.height();
-  const std::size_t n = static_cast<std::size_t>(width_) * height_;
-  dist_.assign(n, static_cast<double>(n) + 1.0);
-  marked_.assign(n, 0);
+  const std::size_t n = static_cast<std::size_t>(width_ + 2) * (height_ + 2);
+  dist_.assign(n, unreachableCellCosts());
+  state_.assign(n, kVisited);
+  for (int my = 0; my < height_; ++my)
+    for (int mx = 0; mx < width_; ++mx) {
+      const std::uint8_t c = map.cost(mx, my);
+      const bool blocked =
+          c == MRPB_COST_INSCRIBED || c == MRPB_COST_LETHAL || c == MRPB_COST_UNKNOWN;
+      state_[padded(mx, my)] = blocked ? kBlocked : kOpen;
+    }
   queue_.clear();
   seeded_ = false;
 }
 
-void MapGrid::collectSeeds(const mrpb::plugin::CostmapView& map,
-                           std::span<const mrpb_pose2> plan) {
+void MapGrid::collectSeeds(const mrpb::plugin::CostmapView& map, std::span<const mrpb_pose2> plan) {
   densifyPlan(plan, map.resolution(), dense_);
   seeds_.clear();
   for (const mrpb_pose2& p : dense_) {
     int mx, my;
     if (map.worldToMap(p.x, p.y, mx, my) && map.cost(mx, my) != MRPB_COST_UNKNOWN) {
-      seeds_.push_back(my * width_ + mx);
+      seeds_.push_back(padded(mx, my));
     } else if (!seeds_.empty()) {
       break;
     }
@@ -49,7 +56,7 @@ void MapGrid::collectSeeds(const mrpb::plugin::CostmapView& map,
 
 void MapGrid::seed(int index) {
   dist_[index] = 0.0;
-  marked_[index] = 1;
+  state_[index] = kVisited;
   queue_.push_back(index);
   seeded_ = true;
 }
@@ -59,32 +66,26 @@ void MapGrid::setTargetCells(const mrpb::plugin::CostmapView& map,
   resetTo(map);
   collectSeeds(map, plan);
   for (int s : seeds_) seed(s);
-  propagate(map);
+  propagate();
 }
 
-void MapGrid::setLocalGoal(const mrpb::plugin::CostmapView& map,
-                           std::span<const mrpb_pose2> plan) {
+void MapGrid::setLocalGoal(const mrpb::plugin::CostmapView& map, std::span<const mrpb_pose2> plan) {
   resetTo(map);
   collectSeeds(map, plan);
   if (!seeds_.empty()) seed(seeds_.back());
-  propagate(map);
+  propagate();
 }
 
-void MapGrid::propagate(const mrpb::plugin::CostmapView& map) {
-  blocked_.resize(dist_.size());
-  for (int my = 0; my < height_; ++my)
-    for (int mx = 0; mx < width_; ++mx) {
-      const std::uint8_t c = map.cost(mx, my);
-      blocked_[my * width_ + mx] =
-          c == MRPB_COST_INSCRIBED || c == MRPB_COST_LETHAL || c == MRPB_COST_UNKNOWN;
-    }
+void MapGrid::propagate() {
   const double obstacle = obstacleCosts();
-  // Marks `to`; an obstacle takes the obstacle value and is not expanded. In a FIFO wave of
-  // unit steps the first visit already brings the shortest distance.
+  const int row = width_ + 2;
+  // An obstacle takes the obstacle value and is not expanded. In a FIFO wave of unit steps the
+  // first visit already brings the shortest distance.
   auto visit = [&](int from, int to) {
-    if (marked_[to]) return;
-    marked_[to] = 1;
-    if (blocked_[to]) {
+    const State s = state_[to];
+    if (s == kVisited) return;
+    state_[to] = kVisited;
+    if (s == kBlocked) {
       dist_[to] = obstacle;
       return;
     }
@@ -94,11 +95,10 @@ void MapGrid::propagate(const mrpb::plugin::CostmapView& map) {
   // queue_ is a FIFO read from `head`: every cell enters it at most once (seeds may repeat).
   for (std::size_t head = 0; head < queue_.size(); ++head) {
     const int c = queue_[head];
-    const int cx = c % width_, cy = c / width_;
-    if (cx > 0) visit(c, c - 1);
-    if (cx < width_ - 1) visit(c, c + 1);
-    if (cy > 0) visit(c, c - width_);
-    if (cy < height_ - 1) visit(c, c + width_);
+    visit(c, c - 1);
+    visit(c, c + 1);
+    visit(c, c - row);
+    visit(c, c + row);
   }
 }
 

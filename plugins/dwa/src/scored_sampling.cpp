@@ -23,7 +23,7 @@ bool findBestTrajectory(std::span<const mrpb_twist2> samples, const mrpb_pose2& 
                         SelectionStats& stats) {
   stats = {};
   best.cost = -7.0;
-  best.poses.clear();
+  best.clearPoses();
   Trajectory candidate;
   candidate.poses.reserve(64);
   double best_cost = -1.0;

@@ -18,24 +18,25 @@ bool admissible(const mrpb_twist2& v, const RolloutSettings& s) {
 
 }  // namespace
 
+void Trajectory::addPose(const mrpb_pose2& p) { addPose(p, std::cos(p.theta), std::sin(p.theta)); }
+
 bool rollout(const mrpb_pose2& start, const mrpb_twist2& sample, const RolloutSettings& settings,
              Trajectory& traj) {
   traj.velocity = sample;
   traj.cost = -1.0;
-  traj.poses.clear();
+  traj.clearPoses();
   if (!admissible(sample, settings)) return false;
   const double vmag = std::hypot(sample.vx, sample.vy);
-  const int steps = static_cast<int>(
-      std::ceil(std::max(vmag * settings.sim_time / settings.sim_granularity,
-                         std::fabs(sample.omega) * settings.sim_time /
-                             settings.angular_sim_granularity)));
+  const int steps = static_cast<int>(std::ceil(
+      std::max(vmag * settings.sim_time / settings.sim_granularity,
+               std::fabs(sample.omega) * settings.sim_time / settings.angular_sim_granularity)));
   if (steps == 0) return false;
   const double dt = settings.sim_time / steps;
   traj.time_delta = dt;
   mrpb_pose2 p = start;
   for (int i = 0; i < steps; ++i) {
-    traj.poses.push_back(p);
     const double c = std::cos(p.theta), s = std::sin(p.theta);
+    traj.addPose(p, c, s);
     p.x += (sample.vx * c - sample.vy * s) * dt;
     p.y += (sample.vx * s + sample.vy * c) * dt;
     p.theta += sample.omega * dt;

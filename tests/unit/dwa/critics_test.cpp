@@ -29,13 +29,13 @@ TEST(DwaMapGridCritic, LastPoseValueShiftedForwardAndFailuresOnAnyPose) {
   nose.setCostmap(&view);
   nose.setXShift(2.0);
   Trajectory t;
-  t.poses = {{1.5, 1.5, M_PI / 2}, {1.5, 2.5, M_PI / 2}};
-  EXPECT_EQ(path.score(t), 3.0);  // the last pose, row 2
-  EXPECT_EQ(nose.score(t), 1.0);  // 2 m ahead: row 4
-  t.poses = {{3.5, 3.5, 0.0}, {1.5, 2.5, 0.0}};  // the first pose on the obstacle
+  testing::setPoses(t, {{1.5, 1.5, M_PI / 2}, {1.5, 2.5, M_PI / 2}});
+  EXPECT_EQ(path.score(t), 3.0);                             // the last pose, row 2
+  EXPECT_EQ(nose.score(t), 1.0);                             // 2 m ahead: row 4
+  testing::setPoses(t, {{3.5, 3.5, 0.0}, {1.5, 2.5, 0.0}});  // the first pose on the obstacle
   EXPECT_EQ(path.score(t), MapGridCritic::kObstacle);
-  EXPECT_EQ(nose.score(t), 4.0);  // shifted to (3.5, 2.5): around the obstacle, no stop
-  t.poses = {{1.5, 2.5, M_PI}};  // shifted 2 m west: off the map
+  EXPECT_EQ(nose.score(t), 4.0);             // shifted to (3.5, 2.5): around the obstacle, no stop
+  testing::setPoses(t, {{1.5, 2.5, M_PI}});  // shifted 2 m west: off the map
   EXPECT_EQ(nose.score(t), MapGridCritic::kOffMap);
 }
 
@@ -49,7 +49,7 @@ TEST(DwaMapGridCritic, UnreachableRejectsOnlyWithStopOnFailure) {
   goal.setCostmap(&view);
   front.setCostmap(&view);
   Trajectory t;
-  t.poses = {{7.5, 0.5, 0.0}};
+  testing::setPoses(t, {{7.5, 0.5, 0.0}});
   EXPECT_EQ(goal.score(t), MapGridCritic::kUnreachable);
   EXPECT_EQ(front.score(t), grid.unreachableCellCosts());
 }

@@ -46,7 +46,7 @@ class DwaObstacleTest : public ::testing::Test {
   const std::vector<Point2> fp = circleFootprint(0.17, 0.01);
 
   double cost(double x, double y, double scale = 1.0) {
-    return footprintCost(view, x, y, 0.0, scale, fp);
+    return footprintCost(view, {x, y, 0.0}, scale, fp);
   }
 };
 
@@ -70,7 +70,7 @@ TEST_F(DwaObstacleTest, CriticRejectsTrajectoryTouchingLethalAndCountsTheCentre)
   critic.setCostmap(&view);
   Trajectory t;
   t.velocity = {0.2, 0.0, 0.0};
-  t.poses = {{1.0, 1.0, 0.0}, {1.0, 0.5, 0.0}};
+  testing::setPoses(t, {{1.0, 1.0, 0.0}, {1.0, 0.5, 0.0}});
   auto score = [&] {
     critic.prepare();
     return critic.score(t);
@@ -96,7 +96,7 @@ TEST_F(DwaObstacleTest, FootprintGrowsWithSpeed) {
   critic.setFootprint(fp);
   critic.setCostmap(&view);
   Trajectory t;
-  t.poses = {{1.0, 1.0, 0.0}};
+  testing::setPoses(t, {{1.0, 1.0, 0.0}});
   critic.prepare();
   t.velocity = {0.2, 0.0, 0.0};
   EXPECT_EQ(critic.score(t), 0.0);
@@ -127,12 +127,13 @@ TEST(DwaObstacleCrossCheck, ShortcutMatchesFullRasterisation) {
   critic.prepare();
   int rejected = 0, free = 0;
   for (int i = 0; i < 3000; ++i) {
-    const mrpb_pose2 p{(next() % 3000) / 1000.0, (next() % 3000) / 1000.0, (next() % 6283) / 1000.0};
+    const mrpb_pose2 p{(next() % 3000) / 1000.0, (next() % 3000) / 1000.0,
+                       (next() % 6283) / 1000.0};
     Trajectory t;
     t.velocity = {(next() % 56) / 100.0, 0.0, 0.0};
-    t.poses = {p};
+    testing::setPoses(t, {p});
     const double scale = ObstacleCritic::scalingFactor(t.velocity, {});
-    double expected = footprintCost(view, p.x, p.y, p.theta, scale, fp);
+    double expected = footprintCost(view, p, scale, fp);
     int mx, my;
     if (expected < 0.0) {
       expected = ObstacleCritic::kFootprintInCollision;

@@ -39,7 +39,8 @@ class DwaAbiTest : public ::testing::Test {
   }
 
   double stat(const char* name) {
-    auto* ext = static_cast<const mrpb_stats_extension*>(desc->get_extension(planner, MRPB_EXT_STATS));
+    auto* ext =
+        static_cast<const mrpb_stats_extension*>(desc->get_extension(planner, MRPB_EXT_STATS));
     EXPECT_NE(ext, nullptr);
     for (std::uint32_t i = 0; i < ext->count(planner); ++i) {
       const char* n;

@@ -40,7 +40,7 @@ TEST(DwaStopRotate, BrakesFirstWithTheAccelerationLimit) {
   Recorder r;
   mrpb_twist2 cmd{9, 9, 9};
   ASSERT_TRUE(c.computeCommand({}, {2.0, 1.0, 0.0}, {0.3, 0.0, 0.7}, kGoal, 0.2, r.fn(), cmd));
-  EXPECT_EQ(cmd.vx, 0.0);  // 0.3 - 2.5*0.2 < 0
+  EXPECT_EQ(cmd.vx, 0.0);               // 0.3 - 2.5*0.2 < 0
   EXPECT_NEAR(cmd.omega, 0.06, 1e-12);  // 0.7 - 3.2*0.2
   EXPECT_FALSE(c.rotating());
   ASSERT_TRUE(c.computeCommand({}, {2.0, 1.0, 0.0}, {-0.8, 0.0, 0.0}, kGoal, 0.2, r.fn(), cmd));
@@ -99,14 +99,14 @@ TEST(DwaStopRotate, PlannerTurnsInPlaceAtTheGoal) {
   std::vector<mrpb_pose2> plan = testing::straightPlan(0.0, 1.0, 2.0, 1.0, 0.05);
   plan.back().theta = 1.0;
   planner.setPlan(plan);
-  const PlanOutcome out = planner.plan(testing::observation({1.9, 1.0, 0.0}, {0, 0, 0}, map, plan),
-                                       Params{});
+  const PlanOutcome out =
+      planner.plan(testing::observation({1.9, 1.0, 0.0}, {0, 0, 0}, map, plan), Params{});
   ASSERT_TRUE(out.ok);
   EXPECT_EQ(out.mode, Mode::kStopRotate);
   EXPECT_EQ(out.command.vx, 0.0);
   EXPECT_NEAR(out.command.omega, 0.64, 1e-12);
-  const PlanOutcome done = planner.plan(
-      testing::observation({1.9, 1.0, 0.98}, {0, 0, 0.05}, map, plan), Params{});
+  const PlanOutcome done =
+      planner.plan(testing::observation({1.9, 1.0, 0.98}, {0, 0, 0.05}, map, plan), Params{});
   EXPECT_TRUE(done.ok);
   EXPECT_EQ(done.mode, Mode::kGoalReached);
   EXPECT_EQ(done.command.omega, 0.0);

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
+#include "mrpb/dwa/trajectory.hpp"
 #include "mrpb/planner.h"
 
 namespace mrpb::dwa::testing {
@@ -15,7 +17,11 @@ struct TestMap {
   std::vector<std::uint8_t> data;
 
   TestMap(int w, int h, double res, double ox = 0.0, double oy = 0.0, std::uint8_t fill = 0)
-      : width(w), height(h), resolution(res), origin_x(ox), origin_y(oy),
+      : width(w),
+        height(h),
+        resolution(res),
+        origin_x(ox),
+        origin_y(oy),
         data(static_cast<std::size_t>(w) * h, fill) {}
 
   void set(int mx, int my, std::uint8_t c) { data[static_cast<std::size_t>(my) * width + mx] = c; }
@@ -29,8 +35,13 @@ struct TestMap {
       }
   }
   mrpb_costmap_view view() const {
-    return {sizeof(mrpb_costmap_view), static_cast<std::uint32_t>(width),
-            static_cast<std::uint32_t>(height), resolution, origin_x, origin_y, data.data()};
+    return {sizeof(mrpb_costmap_view),
+            static_cast<std::uint32_t>(width),
+            static_cast<std::uint32_t>(height),
+            resolution,
+            origin_x,
+            origin_y,
+            data.data()};
   }
 };
 
@@ -47,6 +58,11 @@ inline std::vector<mrpb_pose2> straightPlan(double x0, double y0, double x1, dou
   return plan;
 }
 
+inline void setPoses(Trajectory& t, std::initializer_list<mrpb_pose2> poses) {
+  t.clearPoses();
+  for (const mrpb_pose2& p : poses) t.addPose(p);
+}
+
 inline mrpb_observation observation(const mrpb_pose2& pose, const mrpb_twist2& vel,
                                     const TestMap& map, const std::vector<mrpb_pose2>& plan) {
   mrpb_observation obs{};
@@ -55,8 +71,7 @@ inline mrpb_observation observation(const mrpb_pose2& pose, const mrpb_twist2& v
   obs.velocity = vel;
   obs.goal = plan.empty() ? pose : plan.back();
   obs.local_costmap = map.view();
-  obs.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(plan.size()),
-                     plan.data()};
+  obs.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(plan.size()), plan.data()};
   return obs;
 }
 

@@ -11,8 +11,8 @@ const WindowLimits kMrpb{0.0, 0.55, 1.0, 2.5, 3.2};
 
 TEST(DwaWindow, MovingRobotWindowIsClippedByLimitsAndAcceleration) {
   const VelocityWindow w = dynamicWindow({0.3, 0.0, 0.5}, kMrpb, 0.2);
-  EXPECT_DOUBLE_EQ(w.x.min, 0.0);    // max(0, 0.3 - 2.5*0.2)
-  EXPECT_DOUBLE_EQ(w.x.max, 0.55);   // min(0.55, 0.3 + 0.5)
+  EXPECT_DOUBLE_EQ(w.x.min, 0.0);          // max(0, 0.3 - 2.5*0.2)
+  EXPECT_DOUBLE_EQ(w.x.max, 0.55);         // min(0.55, 0.3 + 0.5)
   EXPECT_NEAR(w.theta.min, -0.14, 1e-12);  // max(-1, 0.5 - 3.2*0.2)
   EXPECT_DOUBLE_EQ(w.theta.max, 1.0);      // min(1, 0.5 + 0.64)
   EXPECT_EQ(w.y.min, 0.0);

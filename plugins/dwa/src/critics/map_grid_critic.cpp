@@ -1,16 +1,14 @@
 #include "mrpb/dwa/critics/map_grid_critic.hpp"
 
-#include <cmath>
-
 namespace mrpb::dwa {
 
 double MapGridCritic::score(const Trajectory& traj) const {
   double cost = 0.0;
-  for (const mrpb_pose2& p : traj.poses) {
-    double px = p.x, py = p.y;
+  for (std::size_t i = 0; i < traj.poses.size(); ++i) {
+    double px = traj.poses[i].x, py = traj.poses[i].y;
     if (xshift_ != 0.0) {
-      px += xshift_ * std::cos(p.theta);
-      py += xshift_ * std::sin(p.theta);
+      px += xshift_ * traj.cos_theta[i];
+      py += xshift_ * traj.sin_theta[i];
     }
     int mx, my;
     if (!map_->worldToMap(px, py, mx, my)) return kOffMap;

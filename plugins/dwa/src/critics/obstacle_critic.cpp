@@ -31,9 +31,11 @@ bool ObstacleCritic::surelyFree(const mrpb_pose2& p, double scale) const {
 double ObstacleCritic::score(const Trajectory& traj) const {
   const double scale = scalingFactor(traj.velocity, settings_);
   double cost = 0.0;
-  for (const mrpb_pose2& p : traj.poses) {
+  for (std::size_t i = 0; i < traj.poses.size(); ++i) {
+    const mrpb_pose2& p = traj.poses[i];
     if (surelyFree(p, scale)) continue;  // adds 0 to a sum, never raises a maximum
-    const double edges = footprintCost(*map_, p.x, p.y, p.theta, scale, footprint_);
+    const double edges =
+        footprintCost(*map_, p.x, p.y, traj.cos_theta[i], traj.sin_theta[i], scale, footprint_);
     if (edges < 0.0) return kFootprintInCollision;
     int mx, my;
     if (!map_->worldToMap(p.x, p.y, mx, my)) return kOffMap;

@@ -42,8 +42,8 @@ void OscillationCritic::updateFlags(const mrpb_pose2& pose, const Trajectory& ch
                                     double min_vel_trans) {
   if (chosen.cost < 0.0) return;
   if (setFlags(chosen, min_vel_trans)) prev_stationary_ = pose;
-  const bool any = only_.forward_pos || only_.forward_neg || only_.strafe_pos ||
-                   only_.strafe_neg || only_.rot_pos || only_.rot_neg;
+  const bool any = only_.forward_pos || only_.forward_neg || only_.strafe_pos || only_.strafe_neg ||
+                   only_.rot_pos || only_.rot_neg;
   if (!any) return;
   const double dx = pose.x - prev_stationary_.x, dy = pose.y - prev_stationary_.y;
   if (dx * dx + dy * dy > reset_dist_ * reset_dist_ ||

@@ -23,10 +23,10 @@ struct PlanOutcome {
   bool ok = false;  // false: no admissible command; the robot must stop
   mrpb_twist2 command{0.0, 0.0, 0.0};
   Mode mode = Mode::kSampling;
-  int samples = 0;          // velocity samples in the window
+  int samples = 0;           // velocity samples in the window
   SelectionStats selection;  // kSampling only
-  double best_cost = -7.0;  // kSampling only; < 0 when nothing was valid
-  const char* reason = "";  // why !ok
+  double best_cost = -7.0;   // kSampling only; < 0 when nothing was valid
+  const char* reason = "";   // why !ok
 };
 
 class DwaPlanner {

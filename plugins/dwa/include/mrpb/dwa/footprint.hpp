@@ -2,6 +2,7 @@
 // base_local_planner's CostmapModel lays it down (polygon edges rasterised, interior unseen).
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -24,10 +25,14 @@ double pointCost(const mrpb::plugin::CostmapView& map, int mx, int my);
 double lineCost(const mrpb::plugin::CostmapView& map, int x0, int y0, int x1, int y1);
 
 // CostmapModel::footprintCost of the robot-frame polygon `footprint`, scaled by `scale` about
-// the centre and placed at (x, y, theta): the maximum over its edges, or -1 when the centre or a
-// vertex is off the map or an edge touches a lethal or unknown cell. With fewer than 3 points,
-// only the centre cell counts, and 253 also fails.
-double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, double theta,
+// the centre and placed at (x, y) with yaw cosine `ct` and sine `st`: the maximum over its
+// edges, or -1 when the centre or a vertex is off the map or an edge touches a lethal or unknown
+// cell. With fewer than 3 points, only the centre cell counts, and 253 also fails.
+double footprintCost(const mrpb::plugin::CostmapView& map, double x, double y, double ct, double st,
                      double scale, std::span<const Point2> footprint);
+inline double footprintCost(const mrpb::plugin::CostmapView& map, const mrpb_pose2& p, double scale,
+                            std::span<const Point2> footprint) {
+  return footprintCost(map, p.x, p.y, std::cos(p.theta), std::sin(p.theta), scale, footprint);
+}
 
 }  // namespace mrpb::dwa

@@ -11,8 +11,7 @@ namespace mrpb::dwa {
 
 // MapGrid::adjustPlanResolution: inserts evenly spaced points so that consecutive plan points
 // are at most `resolution` apart (each inserted point takes the later pose's yaw).
-void densifyPlan(std::span<const mrpb_pose2> plan, double resolution,
-                 std::vector<mrpb_pose2>& out);
+void densifyPlan(std::span<const mrpb_pose2> plan, double resolution, std::vector<mrpb_pose2>& out);
 
 class MapGrid {
  public:
@@ -23,26 +22,29 @@ class MapGrid {
   void setLocalGoal(const mrpb::plugin::CostmapView& map, std::span<const mrpb_pose2> plan);
 
   // The value of an obstacle cell (width * height) and of an unreached one (one more).
-  double obstacleCosts() const { return static_cast<double>(dist_.size()); }
-  double unreachableCellCosts() const { return static_cast<double>(dist_.size()) + 1.0; }
-  double at(int mx, int my) const { return dist_[static_cast<std::size_t>(my) * width_ + mx]; }
+  double obstacleCosts() const { return static_cast<double>(width_) * height_; }
+  double unreachableCellCosts() const { return obstacleCosts() + 1.0; }
+  double at(int mx, int my) const { return dist_[padded(mx, my)]; }
   int width() const { return width_; }
   int height() const { return height_; }
   // Whether any cell was seeded by the last set call.
   bool seeded() const { return seeded_; }
 
  private:
+  // The grids carry a one-cell border that the wave treats as visited, so that it needs no
+  // bounds checks; this is the index of map cell (mx, my) in them.
+  int padded(int mx, int my) const { return (my + 1) * (width_ + 2) + mx + 1; }
   void resetTo(const mrpb::plugin::CostmapView& map);
   // Indices of the seed cells of the densified plan, in plan order.
   void collectSeeds(const mrpb::plugin::CostmapView& map, std::span<const mrpb_pose2> plan);
   void seed(int index);
-  void propagate(const mrpb::plugin::CostmapView& map);
+  void propagate();
 
   int width_ = 0, height_ = 0;
   bool seeded_ = false;
   std::vector<double> dist_;
-  std::vector<unsigned char> marked_;
-  std::vector<unsigned char> blocked_;  // cost 253, 254 or 255
+  enum State : unsigned char { kOpen, kVisited, kBlocked };  // kBlocked: 253, 254, 255, unvisited
+  std::vector<State> state_;
   std::vector<int> queue_;
   std::vector<int> seeds_;
   std::vector<mrpb_pose2> dense_;

@@ -12,7 +12,22 @@ struct Trajectory {
   mrpb_twist2 velocity{0.0, 0.0, 0.0};  // the sample, body frame
   double time_delta = 0.0;              // s between two stored poses
   double cost = -1.0;
-  std::vector<mrpb_pose2> poses;  // p0 (the start) .. p_{N-1}; the final integrated pose is not kept
+  // p0 (the start) .. p_{N-1}; the final integrated pose is not kept. With each pose, the cosine
+  // and sine of its yaw, which every critic needs.
+  std::vector<mrpb_pose2> poses;
+  std::vector<double> cos_theta, sin_theta;
+
+  void clearPoses() {
+    poses.clear();
+    cos_theta.clear();
+    sin_theta.clear();
+  }
+  void addPose(const mrpb_pose2& p, double c, double s) {
+    poses.push_back(p);
+    cos_theta.push_back(c);
+    sin_theta.push_back(s);
+  }
+  void addPose(const mrpb_pose2& p);
 };
 
 struct RolloutSettings {

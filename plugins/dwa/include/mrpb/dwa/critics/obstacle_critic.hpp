@@ -16,10 +16,10 @@ class ObstacleCritic : public TrajectoryCritic {
   static constexpr double kOffMap = -7.0;
 
   struct Settings {
-    double max_vel_trans = 0.55;       // m/s
-    double scaling_speed = 0.25;       // m/s
-    double max_scaling_factor = 0.2;   // footprint growth at max_vel_trans
-    bool sum_scores = false;           // sum over poses instead of the maximum
+    double max_vel_trans = 0.55;      // m/s
+    double scaling_speed = 0.25;      // m/s
+    double max_scaling_factor = 0.2;  // footprint growth at max_vel_trans
+    bool sum_scores = false;          // sum over poses instead of the maximum
   };
 
   void configure(const Settings& s) { settings_ = s; }
