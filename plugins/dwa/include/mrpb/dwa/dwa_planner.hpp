@@ -23,10 +23,10 @@ struct PlanOutcome {
   bool ok = false;  // false: no admissible command; the robot must stop
   mrpb_twist2 command{0.0, 0.0, 0.0};
   Mode mode = Mode::kSampling;
-  int samples = 0;          // velocity samples in the window
+  int samples = 0;           // velocity samples in the window
   SelectionStats selection;  // kSampling only
-  double best_cost = -7.0;  // kSampling only; < 0 when nothing was valid
-  const char* reason = "";  // why !ok
+  double best_cost = -7.0;   // kSampling only; < 0 when nothing was valid
+  const char* reason = "";   // why !ok
 };
 
 class DwaPlanner {
@@ -47,6 +47,7 @@ class DwaPlanner {
   const MapGrid& pathGrid() const { return path_grid_; }
   const MapGrid& goalGrid() const { return goal_grid_; }
   const OscillationCritic& oscillation() const { return oscillation_; }
+  double alignmentScale() const { return alignment_.scale(); }
   const StopRotateController& stopRotate() const { return stop_rotate_; }
 
  private:
