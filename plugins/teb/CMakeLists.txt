@@ -1,1 +1,36 @@
-# Plugin: teb
+# Plugin: teb — the timed elastic band without g2o, as teb_ipopt and teb_nlopt.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED)
+
+# The formulation and both solvers; linked by the MODULE, the unit tests and the benchmark.
+add_library(mrpb_teb_core STATIC
+  src/auto_resize.cpp
+  src/band.cpp
+  src/command.cpp
+  src/feasibility.cpp
+  src/ipopt_solver.cpp
+  src/nlopt_solver.cpp
+  src/obstacles.cpp
+  src/optimizer.cpp
+  src/plan_window.cpp
+  src/problem.cpp
+  src/teb_planner.cpp)
+add_library(mrpb::teb_core ALIAS mrpb_teb_core)
+target_include_directories(mrpb_teb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrpb_teb_core
+  PUBLIC mrpb::planner_api mrpb::plugin_common Eigen3::Eigen
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+set_target_properties(mrpb_teb_core PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mrpb_warnings(mrpb_teb_core)
+
+mrpb_add_planner_plugin(mrpb_teb SOURCES src/plugin.cpp LIBS mrpb_teb_core)
+
+# mrpb_bench is defined after the plugins; link it once the whole project is configured.
+function(mrpb_teb_link_bench)
+  if(TARGET mrpb_bench)
+    target_link_libraries(mrpb_bench PRIVATE mrpb_teb_core)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_teb_link_bench)

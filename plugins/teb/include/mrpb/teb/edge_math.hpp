@@ -1,0 +1,82 @@
+// Scalar helpers of the TEB edges, templated so that they run on double and on Eigen AutoDiff
+// scalars alike (g2o_types/penalties.h and the velocity formula of g2o_types/edge_velocity.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+
+#include "mrpb/geometry.hpp"
+
+namespace mrpb::teb {
+
+inline double valueOf(double x) { return x; }
+template <class D>
+double valueOf(const Eigen::AutoDiffScalar<D>& x) {
+  return x.value();
+}
+
+// norm(a) with derivative 1: the wrap is a constant shift.
+template <class T>
+T wrapAngle(const T& a) {
+  const double v = valueOf(a);
+  return a + (normalizeAngle(v) - v);
+}
+
+// |(dx, dy)|, smoothed so that its gradient exists at 0.
+template <class T>
+T smoothNorm(const T& dx, const T& dy) {
+  using std::sqrt;
+  return sqrt(dx * dx + dy * dy + 1e-12);
+}
+
+// rho(v, a, b, eps): distance of v outside [a + eps, b - eps].
+template <class T>
+T penaltyInterval(const T& v, double a, double b, double eps) {
+  if (v < a + eps) return T((a + eps) - v);
+  if (v <= b - eps) return T(0.0);
+  return T(v - (b - eps));
+}
+
+template <class T>
+T penaltySymmetric(const T& v, double a, double eps) {
+  return penaltyInterval(v, -a, a, eps);
+}
+
+// rho_b(v, a, eps): how far v is below a + eps.
+template <class T>
+T penaltyBelow(const T& v, double a, double eps) {
+  if (v >= a + eps) return T(0.0);
+  return T((a + eps) - v);
+}
+
+// g(x) = x / (1 + |x|), TEB's fast sigmoid for the sign of the motion direction.
+template <class T>
+T fastSigmoid(const T& x) {
+  using std::abs;
+  return T(x / (1.0 + abs(x)));
+}
+
+// Signed speed of the segment from pose a to pose b (x, y, theta each) in time dt: positive when
+// the displacement points along a's heading.
+template <class T>
+T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const T dx = b[0] - a[0], dy = b[1] - a[1];
+  T dist = smoothNorm(dx, dy);
+  if (exact_arc_length) {
+    const T dtheta = wrapAngle(T(b[2] - a[2]));
+    if (valueOf(dtheta) != 0.0) dist = T(abs(dtheta * dist / (2.0 * sin(dtheta / 2.0))));
+  }
+  return T(dist / dt * fastSigmoid(T(100.0 * (dx * cos(a[2]) + dy * sin(a[2])))));
+}
+
+template <class T>
+T segmentOmega(const T* a, const T* b, const T& dt) {
+  return T(wrapAngle(T(b[2] - a[2])) / dt);
+}
+
+}  // namespace mrpb::teb

@@ -1,0 +1,207 @@
+// The edges (cost terms) of the band, after teb_local_planner's g2o_types. Each edge reads a few
+// band poses and intervals, laid out in its local vector x as [poses (x, y, theta)..., dts...],
+// and returns its error vector e; the objective adds w_k e_k^2 over components k. The error is
+// templated so that it runs on double and on Eigen AutoDiff scalars (for the Jacobian).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "mrpb/teb/config.hpp"
+#include "mrpb/teb/edge_math.hpp"
+#include "mrpb/teb/obstacles.hpp"
+
+namespace mrpb::teb {
+
+// Shared inputs of all edges of one optimisation round.
+struct EdgeContext {
+  const TebConfig& cfg;
+  double obstacle_weight_multiplier = 1.0;  // m of the outer loop
+};
+
+template <int Poses, int Dts, int Dim>
+struct EdgeShape {
+  static constexpr int kPoses = Poses;
+  static constexpr int kDts = Dts;
+  static constexpr int kVars = 3 * Poses + Dts;
+  static constexpr int kDim = Dim;
+  template <class T>
+  using Error = std::array<T, Dim>;
+  using Weights = std::array<double, Dim>;
+};
+
+// Velocity limits on segment i: [rho(v, -max_vel_x_backwards, max_vel_x), rho_s(omega)].
+struct VelocityEdge : EdgeShape<2, 1, 2> {
+  int i = 0;
+  std::array<int, 2> poses() const { return {i, i + 1}; }
+  std::array<int, 1> dts() const { return {i}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_max_vel_x, c.cfg.weight_max_vel_theta};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    const T v = segmentSpeed(x, x + 3, x[6], g.exact_arc_length);
+    const T w = segmentOmega(x, x + 3, x[6]);
+    return {penaltyInterval(v, -g.max_vel_x_backwards, g.max_vel_x, g.penalty_epsilon),
+            penaltySymmetric(w, g.max_vel_theta, g.penalty_epsilon)};
+  }
+};
+
+// Acceleration limits over segments i and i+1: a = 2 (v2 - v1) / (dt_i + dt_{i+1}).
+struct AccelerationEdge : EdgeShape<3, 2, 2> {
+  int i = 0;
+  std::array<int, 3> poses() const { return {i, i + 1, i + 2}; }
+  std::array<int, 2> dts() const { return {i, i + 1}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_acc_lim_x, c.cfg.weight_acc_lim_theta};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    const T& dt1 = x[9];
+    const T& dt2 = x[10];
+    const T v1 = segmentSpeed(x, x + 3, dt1, g.exact_arc_length);
+    const T v2 = segmentSpeed(x + 3, x + 6, dt2, g.exact_arc_length);
+    const T w1 = segmentOmega(x, x + 3, dt1);
+    const T w2 = segmentOmega(x + 3, x + 6, dt2);
+    const T acc = T(2.0 * (v2 - v1) / (dt1 + dt2));
+    const T alpha = T(2.0 * (w2 - w1) / (dt1 + dt2));
+    return {penaltySymmetric(acc, g.acc_lim_x, g.penalty_epsilon),
+            penaltySymmetric(alpha, g.acc_lim_theta, g.penalty_epsilon)};
+  }
+};
+
+// Acceleration from a given velocity at one end of segment i: at the start the measured robot
+// velocity, a = (v - v_start) / dt_0; at the goal the goal velocity, a = (v_goal - v) / dt.
+struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2> {
+  int i = 0;
+  bool at_start = true;
+  double v = 0.0;      // m/s, the given velocity
+  double omega = 0.0;  // rad/s
+  std::array<int, 2> poses() const { return {i, i + 1}; }
+  std::array<int, 1> dts() const { return {i}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_acc_lim_x, c.cfg.weight_acc_lim_theta};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    const T vs = segmentSpeed(x, x + 3, x[6], g.exact_arc_length);
+    const T ws = segmentOmega(x, x + 3, x[6]);
+    const double sign = at_start ? 1.0 : -1.0;
+    const T acc = T(sign * (vs - v) / x[6]);
+    const T alpha = T(sign * (ws - omega) / x[6]);
+    return {penaltySymmetric(acc, g.acc_lim_x, g.penalty_epsilon),
+            penaltySymmetric(alpha, g.acc_lim_theta, g.penalty_epsilon)};
+  }
+};
+
+// Differential-drive kinematics on segment i: [non-holonomic residual, forward drive]. TEB's
+// first component is the absolute value of the residual; its square, gradient and Gauss-Newton
+// term are the same for the signed residual used here.
+struct KinematicsEdge : EdgeShape<2, 0, 2> {
+  int i = 0;
+  std::array<int, 2> poses() const { return {i, i + 1}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_kinematics_nh, c.cfg.weight_kinematics_forward_drive};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext&) const {
+    using std::cos;
+    using std::sin;
+    const T dx = x[3] - x[0], dy = x[4] - x[1];
+    const T c1 = cos(x[2]), s1 = sin(x[2]);
+    const T nh = T((c1 + cos(x[5])) * dy - (s1 + sin(x[5])) * dx);
+    return {nh, penaltyBelow(T(dx * c1 + dy * s1), 0.0, 0.0)};
+  }
+};
+
+// Time optimality: e = dt_i.
+struct TimeOptimalEdge : EdgeShape<0, 1, 1> {
+  int i = 0;
+  std::array<int, 0> poses() const { return {}; }
+  std::array<int, 1> dts() const { return {i}; }
+  Weights weights(const EdgeContext& c) const { return {c.cfg.weight_optimaltime}; }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext&) const {
+    return {x[0]};
+  }
+};
+
+// Shortest path: e = |p_{i+1} - p_i|.
+struct ShortestPathEdge : EdgeShape<2, 0, 1> {
+  int i = 0;
+  std::array<int, 2> poses() const { return {i, i + 1}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const { return {c.cfg.weight_shortest_path}; }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext&) const {
+    return {smoothNorm(T(x[3] - x[0]), T(x[4] - x[1]))};
+  }
+};
+
+// A point obstacle at pose i (point footprint): [obstacle term with obstacle_cost_exponent,
+// inflation term], weights (w_obstacle * m, w_inflation).
+struct ObstacleEdge : EdgeShape<1, 0, 2> {
+  int i = 0;
+  Vec2 obstacle;
+  std::array<int, 1> poses() const { return {i}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_obstacle * c.obstacle_weight_multiplier, c.cfg.weight_inflation};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext& c) const {
+    using std::pow;
+    const TebConfig& g = c.cfg;
+    const T d = smoothNorm(T(x[0] - obstacle.x), T(x[1] - obstacle.y));
+    T e0 = penaltyBelow(d, g.min_obstacle_dist, g.penalty_epsilon);
+    if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0 && valueOf(e0) > 0.0) {
+      e0 = T(g.min_obstacle_dist * pow(T(e0 / g.min_obstacle_dist), g.obstacle_cost_exponent));
+    }
+    const T e1 = g.inflation_dist > g.min_obstacle_dist ? penaltyBelow(d, g.inflation_dist, 0.0)
+                                                         : T(0.0);
+    return {e0, e1};
+  }
+};
+
+// A moving disc at pose i, predicted at constant velocity to the pose's time t along the band
+// (TEB's EdgeDynamicObstacle): distance d = |p - (c + v t)| - r, terms as the static obstacle
+// without the exponent, weights (w_dynamic_obstacle * m, w_dynamic_obstacle_inflation).
+struct DynamicObstacleEdge : EdgeShape<1, 0, 2> {
+  int i = 0;
+  MovingObstacle obstacle;
+  double time = 0.0;  // s from the band start to pose i
+  std::array<int, 1> poses() const { return {i}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const {
+    return {c.cfg.weight_dynamic_obstacle * c.obstacle_weight_multiplier,
+            c.cfg.weight_dynamic_obstacle_inflation};
+  }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    const double ox = obstacle.position.x + obstacle.velocity.x * time;
+    const double oy = obstacle.position.y + obstacle.velocity.y * time;
+    const T d = T(smoothNorm(T(x[0] - ox), T(x[1] - oy)) - obstacle.radius);
+    return {penaltyBelow(d, g.min_obstacle_dist, g.penalty_epsilon),
+            penaltyBelow(d, g.dynamic_obstacle_inflation_dist, 0.0)};
+  }
+};
+
+// A via-point attracting pose i: e = |p_i - via|.
+struct ViaPointEdge : EdgeShape<1, 0, 1> {
+  int i = 0;
+  Vec2 via;
+  std::array<int, 1> poses() const { return {i}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const { return {c.cfg.weight_viapoint}; }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext&) const {
+    return {smoothNorm(T(x[0] - via.x), T(x[1] - via.y))};
+  }
+};
+
+}  // namespace mrpb::teb

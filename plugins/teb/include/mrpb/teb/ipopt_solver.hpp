@@ -1,0 +1,32 @@
+// Ipopt (interior point, MUMPS) on the band problem with the banded Gauss-Newton Hessian or a
+// limited-memory approximation. Solves are serialised process-wide: MUMPS is not re-entrant.
+#pragma once
+
+#include <memory>
+
+#include "mrpb/teb/solver.hpp"
+
+namespace mrpb::teb {
+
+struct IpoptDef {
+  bool limited_memory = false;  // hessian_approximation limited-memory instead of Gauss-Newton
+  int limited_memory_history = 6;
+  double tol = 1e-4;
+  bool warm_start_init_point = true;
+  double iteration_factor = 1.0;  // max_iter = iteration_factor * no_inner_iterations
+};
+
+class IpoptSolver final : public Solver {
+ public:
+  IpoptSolver();
+  ~IpoptSolver() override;
+  void configure(const IpoptDef& def) { def_ = def; }
+  SolveReport solve(const Problem& problem, std::vector<double>& z, int max_iterations) override;
+
+ private:
+  struct App;
+  std::unique_ptr<App> app_;
+  IpoptDef def_;
+};
+
+}  // namespace mrpb::teb

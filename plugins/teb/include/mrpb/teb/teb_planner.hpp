@@ -1,0 +1,45 @@
+// One TEB planning step as teb_local_planner_ros's computeVelocityCommands runs it with a single
+// band (TebOptimalPlanner), independent of the inner solver.
+#pragma once
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "mrpb/planner.hpp"
+#include "mrpb/teb/band.hpp"
+#include "mrpb/teb/config.hpp"
+#include "mrpb/teb/solver.hpp"
+
+namespace mrpb::teb {
+
+class TebPlanner {
+ public:
+  explicit TebPlanner(const mrpb_robot& robot) : robot_(robot) {}
+
+  void reset();
+  void setGlobalPath(const mrpb_path_view& path);
+
+  // Plans one control period: warm-starts or initialises the band, optimises it with `solver`,
+  // checks it against the costmap and writes the saturated command. Throws mrpb::NoCommand
+  // (after clearing the band) when no admissible command exists, mrpb::Error on bad input.
+  void plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs,
+            mrpb_command& cmd);
+
+  const Band& band() const { return band_; }
+  // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached.
+  std::span<const Stat> stats() const { return stats_; }
+
+ private:
+  std::vector<Pose2> planSource(const mrpb_observation& obs) const;
+  bool goalReached(const TebConfig& cfg, const mrpb_observation& obs) const;
+  void prepareBand(const TebConfig& cfg, const std::vector<Pose2>& window);
+  [[noreturn]] void fail(const std::string& why);
+
+  mrpb_robot robot_;
+  std::vector<Pose2> global_path_;
+  Band band_;
+  std::array<Stat, 7> stats_{};
+};
+
+}  // namespace mrpb::teb

@@ -1,0 +1,177 @@
+#include "mrpb/teb/ipopt_solver.hpp"
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTNLP.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+namespace mrpb::teb {
+
+namespace {
+
+// MUMPS keeps global state: one solve at a time in the process.
+std::mutex& ipoptMutex() {
+  static std::mutex m;
+  return m;
+}
+
+class BandTnlp final : public Ipopt::TNLP {
+ public:
+  BandTnlp(const Problem& problem, std::vector<double>& z, std::vector<double>& bound_multipliers)
+      : problem_(problem),
+        z_(z),
+        z_lower_(bound_multipliers),
+        lower_(problem.lowerBounds()),
+        grad_(z.size()),
+        hessian_band_(z.size() * (Problem::kBandwidth + 1)) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = static_cast<Ipopt::Index>(z_.size());
+    m = 0;
+    nnz_jac_g = 0;
+    nnz_h_lag = problem_.hessianNonZeros();
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                       Ipopt::Number*, Ipopt::Number*) override {
+    constexpr double kInfinity = 1e19;  // Ipopt's nlp_lower/upper_bound_inf default
+    for (Ipopt::Index k = 0; k < n; ++k) {
+      x_l[k] = std::isfinite(lower_[k]) ? lower_[k] : -kInfinity;
+      x_u[k] = kInfinity;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number*) override {
+    if (init_x) std::copy(z_.begin(), z_.end(), x);
+    if (init_z) {
+      const bool reuse = static_cast<Ipopt::Index>(z_lower_.size()) == n;
+      for (Ipopt::Index k = 0; k < n; ++k) {
+        z_L[k] = reuse ? z_lower_[k] : 0.0;
+        z_U[k] = 0.0;
+      }
+    }
+    return !init_lambda;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    obj_value = problem_.evaluate(x, nullptr, nullptr);
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
+                   Ipopt::Number* grad_f) override {
+    problem_.evaluate(x, grad_f, nullptr);
+    return std::all_of(grad_f, grad_f + n, [](double g) { return std::isfinite(g); });
+  }
+
+  bool eval_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Number*) override {
+    return true;
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index,
+                  Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
+    return true;
+  }
+
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      problem_.hessianStructure(iRow, jCol);
+      return true;
+    }
+    problem_.evaluate(x, grad_.data(), hessian_band_.data());
+    problem_.packHessian(hessian_band_.data(), values);
+    for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] *= obj_factor;
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number*, Ipopt::Index,
+                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    z_.assign(x, x + n);
+    z_lower_.assign(z_L, z_L + n);
+    objective_ = obj_value;
+  }
+
+  double objective() const { return objective_; }
+
+ private:
+  const Problem& problem_;
+  std::vector<double>& z_;
+  std::vector<double>& z_lower_;
+  std::vector<double> lower_;
+  std::vector<double> grad_;
+  std::vector<double> hessian_band_;
+  double objective_ = 0.0;
+};
+
+bool usable(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+    case Ipopt::Feasible_Point_Found:
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+struct IpoptSolver::App {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  std::vector<double> bound_multipliers;
+};
+
+IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
+  Ipopt::OptionsList& o = *app_->app->Options();
+  o.SetStringValue("sb", "yes");
+  o.SetIntegerValue("print_level", 0);
+  o.SetStringValue("mu_strategy", "adaptive");
+  std::istringstream no_option_file;  // never read an ipopt.opt from the working directory
+  app_->app->Initialize(no_option_file);
+}
+
+IpoptSolver::~IpoptSolver() = default;
+
+SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z,
+                               int max_iterations) {
+  Ipopt::OptionsList& o = *app_->app->Options();
+  o.SetIntegerValue("max_iter",
+                    std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
+  o.SetNumericValue("tol", def_.tol);
+  o.SetStringValue("hessian_approximation", def_.limited_memory ? "limited-memory" : "exact");
+  o.SetIntegerValue("limited_memory_max_history", def_.limited_memory_history);
+  o.SetStringValue("warm_start_init_point", def_.warm_start_init_point ? "yes" : "no");
+
+  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(problem, z, app_->bound_multipliers);
+  Ipopt::ApplicationReturnStatus status;
+  {
+    std::lock_guard<std::mutex> lock(ipoptMutex());
+    status = app_->app->OptimizeTNLP(tnlp);
+  }
+  SolveReport r;
+  r.status = static_cast<int>(status);
+  r.ok = usable(status) && std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
+  r.objective = tnlp->objective();
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->app->Statistics();
+  r.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  return r;
+}
+
+}  // namespace mrpb::teb

@@ -1,0 +1,216 @@
+#include "mrpb/teb/problem.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "mrpb/error.hpp"
+
+namespace mrpb::teb {
+
+namespace {
+
+int poseVariable(int i) { return 4 * i - 3; }
+int dtVariable(int i) { return 4 * i; }
+
+}  // namespace
+
+Problem::Problem(const TebConfig& cfg, const Band& band, const ProblemInputs& in,
+                 double weight_multiplier)
+    : cfg_(cfg), ctx_{cfg, weight_multiplier}, n_(band.size()) {
+  if (n_ < 3 || band.dts.size() + 1 != band.poses.size()) {
+    throw Error("teb problem: the band needs at least 3 poses and one interval between each");
+  }
+  start_ = band.poses.front();
+  goal_ = band.poses.back();
+  buildMotionEdges(in.start_velocity);
+  buildObstacleEdges(band, in);
+  buildViaPointEdges(band, in.via_points);
+}
+
+void Problem::buildMotionEdges(const Twist2& start_velocity) {
+  for (int i = 0; i < n_ - 1; ++i) {
+    velocity_.push_back(VelocityEdge{{}, i});
+    kinematics_.push_back(KinematicsEdge{{}, i});
+    time_optimal_.push_back(TimeOptimalEdge{{}, i});
+    if (cfg_.weight_shortest_path > 0.0) shortest_path_.push_back(ShortestPathEdge{{}, i});
+  }
+  for (int i = 0; i < n_ - 2; ++i) acceleration_.push_back(AccelerationEdge{{}, i});
+  boundary_acceleration_.push_back(BoundaryAccelerationEdge{
+      {}, 0, /*at_start=*/true, start_velocity.v, start_velocity.omega});
+  if (!cfg_.free_goal_vel) {
+    boundary_acceleration_.push_back(
+        BoundaryAccelerationEdge{{}, n_ - 2, /*at_start=*/false, 0.0, 0.0});
+  }
+}
+
+void Problem::buildObstacleEdges(const Band& band, const ProblemInputs& in) {
+  const AssociationDef def{cfg_.min_obstacle_dist, cfg_.obstacle_association_force_inclusion_factor,
+                           cfg_.obstacle_association_cutoff_factor};
+  for (const ObstacleLink& link : associateObstacles(band, in.obstacles, def)) {
+    obstacle_.push_back(ObstacleEdge{{}, link.pose, in.obstacles[link.obstacle]});
+  }
+  if (!cfg_.include_dynamic_obstacles) return;
+  for (const MovingObstacle& m : in.moving) {
+    double time = band.dts[0];
+    for (int i = 1; i < n_ - 1; ++i) {
+      dynamic_obstacle_.push_back(DynamicObstacleEdge{{}, i, m, time});
+      time += band.dts[i];
+    }
+  }
+}
+
+void Problem::buildViaPointEdges(const Band& band, std::span<const Vec2> via_points) {
+  for (const Vec2& via : via_points) {
+    int nearest = 0;
+    double best = std::numeric_limits<double>::max();
+    for (int i = 0; i < n_; ++i) {
+      const double d = std::hypot(band.poses[i].x - via.x, band.poses[i].y - via.y);
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
+    }
+    // As TEB with unordered via-points: behind the goal moves to the pose before it; at or
+    // before the start is skipped.
+    nearest = std::min(nearest, n_ - 2);
+    if (nearest < 1) continue;
+    via_point_.push_back(ViaPointEdge{{}, nearest, via});
+  }
+}
+
+std::vector<double> Problem::variables(const Band& band) const {
+  std::vector<double> z(numVariables());
+  for (int i = 0; i < n_ - 1; ++i) z[dtVariable(i)] = band.dts[i];
+  for (int i = 1; i < n_ - 1; ++i) {
+    const Pose2& p = band.poses[i];
+    z[poseVariable(i)] = p.x;
+    z[poseVariable(i) + 1] = p.y;
+    z[poseVariable(i) + 2] = p.theta;
+  }
+  return z;
+}
+
+std::vector<double> Problem::lowerBounds() const {
+  std::vector<double> lb(numVariables(), -std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n_ - 1; ++i) lb[dtVariable(i)] = cfg_.dt_min;
+  return lb;
+}
+
+void Problem::store(const double* z, Band& band) const {
+  band.poses.resize(n_);
+  band.dts.resize(n_ - 1);
+  band.poses.front() = start_;
+  band.poses.back() = goal_;
+  for (int i = 0; i < n_ - 1; ++i) band.dts[i] = z[dtVariable(i)];
+  for (int i = 1; i < n_ - 1; ++i) {
+    const double* s = z + poseVariable(i);
+    band.poses[i] = {s[0], s[1], normalizeAngle(s[2])};
+  }
+}
+
+template <class E>
+void Problem::gather(const E& edge, const double* z, double* x, int* index) const {
+  int k = 0;
+  for (int p : edge.poses()) {
+    const bool fixed = p == 0 || p == n_ - 1;
+    const Pose2& f = p == 0 ? start_ : goal_;
+    for (int c = 0; c < 3; ++c, ++k) {
+      index[k] = fixed ? -1 : poseVariable(p) + c;
+      x[k] = fixed ? (c == 0 ? f.x : c == 1 ? f.y : f.theta) : z[index[k]];
+    }
+  }
+  for (int t : edge.dts()) {
+    index[k] = dtVariable(t);
+    x[k] = z[index[k]];
+    ++k;
+  }
+}
+
+template <class E>
+double Problem::accumulate(const std::vector<E>& edges, const double* z, double* grad,
+                           double* hessian_band) const {
+  constexpr int N = E::kVars;
+  constexpr int kStride = kBandwidth + 1;
+  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  double f = 0.0;
+  double x[N];
+  int index[N];
+  for (const E& edge : edges) {
+    gather(edge, z, x, index);
+    const typename E::Weights w = edge.weights(ctx_);
+    if (grad == nullptr) {
+      const auto e = edge.template error<double>(x, ctx_);
+      for (int d = 0; d < E::kDim; ++d) f += w[d] * e[d] * e[d];
+      continue;
+    }
+    Ad xa[N];
+    for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
+    const auto e = edge.template error<Ad>(xa, ctx_);
+    for (int d = 0; d < E::kDim; ++d) {
+      const double ed = e[d].value();
+      if (ed == 0.0 && e[d].derivatives().isZero(0.0)) continue;
+      const auto& jac = e[d].derivatives();
+      f += w[d] * ed * ed;
+      for (int k = 0; k < N; ++k) {
+        if (index[k] < 0) continue;
+        grad[index[k]] += 2.0 * w[d] * ed * jac[k];
+        if (hessian_band == nullptr) continue;
+        for (int l = 0; l < N; ++l) {
+          if (index[l] < 0 || index[l] > index[k]) continue;
+          hessian_band[index[k] * kStride + index[k] - index[l]] += 2.0 * w[d] * jac[k] * jac[l];
+        }
+      }
+    }
+  }
+  return f;
+}
+
+double Problem::evaluate(const double* z, double* grad, double* hessian_band) const {
+  const int nv = numVariables();
+  if (grad != nullptr) std::fill(grad, grad + nv, 0.0);
+  if (hessian_band != nullptr) std::fill(hessian_band, hessian_band + nv * (kBandwidth + 1), 0.0);
+  double f = 0.0;
+  f += accumulate(velocity_, z, grad, hessian_band);
+  f += accumulate(acceleration_, z, grad, hessian_band);
+  f += accumulate(boundary_acceleration_, z, grad, hessian_band);
+  f += accumulate(kinematics_, z, grad, hessian_band);
+  f += accumulate(time_optimal_, z, grad, hessian_band);
+  f += accumulate(shortest_path_, z, grad, hessian_band);
+  f += accumulate(obstacle_, z, grad, hessian_band);
+  f += accumulate(dynamic_obstacle_, z, grad, hessian_band);
+  f += accumulate(via_point_, z, grad, hessian_band);
+  return f;
+}
+
+int Problem::hessianNonZeros() const {
+  int nnz = 0;
+  for (int r = 0; r < numVariables(); ++r) nnz += std::min(r, kBandwidth) + 1;
+  return nnz;
+}
+
+void Problem::hessianStructure(int* rows, int* cols) const {
+  int k = 0;
+  for (int r = 0; r < numVariables(); ++r) {
+    for (int c = std::max(0, r - kBandwidth); c <= r; ++c, ++k) {
+      rows[k] = r;
+      cols[k] = c;
+    }
+  }
+}
+
+void Problem::packHessian(const double* hessian_band, double* values) const {
+  int k = 0;
+  for (int r = 0; r < numVariables(); ++r) {
+    for (int c = std::max(0, r - kBandwidth); c <= r; ++c) {
+      values[k++] = hessian_band[r * (kBandwidth + 1) + r - c];
+    }
+  }
+}
+
+int Problem::edgeCount() const {
+  return static_cast<int>(velocity_.size() + acceleration_.size() + boundary_acceleration_.size() +
+                          kinematics_.size() + time_optimal_.size() + shortest_path_.size() +
+                          obstacle_.size() + dynamic_obstacle_.size() + via_point_.size());
+}
+
+}  // namespace mrpb::teb
