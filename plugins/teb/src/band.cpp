@@ -28,8 +28,8 @@ double estimateDeltaT(const Pose2& a, const Pose2& b, double max_vel_x, double m
 namespace {
 
 void appendPose(Band& band, const Pose2& p, const BandInitDef& def) {
-  band.dts.push_back(estimateDeltaT(band.poses.back(), p, def.max_vel_x, def.max_vel_theta,
-                                    def.dt_min));
+  band.dts.push_back(
+      estimateDeltaT(band.poses.back(), p, def.max_vel_x, def.max_vel_theta, def.dt_min));
   band.poses.push_back(p);
 }
 
@@ -40,9 +40,8 @@ Band initBandFromPlan(std::span<const Pose2> plan, const BandInitDef& def) {
   const Pose2& start = plan.front();
   const Pose2& goal = plan.back();
   const bool backwards =
-      def.allow_backwards && (goal.x - start.x) * std::cos(start.theta) +
-                                     (goal.y - start.y) * std::sin(start.theta) <
-                                 0.0;
+      def.allow_backwards &&
+      (goal.x - start.x) * std::cos(start.theta) + (goal.y - start.y) * std::sin(start.theta) < 0.0;
   Band band;
   band.poses.push_back(start);
   for (std::size_t i = 1; i + 1 < plan.size(); ++i) {
@@ -53,7 +52,8 @@ Band initBandFromPlan(std::span<const Pose2> plan, const BandInitDef& def) {
     }
     appendPose(band, p, def);
   }
-  while (band.size() < def.min_samples - 1) appendPose(band, averagePose(band.poses.back(), goal), def);
+  while (band.size() < def.min_samples - 1)
+    appendPose(band, averagePose(band.poses.back(), goal), def);
   appendPose(band, goal, def);
   return band;
 }

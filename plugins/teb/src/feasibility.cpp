@@ -71,7 +71,8 @@ bool bandFeasible(const mrpb_costmap_view& costmap, const Band& band, double rad
     const double step = distance(p, q);
     // TEB's min_resolution_collision_check_angular default is pi.
     const int extra = std::max(static_cast<int>(std::ceil(std::abs(dtheta) / std::numbers::pi)),
-                               static_cast<int>(std::ceil(step / inscribed))) - 1;
+                               static_cast<int>(std::ceil(step / inscribed))) -
+                      1;
     for (int s = 1; s <= extra; ++s) {
       const double f = static_cast<double>(s) / (extra + 1);
       const Pose2 mid{p.x + f * (q.x - p.x), p.y + f * (q.y - p.y),

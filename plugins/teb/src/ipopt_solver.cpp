@@ -21,8 +21,10 @@ std::mutex& ipoptMutex() {
 
 class BandTnlp final : public Ipopt::TNLP {
  public:
-  BandTnlp(const Problem& problem, std::vector<double>& z, std::vector<double>& bound_multipliers)
+  BandTnlp(const Problem& problem, std::vector<double>& z, std::vector<double>& bound_multipliers,
+           double damping)
       : problem_(problem),
+        damping_(damping),
         z_(z),
         z_lower_(bound_multipliers),
         lower_(problem.lowerBounds()),
@@ -50,7 +52,7 @@ class BandTnlp final : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool,
                           Ipopt::Number*) override {
     if (init_x) std::copy(z_.begin(), z_.end(), x);
     if (init_z) {
@@ -60,7 +62,7 @@ class BandTnlp final : public Ipopt::TNLP {
         z_U[k] = 0.0;
       }
     }
-    return !init_lambda;
+    return true;  // m = 0: there are no constraint multipliers to set
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
@@ -68,8 +70,7 @@ class BandTnlp final : public Ipopt::TNLP {
     return std::isfinite(obj_value);
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
-                   Ipopt::Number* grad_f) override {
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
     problem_.evaluate(x, grad_f, nullptr);
     return std::all_of(grad_f, grad_f + n, [](double g) { return std::isfinite(g); });
   }
@@ -91,6 +92,11 @@ class BandTnlp final : public Ipopt::TNLP {
       return true;
     }
     problem_.evaluate(x, grad_.data(), hessian_band_.data());
+    // Levenberg-Marquardt damping, as g2o adds lambda I: the Gauss-Newton model is singular
+    // along directions where every penalty sits in its dead zone.
+    for (std::size_t r = 0; r < z_.size(); ++r) {
+      hessian_band_[r * (Problem::kBandwidth + 1)] += damping_;
+    }
     problem_.packHessian(hessian_band_.data(), values);
     for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] *= obj_factor;
     return true;
@@ -109,6 +115,7 @@ class BandTnlp final : public Ipopt::TNLP {
 
  private:
   const Problem& problem_;
+  double damping_;
   std::vector<double>& z_;
   std::vector<double>& z_lower_;
   std::vector<double> lower_;
@@ -149,17 +156,17 @@ IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
 
 IpoptSolver::~IpoptSolver() = default;
 
-SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z,
-                               int max_iterations) {
+SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, int max_iterations) {
   Ipopt::OptionsList& o = *app_->app->Options();
-  o.SetIntegerValue("max_iter",
-                    std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
+  o.SetIntegerValue(
+      "max_iter",
+      std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
   o.SetNumericValue("tol", def_.tol);
   o.SetStringValue("hessian_approximation", def_.limited_memory ? "limited-memory" : "exact");
   o.SetIntegerValue("limited_memory_max_history", def_.limited_memory_history);
   o.SetStringValue("warm_start_init_point", def_.warm_start_init_point ? "yes" : "no");
 
-  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(problem, z, app_->bound_multipliers);
+  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(problem, z, app_->bound_multipliers, def_.damping);
   Ipopt::ApplicationReturnStatus status;
   {
     std::lock_guard<std::mutex> lock(ipoptMutex());
@@ -167,7 +174,8 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z,
   }
   SolveReport r;
   r.status = static_cast<int>(status);
-  r.ok = usable(status) && std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
+  r.ok =
+      usable(status) && std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
   r.objective = tnlp->objective();
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->app->Statistics();
   r.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;

@@ -36,10 +36,10 @@ nlopt::algorithm algorithmOf(NloptAlgorithm a) {
 
 }  // namespace
 
-SolveReport NloptSolver::solve(const Problem& problem, std::vector<double>& z,
-                               int max_iterations) {
+SolveReport NloptSolver::solve(const Problem& problem, std::vector<double>& z, int max_iterations) {
   const unsigned n = static_cast<unsigned>(z.size());
-  const int max_eval = std::max(1, static_cast<int>(std::lround(def_.evaluation_factor * max_iterations)));
+  const int max_eval =
+      std::max(1, static_cast<int>(std::lround(def_.evaluation_factor * max_iterations)));
   nlopt::opt opt(algorithmOf(def_.algorithm), n);
   opt.set_lower_bounds(problem.lowerBounds());
   opt.set_maxeval(max_eval);

@@ -44,7 +44,8 @@ double circularMean(const std::vector<double>& angles) {
 double localGoalYaw(const std::vector<Pose2>& plan, int goal_idx) {
   constexpr int kAverage = 3;
   const int n = static_cast<int>(plan.size());
-  if (goal_idx > n - kAverage - 2) return goal_idx >= n - 1 ? plan[goal_idx].theta : plan.back().theta;
+  if (goal_idx > n - kAverage - 2)
+    return goal_idx >= n - 1 ? plan[goal_idx].theta : plan.back().theta;
   const int count = std::min(kAverage, n - goal_idx - 1);
   std::vector<double> bearings;
   Pose2 from = plan[goal_idx];
@@ -65,7 +66,8 @@ void prunePlan(std::vector<Pose2>& plan, const Pose2& robot, double prune_distan
   if (it != plan.end()) plan.erase(plan.begin(), it);
 }
 
-PlanWindow planWindow(const std::vector<Pose2>& plan, const Pose2& robot, const PlanWindowDef& def) {
+PlanWindow planWindow(const std::vector<Pose2>& plan, const Pose2& robot,
+                      const PlanWindowDef& def) {
   const double dist_threshold = 0.85 * def.costmap_half_size;
   double sq_dist = 0.0;
   int i = nearestIndex(plan, robot, sq_dist);

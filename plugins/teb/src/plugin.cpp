@@ -19,6 +19,7 @@ struct IpoptTraits {
       "Gauss-Newton Hessian.";
   struct Params : TebConfig {
     std::string hessian = "gauss_newton";
+    double damping = 1.0;
     int limited_memory_history = 6;
     double tol = 1e-4;
     bool warm_start_init_point = true;
@@ -30,6 +31,8 @@ struct IpoptTraits {
     static const ParamSchema<Params> s = tebSchema<Params>(
         S::choice("ipopt.hessian", &Params::hessian, {"gauss_newton", "limited_memory"},
                   "Hessian model: the Gauss-Newton sum of g2o's LM, or L-BFGS updates."),
+        S::real("ipopt.damping", &Params::damping, 0.0, 1e6, "",
+                "Levenberg-Marquardt lambda added to the Gauss-Newton Hessian diagonal."),
         S::integer("ipopt.limited_memory_history", &Params::limited_memory_history, 1, 100, "",
                    "History of the limited-memory Hessian."),
         S::real("ipopt.tol", &Params::tol, 1e-12, 1.0, "", "Ipopt's convergence tolerance."),
@@ -40,7 +43,7 @@ struct IpoptTraits {
     return s;
   }
   static void configure(Solver& solver, const Params& p) {
-    solver.configure({p.hessian == "limited_memory", p.limited_memory_history, p.tol,
+    solver.configure({p.hessian == "limited_memory", p.damping, p.limited_memory_history, p.tol,
                       p.warm_start_init_point, p.iteration_factor});
   }
 };

@@ -35,8 +35,8 @@ void Problem::buildMotionEdges(const Twist2& start_velocity) {
     if (cfg_.weight_shortest_path > 0.0) shortest_path_.push_back(ShortestPathEdge{{}, i});
   }
   for (int i = 0; i < n_ - 2; ++i) acceleration_.push_back(AccelerationEdge{{}, i});
-  boundary_acceleration_.push_back(BoundaryAccelerationEdge{
-      {}, 0, /*at_start=*/true, start_velocity.v, start_velocity.omega});
+  boundary_acceleration_.push_back(
+      BoundaryAccelerationEdge{{}, 0, /*at_start=*/true, start_velocity.v, start_velocity.omega});
   if (!cfg_.free_goal_vel) {
     boundary_acceleration_.push_back(
         BoundaryAccelerationEdge{{}, n_ - 2, /*at_start=*/false, 0.0, 0.0});

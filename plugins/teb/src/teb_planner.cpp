@@ -48,7 +48,8 @@ std::vector<MovingObstacle> movingObstacles(const mrpb_observation& obs) {
 
 SaturationLimits limitsOf(const TebConfig& cfg, const mrpb_robot& robot) {
   const double trans = cfg.max_vel_trans > 0.0 ? cfg.max_vel_trans : cfg.max_vel_x;
-  return {std::min(cfg.max_vel_x, robot.max_vx), std::max(0.0, std::min(cfg.max_vel_x_backwards, -robot.min_vx)),
+  return {std::min(cfg.max_vel_x, robot.max_vx),
+          std::max(0.0, std::min(cfg.max_vel_x_backwards, -robot.min_vx)),
           std::min(cfg.max_vel_theta, robot.max_omega), std::min(trans, robot.max_vx),
           cfg.use_proportional_saturation};
 }
@@ -101,10 +102,9 @@ void TebPlanner::prepareBand(const TebConfig& cfg, const std::vector<Pose2>& win
     }
   }
   if (band_.empty()) {
-    band_ = initBandFromPlan(window, {cfg.max_vel_x, cfg.max_vel_theta,
-                                      cfg.global_plan_overwrite_orientation,
-                                      cfg.allow_init_with_backwards_motion, cfg.min_samples,
-                                      cfg.dt_min});
+    band_ = initBandFromPlan(
+        window, {cfg.max_vel_x, cfg.max_vel_theta, cfg.global_plan_overwrite_orientation,
+                 cfg.allow_init_with_backwards_motion, cfg.min_samples, cfg.dt_min});
   }
 }
 
@@ -131,10 +131,10 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   prunePlan(plan, robot, cfg.global_plan_prune_distance);
   const mrpb_costmap_view& costmap = obs.local_costmap;
   const double half_size = 0.5 * std::max(costmap.width, costmap.height) * costmap.resolution;
-  const PlanWindow window = planWindow(plan, robot,
-                                       {cfg.global_plan_prune_distance,
-                                        cfg.max_global_plan_lookahead_dist, half_size,
-                                        cfg.global_plan_overwrite_orientation});
+  const PlanWindow window =
+      planWindow(plan, robot,
+                 {cfg.global_plan_prune_distance, cfg.max_global_plan_lookahead_dist, half_size,
+                  cfg.global_plan_overwrite_orientation});
   prepareBand(cfg, window.poses);
 
   const std::vector<Vec2> via = viaPoints(window.poses, cfg.global_plan_viapoint_sep);

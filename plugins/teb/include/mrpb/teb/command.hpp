@@ -14,11 +14,11 @@ namespace mrpb::teb {
 std::optional<Twist2> extractCommand(const Band& band, const TebConfig& cfg);
 
 struct SaturationLimits {
-  double max_vel_x = 0.55;            // m/s
-  double max_vel_x_backwards = 0.2;   // m/s, 0 forbids reversing
-  double max_vel_theta = 0.3;         // rad/s
-  double max_vel_trans = 0.55;        // m/s
-  bool proportional = false;          // scale both by the smaller ratio
+  double max_vel_x = 0.55;           // m/s
+  double max_vel_x_backwards = 0.2;  // m/s, 0 forbids reversing
+  double max_vel_theta = 0.3;        // rad/s
+  double max_vel_trans = 0.55;       // m/s
+  bool proportional = false;         // scale both by the smaller ratio
 };
 
 // Clamps each component by its own ratio (or both by the smaller one), then |v| by

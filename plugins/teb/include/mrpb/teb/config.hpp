@@ -29,12 +29,12 @@ struct TebConfig {
 
   // Robot (TEB's own limits; the MRPB file's values, below the paper's Table I for
   // max_vel_theta and acc_lim_x).
-  double max_vel_x = 0.55;            // m/s
-  double max_vel_x_backwards = 0.2;   // m/s
-  double max_vel_theta = 0.3;         // rad/s
-  double max_vel_trans = 0.0;         // m/s, 0 = max_vel_x
-  double acc_lim_x = 0.3;             // m/s^2
-  double acc_lim_theta = 0.5;         // rad/s^2
+  double max_vel_x = 0.55;           // m/s
+  double max_vel_x_backwards = 0.2;  // m/s
+  double max_vel_theta = 0.3;        // rad/s
+  double max_vel_trans = 0.0;        // m/s, 0 = max_vel_x
+  double acc_lim_x = 0.3;            // m/s^2
+  double acc_lim_theta = 0.5;        // rad/s^2
   bool use_proportional_saturation = false;
 
   // Obstacles (footprint model: point).
@@ -42,7 +42,7 @@ struct TebConfig {
   double inflation_dist = 0.6;     // m
   bool include_costmap_obstacles = true;
   double costmap_obstacles_behind_robot_dist = 1.5;  // m
-  int obstacle_poses_affected = 15;  // legacy association only; kept for the schema
+  int obstacle_poses_affected = 15;                  // legacy association only; kept for the schema
   double obstacle_association_force_inclusion_factor = 1.5;
   double obstacle_association_cutoff_factor = 5.0;
   bool include_dynamic_obstacles = true;

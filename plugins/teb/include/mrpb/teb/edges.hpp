@@ -161,8 +161,8 @@ struct ObstacleEdge : EdgeShape<1, 0, 2> {
     if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0 && valueOf(e0) > 0.0) {
       e0 = T(g.min_obstacle_dist * pow(T(e0 / g.min_obstacle_dist), g.obstacle_cost_exponent));
     }
-    const T e1 = g.inflation_dist > g.min_obstacle_dist ? penaltyBelow(d, g.inflation_dist, 0.0)
-                                                         : T(0.0);
+    const T e1 =
+        g.inflation_dist > g.min_obstacle_dist ? penaltyBelow(d, g.inflation_dist, 0.0) : T(0.0);
     return {e0, e1};
   }
 };

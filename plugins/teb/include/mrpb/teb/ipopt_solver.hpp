@@ -10,6 +10,7 @@ namespace mrpb::teb {
 
 struct IpoptDef {
   bool limited_memory = false;  // hessian_approximation limited-memory instead of Gauss-Newton
+  double damping = 1.0;         // lambda added to the Gauss-Newton diagonal (LM damping)
   int limited_memory_history = 6;
   double tol = 1e-4;
   bool warm_start_init_point = true;

@@ -12,8 +12,8 @@
 namespace mrpb::teb {
 
 struct MovingObstacle {
-  Vec2 position;  // m, map frame, at the planning time
-  Vec2 velocity;  // m/s, map frame
+  Vec2 position;        // m, map frame, at the planning time
+  Vec2 velocity;        // m/s, map frame
   double radius = 0.0;  // m
 };
 
@@ -23,7 +23,7 @@ std::vector<Vec2> costmapObstacles(const mrpb_costmap_view& costmap, const Pose2
                                    double behind_robot_dist);
 
 struct AssociationDef {
-  double min_obstacle_dist = 0.4;     // m
+  double min_obstacle_dist = 0.4;  // m
   double force_inclusion_factor = 1.5;
   double cutoff_factor = 5.0;
 };

@@ -12,9 +12,9 @@ namespace mrpb::teb {
 
 struct OptimizeReport {
   bool ok = false;
-  int status = 0;        // the inner solver's code of the last round
-  int iterations = 0;    // summed over rounds
-  double objective = 0;  // f after the last round, with its weights
+  int status = 0;          // the inner solver's code of the last round
+  int iterations = 0;      // summed over rounds
+  double objective = 0;    // f after the last round, with its weights
   int obstacle_edges = 0;  // of the last round
 };
 

@@ -19,7 +19,7 @@
 namespace mrpb::teb {
 
 struct ProblemInputs {
-  std::span<const Vec2> obstacles;        // static point obstacles
+  std::span<const Vec2> obstacles;         // static point obstacles
   std::span<const MovingObstacle> moving;  // used when include_dynamic_obstacles
   std::span<const Vec2> via_points;
   Twist2 start_velocity;  // measured, body frame

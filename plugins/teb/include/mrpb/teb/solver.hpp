@@ -19,8 +19,7 @@ class Solver {
   virtual ~Solver() = default;
   // `z` holds the start point and receives the result; `max_iterations` is the per-round budget
   // (TEB's no_inner_iterations).
-  virtual SolveReport solve(const Problem& problem, std::vector<double>& z,
-                            int max_iterations) = 0;
+  virtual SolveReport solve(const Problem& problem, std::vector<double>& z, int max_iterations) = 0;
 };
 
 }  // namespace mrpb::teb

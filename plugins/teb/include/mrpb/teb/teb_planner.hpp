@@ -23,8 +23,7 @@ class TebPlanner {
   // Plans one control period: warm-starts or initialises the band, optimises it with `solver`,
   // checks it against the costmap and writes the saturated command. Throws mrpb::NoCommand
   // (after clearing the band) when no admissible command exists, mrpb::Error on bad input.
-  void plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs,
-            mrpb_command& cmd);
+  void plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs, mrpb_command& cmd);
 
   const Band& band() const { return band_; }
   // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached.

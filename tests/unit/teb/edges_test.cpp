@@ -1,0 +1,152 @@
+// Each edge's error against hand-computed values, and its AutoDiff Jacobian against central
+// finite differences.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "mrpb/teb/edges.hpp"
+
+namespace mrpb::teb {
+namespace {
+
+template <class E>
+std::array<double, E::kDim> errorOf(const E& edge, const std::array<double, E::kVars>& x,
+                                    const EdgeContext& c) {
+  return edge.template error<double>(x.data(), c);
+}
+
+// The AutoDiff Jacobian equals the central difference quotient at x (away from kinks).
+template <class E>
+void expectJacobianMatches(const E& edge, const std::array<double, E::kVars>& x,
+                           const EdgeContext& c) {
+  constexpr int N = E::kVars;
+  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  std::array<Ad, N> xa;
+  for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
+  const auto e = edge.template error<Ad>(xa.data(), c);
+  constexpr double h = 1e-6;
+  for (int k = 0; k < N; ++k) {
+    auto xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    const auto ep = errorOf(edge, xp, c), em = errorOf(edge, xm, c);
+    for (int d = 0; d < E::kDim; ++d) {
+      const double fd = (ep[d] - em[d]) / (2 * h);
+      EXPECT_NEAR(e[d].derivatives()[k], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+          << "component " << d << ", variable " << k;
+      EXPECT_DOUBLE_EQ(e[d].value(), errorOf(edge, x, c)[d]);
+    }
+  }
+}
+
+class EdgesTest : public ::testing::Test {
+ protected:
+  TebConfig cfg;  // MRPB defaults: eps 0.1, max_vel_x 0.55, backwards 0.2, theta 0.3, ...
+  EdgeContext ctx{cfg, 1.0};
+};
+
+TEST_F(EdgesTest, VelocityPenalisesSpeedAndTurnRateBeyondTheMargins) {
+  const VelocityEdge e{{}, 0};
+  // v = 0.3 / 0.5 * g(30) = 0.6 * 30/31, above 0.55 - 0.1; omega = 0.2 / 0.5 = 0.4 > 0.3 - 0.1.
+  const std::array<double, 7> x{0, 0, 0, 0.3, 0, 0.2, 0.5};
+  const auto err = errorOf(e, x, ctx);
+  EXPECT_NEAR(err[0], 0.6 * 30.0 / 31.0 - 0.45, 1e-9);
+  EXPECT_NEAR(err[1], 0.4 - 0.2, 1e-9);
+  EXPECT_EQ(e.weights(ctx)[0], 2.0);
+  EXPECT_EQ(e.weights(ctx)[1], 1.0);
+  // Backwards at 0.3 m/s: below -0.2 + 0.1.
+  const auto back = errorOf(e, {0, 0, 0, -0.15, 0, 0, 0.5}, ctx);
+  EXPECT_NEAR(back[0], -0.1 + 0.3 * 15.0 / 16.0, 1e-9);
+  EXPECT_EQ(back[1], 0.0);
+  expectJacobianMatches(e, {0.1, -0.2, 0.3, 0.45, 0.05, 0.9, 0.4}, ctx);
+  expectJacobianMatches(e, {0.0, 0.0, 3.0, -0.3, 0.1, -3.0, 0.3}, ctx);  // yaw wraps
+}
+
+TEST_F(EdgesTest, AccelerationUsesTheMeanOfBothIntervals) {
+  const AccelerationEdge e{{}, 0};
+  const std::array<double, 11> x{0, 0, 0, 0.2, 0, 0, 0.5, 0, 0.3, 0.5, 0.5};
+  const auto err = errorOf(e, x, ctx);
+  const double v1 = 0.4 * 20.0 / 21.0, v2 = 0.6 * 30.0 / 31.0;
+  EXPECT_NEAR(err[0], 2.0 * (v2 - v1) / 1.0 - 0.2, 1e-9);  // acc_lim_x 0.3 - eps
+  EXPECT_NEAR(err[1], 2.0 * 0.6 / 1.0 - 0.4, 1e-9);        // acc_lim_theta 0.5 - eps
+  expectJacobianMatches(e, {0, 0, 0.1, 0.25, 0.05, 0.3, 0.4, 0.2, 0.9, 0.3, 0.45}, ctx);
+}
+
+TEST_F(EdgesTest, BoundaryAccelerationStartsFromTheRobotAndStopsAtTheGoal) {
+  const std::array<double, 7> x{0, 0, 0, 0.3, 0, 0, 0.5};
+  const double vs = 0.6 * 30.0 / 31.0;
+  const BoundaryAccelerationEdge start{{}, 0, true, 0.1, 0.0};
+  EXPECT_NEAR(errorOf(start, x, ctx)[0], (vs - 0.1) / 0.5 - 0.2, 1e-9);
+  const BoundaryAccelerationEdge goal{{}, 3, false, 0.0, 0.0};
+  EXPECT_NEAR(errorOf(goal, x, ctx)[0], vs / 0.5 - 0.2, 1e-9);
+  EXPECT_EQ(goal.poses()[0], 3);
+  EXPECT_EQ(goal.dts()[0], 3);
+  expectJacobianMatches(start, {0, 0, 0.2, 0.2, 0.1, 0.5, 0.35}, ctx);
+  expectJacobianMatches(goal, {0, 0, 0.2, 0.2, 0.1, 0.5, 0.35}, ctx);
+}
+
+TEST_F(EdgesTest, KinematicsMeasuresTheNonHolonomicResidualAndReversing) {
+  const KinematicsEdge e{{}, 0};
+  const auto err = errorOf(e, {0, 0, 0, 1, 0.5, 0.4}, ctx);
+  EXPECT_NEAR(err[0], (1 + std::cos(0.4)) * 0.5 - std::sin(0.4), 1e-9);
+  EXPECT_EQ(err[1], 0.0);
+  const auto back = errorOf(e, {0, 0, 0, -0.5, 0, 0}, ctx);
+  EXPECT_EQ(back[0], 0.0);
+  EXPECT_NEAR(back[1], 0.5, 1e-9);
+  EXPECT_EQ(e.weights(ctx)[0], 1000.0);
+  expectJacobianMatches(e, {0.1, 0.2, 0.3, 0.8, 0.6, 0.7}, ctx);
+  expectJacobianMatches(e, {0.1, 0.2, 0.3, -0.8, -0.1, 0.2}, ctx);
+}
+
+TEST_F(EdgesTest, TimeOptimalAndShortestPath) {
+  EXPECT_EQ(errorOf(TimeOptimalEdge{{}, 2}, {0.7}, ctx)[0], 0.7);
+  EXPECT_NEAR(errorOf(ShortestPathEdge{{}, 0}, {1, 1, 0, 4, 5, 0}, ctx)[0], 5.0, 1e-9);
+  expectJacobianMatches(TimeOptimalEdge{{}, 0}, {0.3}, ctx);
+  expectJacobianMatches(ShortestPathEdge{{}, 0}, {1, 1, 0, 4, 5, 0}, ctx);
+}
+
+TEST_F(EdgesTest, ObstacleAppliesTheCostExponentAndInflation) {
+  const ObstacleEdge e{{}, 1, {0.3, 0.0}};
+  const auto err = errorOf(e, {0, 0, 0}, ctx);
+  EXPECT_NEAR(err[0], 0.4 * std::pow(0.2 / 0.4, 4), 1e-9);  // (0.4 + 0.1 - 0.3) raised
+  EXPECT_NEAR(err[1], 0.6 - 0.3, 1e-9);
+  const EdgeContext doubled{cfg, 4.0};
+  EXPECT_EQ(e.weights(doubled)[0], 200.0);
+  EXPECT_EQ(e.weights(doubled)[1], 0.2);
+  const auto far = errorOf(e, {-0.5, 0, 0}, ctx);
+  EXPECT_EQ(far[0], 0.0);
+  EXPECT_EQ(far[1], 0.0);
+  expectJacobianMatches(e, {0.05, 0.12, 0.4}, ctx);
+}
+
+TEST_F(EdgesTest, DynamicObstacleIsPredictedAlongTheBandTime) {
+  const DynamicObstacleEdge e{{}, 1, {{1.0, 0.0}, {-1.0, 0.0}, 0.2}, 0.5};
+  const auto err = errorOf(e, {0, 0, 0}, ctx);  // centre at (0.5, 0): d = 0.5 - 0.2
+  EXPECT_NEAR(err[0], 0.5 - 0.3, 1e-9);
+  EXPECT_NEAR(err[1], 0.6 - 0.3, 1e-9);
+  EXPECT_EQ(e.weights(ctx)[0], 10.0);
+  EXPECT_EQ(e.weights(ctx)[1], 0.2);
+  expectJacobianMatches(e, {0.1, -0.2, 0.0}, ctx);
+}
+
+TEST_F(EdgesTest, ViaPointPullsByDistance) {
+  const ViaPointEdge e{{}, 1, {4, 6}};
+  EXPECT_NEAR(errorOf(e, {1, 2, 0}, ctx)[0], 5.0, 1e-9);
+  expectJacobianMatches(e, {1, 2, 0}, ctx);
+}
+
+TEST_F(EdgesTest, ExactArcLengthUsesTheArcOfTheTurn) {
+  cfg.exact_arc_length = true;
+  const VelocityEdge e{{}, 0};
+  // A quarter circle of radius 1: chord sqrt(2), arc pi/2, time 10 s.
+  const auto err = errorOf(e, {0, 0, 0, 1, 1, M_PI / 2, 10.0}, ctx);
+  EXPECT_EQ(err[0], 0.0);
+  cfg.max_vel_x = 0.05;  // v = pi/20 * g(100) against 0.05 - 0.1
+  EXPECT_NEAR(errorOf(e, {0, 0, 0, 1, 1, M_PI / 2, 10.0}, ctx)[0], M_PI / 20 * 100.0 / 101.0 + 0.05,
+              1e-9);
+  expectJacobianMatches(e, {0, 0, 0.1, 1, 0.8, 1.2, 3.0}, ctx);
+}
+
+}  // namespace
+}  // namespace mrpb::teb
