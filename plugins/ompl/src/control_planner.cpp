@@ -35,8 +35,9 @@ const ParamSchema<ControlPlanner::Params>& ControlPlanner::schema() {
                  "Longest duration of one control, in control periods."),
       S::integer("integration_substeps", &Params::integration_substeps, 1, 100, "",
                  "Integration steps per propagation step."),
-      S::integer("iterations", &Params::iterations, 1, 10000000, "",
-                 "Planning budget: termination checks, about one per planner iteration."),
+      S::integer("iterations", &Params::iterations, 0, 10000000, "",
+                 "Planning budget in termination checks (about one per planner iteration); 0 = the "
+                 "planner's default."),
       S::real("time_budget", &Params::time_budget, 0.0, 10.0, "s",
               "Extra wall-clock limit per solve (breaks repeatability); 0 = none."),
       S::real("goal_tolerance", &Params::goal_tolerance, 0.01, 2.0, "m",

@@ -125,6 +125,8 @@ ControlSolution toSolution(oc::PathControl& path, const ob::ProblemDefinition& p
 
 }  // namespace
 
+int defaultControlIterations(const std::string& planner) { return planner == "SST" ? 300 : 4000; }
+
 std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const ControlQuery& query,
                                             const VelocityLimits& limits,
                                             const ClearanceChecker& checker, const Host& host) {
@@ -157,7 +159,8 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   auto planner = makePlanner(def, si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  SolveBudget budget(def.iterations, def.time_budget);
+  SolveBudget budget(def.iterations > 0 ? def.iterations : defaultControlIterations(def.planner),
+                     def.time_budget);
   const ob::PlannerStatus status = planner->solve(budget.condition());
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
       status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {

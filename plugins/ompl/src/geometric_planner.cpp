@@ -34,8 +34,9 @@ const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
               "RRT* and BIT* rewiring radius factor."),
       S::integer("samples_per_batch", &Params::samples_per_batch, 1, 100000, "",
                  "BIT* samples per batch."),
-      S::integer("iterations", &Params::iterations, 1, 10000000, "",
-                 "Planning budget: termination checks, about one per planner iteration."),
+      S::integer("iterations", &Params::iterations, 0, 10000000, "",
+                 "Planning budget in termination checks (about one per planner iteration); 0 = the "
+                 "planner's default."),
       S::real("time_budget", &Params::time_budget, 0.0, 10.0, "s",
               "Extra wall-clock limit per solve (breaks repeatability); 0 = none."),
       S::flag("simplify", &Params::simplify, "Shortcut and smooth the solution path."),
@@ -119,7 +120,7 @@ bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
   std::optional<GeometricSolution> sol = solveGeometric(params, query, scene.checker(), host_);
   stats_[kReplanned].value = 1;
   stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
-  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : params.iterations;
+  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : 0.0;
   if (!sol) return false;
   const PathPoint& end = sol->path.back();
   const double start_gap = std::hypot(obs.pose.x - query.goal.x, obs.pose.y - query.goal.y);

@@ -69,7 +69,8 @@ class SerialPRMstar : public og::PRMstar {
     if (startM_.empty() || goalM_.empty()) return ob::PlannerStatus::INVALID_START;
     growRoadmap(ptc);
     ob::PathPtr solution;
-    if (!maybeConstructSolution(startM_, goalM_, solution)) return ob::PlannerStatus::TIMEOUT;
+    maybeConstructSolution(startM_, goalM_, solution);  // false unless the cost threshold is met
+    if (!solution) return ob::PlannerStatus::TIMEOUT;
     pdef_->addSolutionPath(solution, false, -1.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
@@ -159,6 +160,13 @@ std::vector<PathPoint> toPathPoints(og::PathGeometric& path, const GeometricSolv
 
 }  // namespace
 
+int defaultIterations(const std::string& planner) {
+  if (planner == "RRTstar") return 200;
+  if (planner == "BITstar") return 800;
+  if (planner == "PRMstar") return 500;
+  return 5000;  // RRTConnect stops at its first solution; this only bounds a failing search
+}
+
 std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
                                                 const GeometricQuery& query,
                                                 const ClearanceChecker& checker, const Host& host) {
@@ -188,7 +196,8 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   auto planner = makePlanner(def, si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  SolveBudget budget(def.iterations, def.time_budget);
+  SolveBudget budget(def.iterations > 0 ? def.iterations : defaultIterations(def.planner),
+                     def.time_budget);
   const ob::PlannerStatus status = planner->solve(budget.condition());
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
       status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {

@@ -31,6 +31,9 @@ struct ControlSolverDef {
   double goal_tolerance = 0.2;    // m from the local goal's position
 };
 
+// Budgets that keep one solve well under 20 ms on the MRPB local window (benchmarks/ompl_bench).
+int defaultControlIterations(const std::string& planner);
+
 struct ControlQuery {
   UnicycleState start{};
   mrpb_pose2 goal{};

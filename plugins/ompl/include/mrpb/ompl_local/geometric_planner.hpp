@@ -24,7 +24,9 @@ class GeometricPlanner {
       "and tracks the path with regulated pure pursuit.";
 
   struct Params : SceneDef, GeometricSolverDef, TrackingDef {
-    double replan_period = 0.0;  // s between replans of a still valid path; 0 = every call
+    // s a still valid path is kept; 0 replans every call (RRTConnect then flips between
+    // homotopy classes from one call to the next, so the default keeps a path for a while).
+    double replan_period = 1.0;
   };
   static const ParamSchema<Params>& schema();
 

@@ -29,13 +29,17 @@ struct GeometricSolverDef {
   double goal_bias = 0.05;             // RRTstar
   double rewire_factor = 1.1;          // RRTstar, BITstar, PRMstar's k-nearest factor
   int samples_per_batch = 100;         // BITstar
-  int iterations = 2000;               // termination checks (about one per planner iteration)
-  double time_budget = 0.0;            // s of wall clock on top of the iterations; 0 = none
-  bool simplify = true;                // shortcut and smooth the solution
-  double goal_tolerance = 0.1;         // m from the local goal's position
-  double check_step = 0.05;            // m between motion validity checks
-  double path_spacing = 0.05;          // m between the poses of the returned path
+  int iterations = 0;           // termination checks (about one per planner iteration); 0 = the
+                                // planner's default budget, defaultIterations()
+  double time_budget = 0.0;     // s of wall clock on top of the iterations; 0 = none
+  bool simplify = true;         // shortcut and smooth the solution
+  double goal_tolerance = 0.1;  // m from the local goal's position
+  double check_step = 0.05;     // m between motion validity checks
+  double path_spacing = 0.05;   // m between the poses of the returned path
 };
+
+// Budgets that keep one solve well under 20 ms on the MRPB local window (benchmarks/ompl_bench).
+int defaultIterations(const std::string& planner);
 
 struct GeometricQuery {
   mrpb_pose2 start{};

@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "mrpb/ompl_local/tracking_controller.hpp"
+
+namespace mrpb::ompl_local {
+namespace {
+
+const VelocityLimits kLimits{-0.2, 0.55, 1.0, 2.5, 3.2};
+constexpr double kPeriod = 0.2;
+
+std::vector<PathPoint> lShape() {
+  std::vector<PathPoint> path;
+  for (int i = 0; i <= 40; ++i) path.push_back({0.05 * i, 0.0, 0.0, false});
+  for (int i = 1; i <= 40; ++i) path.push_back({2.0, 0.05 * i, std::numbers::pi / 2, false});
+  return path;
+}
+
+// Drives the controller in closed loop with the unicycle model; checks every command.
+void driveAndCheck(TrackingController& c, mrpb_pose2 pose, int steps, double slack) {
+  mrpb_twist2 measured{0.0, 0.0, 0.0};
+  for (int i = 0; i < steps; ++i) {
+    const mrpb_twist2 cmd = c.command(pose, measured, slack);
+    ASSERT_LE(cmd.vx, kLimits.max_v + 1e-12);
+    ASSERT_GE(cmd.vx, kLimits.min_v - 1e-12);
+    ASSERT_LE(std::abs(cmd.omega), kLimits.max_omega + 1e-12);
+    ASSERT_LE(std::abs(cmd.vx - measured.vx), kLimits.acc_v * kPeriod + 1e-12) << i;
+    ASSERT_LE(std::abs(cmd.omega - measured.omega), kLimits.acc_omega * kPeriod + 1e-12) << i;
+    ASSERT_EQ(cmd.vy, 0.0);
+    pose = advanceArc(pose, cmd.vx, cmd.omega, kPeriod);
+    measured = cmd;
+  }
+}
+
+TEST(TrackingController, RespectsVelocityAndAccelerationLimits) {
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(lShape(), true, std::numbers::pi / 2);
+  driveAndCheck(c, {0.0, 0.05, 0.3}, 80, 1.0);
+}
+
+TEST(TrackingController, LimitsHoldFromAFastMeasuredVelocity) {
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(lShape(), false, 0.0);
+  // Measured beyond the limits (overshoot): the command stays inside both windows.
+  const mrpb_twist2 cmd = c.command({0.0, 0.0, 2.5}, {0.9, 0.0, -1.5}, 1.0);
+  EXPECT_LE(cmd.vx, kLimits.max_v);
+  EXPECT_GE(cmd.vx, kLimits.max_v - kLimits.acc_v * kPeriod);
+  EXPECT_GE(cmd.omega, -kLimits.max_omega);
+  EXPECT_LE(cmd.omega, -kLimits.max_omega + kLimits.acc_omega * kPeriod);
+}
+
+TEST(TrackingController, ReachesTheGoalAndAlignsItsHeading) {
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(lShape(), true, std::numbers::pi);
+  mrpb_pose2 pose{0.0, 0.0, 0.0};
+  mrpb_twist2 measured{0.0, 0.0, 0.0};
+  for (int i = 0; i < 200; ++i) {
+    measured = c.command(pose, measured, 1.0);
+    pose = advanceArc(pose, measured.vx, measured.omega, kPeriod);
+  }
+  EXPECT_NEAR(pose.x, 2.0, 0.1);
+  EXPECT_NEAR(pose.y, 2.0, 0.1);
+  EXPECT_NEAR(std::remainder(pose.theta - std::numbers::pi, 2 * std::numbers::pi), 0.0, 0.1);
+  EXPECT_NEAR(measured.vx, 0.0, 1e-9);
+}
+
+TEST(TrackingController, ReversesOnABackwardSegment) {
+  std::vector<PathPoint> path;
+  for (int i = 0; i <= 20; ++i) path.push_back({-0.05 * i, 0.0, 0.0, true});
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(path, true, 0.0);
+  mrpb_pose2 pose{0.0, 0.0, 0.0};
+  mrpb_twist2 measured{0.0, 0.0, 0.0};
+  for (int i = 0; i < 10; ++i) {
+    measured = c.command(pose, measured, 1.0);
+    EXPECT_LE(measured.vx, 0.0);
+    pose = advanceArc(pose, measured.vx, measured.omega, kPeriod);
+  }
+  EXPECT_LT(pose.x, -0.2);
+  EXPECT_NEAR(pose.y, 0.0, 0.02);
+}
+
+}  // namespace
+}  // namespace mrpb::ompl_local
