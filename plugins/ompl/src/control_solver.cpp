@@ -125,7 +125,7 @@ ControlSolution toSolution(oc::PathControl& path, const ob::ProblemDefinition& p
 
 }  // namespace
 
-int defaultControlIterations(const std::string& planner) { return planner == "SST" ? 300 : 4000; }
+int defaultControlIterations(const std::string& planner) { return planner == "SST" ? 150 : 4000; }
 
 std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const ControlQuery& query,
                                             const VelocityLimits& limits,
