@@ -6,5 +6,8 @@
 namespace mrpb::cli {
 
 // Each registers its subcommand (options and callback) on the app.
+void addScenariosCommand(CLI::App& app);
+void addImportMrpbCommand(CLI::App& app);
+void addGenerateCommand(CLI::App& app);
 
 }  // namespace mrpb::cli

@@ -1,1 +1,9 @@
-
+# Procedural generators of the built-in suite (`mrpb generate`).
+target_sources(mrpb_core PRIVATE
+  canvas.cpp
+  crowd.cpp
+  floor_plan.cpp
+  generate.cpp
+  maze.cpp
+  passage.cpp
+  reachability.cpp)

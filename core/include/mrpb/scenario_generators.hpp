@@ -1,0 +1,45 @@
+// Seeded procedural scenario generators (the built-in suite is made with them): mazes, office
+// and mall floor plans, dense houses, narrow passages (U-turns, acute turns) and crowds.
+// The same kind, definition and seed give the same map and scenario, bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrpb/scenario.hpp"
+
+namespace mrpb {
+
+struct GenerateDef {
+  std::uint64_t seed = 1;
+  std::string name;            // scenario name; empty: the kind
+  double resolution = 0.05;    // m per cell of the generated map
+  double width = 0.0;          // m; 0: the kind's default size
+  double height = 0.0;         // m
+  int tests = 3;               // start/goal pairs, each connected for the robot below
+  int people = 0;              // people walking along the corridors (makes the scenario dynamic)
+  std::vector<Rect> unknown;   // rectangles unknown in the prior (makes it partially unknown)
+  double robot_radius = 0.17;  // m; starts and goals keep this plus 0.1 m from obstacles
+};
+
+struct GeneratedScenario {
+  Scenario scenario;  // truth == prior == map (with `unknown` applied to the prior)
+  OccupancyGrid map;
+};
+
+// maze, office, mall, house, uturn, acute, crowd.
+std::vector<std::string_view> generatorKinds();
+
+// Throws mrpb::Error for an unknown kind or a definition the kind cannot satisfy.
+GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def);
+
+// Writes the map (mrpb::saveMap, map_yaml and its .pgm) and the scenario file referring to it,
+// then loads the scenario back as a check.
+void writeGeneratedScenario(GeneratedScenario& generated,
+                            const std::filesystem::path& scenario_file,
+                            const std::filesystem::path& map_yaml);
+
+}  // namespace mrpb

@@ -1,0 +1,199 @@
+// The generator dispatcher: a kind's layout -> tests, people, unknown areas -> a scenario.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "layout.hpp"
+#include "mrpb/error.hpp"
+#include "mrpb/map_io.hpp"
+#include "mrpb/scenario_generators.hpp"
+#include "reachability.hpp"
+
+namespace mrpb {
+namespace {
+
+using generators::Clearance;
+using generators::Layout;
+using generators::Rng;
+
+// Starts and goals keep this much more than the robot's radius from obstacles.
+constexpr double kPoseClearance = 0.1;
+constexpr double kMinWalkerSpeed = 0.3;  // m/s; MRPB's people walk at 0.15-0.4 m/s
+constexpr double kMaxWalkerSpeed = 0.4;
+constexpr double kMinLaneLength = 5.0;  // m
+
+struct Kind {
+  std::string_view name;
+  Layout (*make)(const GenerateDef&, Rng&);
+};
+
+constexpr Kind kKinds[] = {
+    {"maze", generators::makeMaze},   {"office", generators::makeOffice},
+    {"mall", generators::makeMall},   {"house", generators::makeHouse},
+    {"uturn", generators::makeUTurn}, {"acute", generators::makeAcuteTurn},
+    {"crowd", generators::makeCrowd},
+};
+
+// Headings rounded to 1 mrad keep the scenario files short.
+double roundYaw(double yaw) { return std::round(yaw * 1000.0) / 1000.0; }
+double roundPos(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+Vec2 cellCentre(const GridInfo& g, std::size_t i) {
+  const int w = g.width;
+  return {g.mapToWorldX(static_cast<int>(i % static_cast<std::size_t>(w))),
+          g.mapToWorldY(static_cast<int>(i / static_cast<std::size_t>(w)))};
+}
+
+// Whether the straight line between two points crosses one of the rectangles (sampled every
+// 5 cm): tests of a partially unknown scenario lead through the unknown part.
+bool crossesAny(Vec2 a, Vec2 b, const std::vector<Rect>& rects) {
+  const int n = 1 + static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 0.05);
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Vec2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    for (const Rect& r : rects) {
+      if (p.x >= r.x0 && p.x <= r.x1 && p.y >= r.y0 && p.y <= r.y1) return true;
+    }
+  }
+  return false;
+}
+
+// A random start in the largest clear area and a goal far from it along the free space (at
+// least 60% of the farthest reachable cell's path length), crossing an unknown rectangle if
+// there are any.
+std::pair<Pose2, Pose2> randomPair(const Clearance& clear, const std::vector<Rect>& unknown,
+                                   Rng& rng) {
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < clear.mask().size(); ++i) {
+    if (clear.mask()[i]) cells.push_back(i);
+  }
+  if (cells.empty()) throw Error("generator: no room for the robot anywhere on the map");
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const Vec2 s = cellCentre(
+        clear.info(), cells[static_cast<std::size_t>(rng.below(static_cast<int>(cells.size())))]);
+    const std::vector<int> steps = clear.stepsFrom(s);
+    const int far = *std::max_element(steps.begin(), steps.end());
+    if (far * clear.info().resolution < 3.0) continue;
+    std::vector<std::size_t> goals;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (steps[i] >= 0.6 * far) goals.push_back(i);
+    }
+    const Vec2 g = cellCentre(
+        clear.info(), goals[static_cast<std::size_t>(rng.below(static_cast<int>(goals.size())))]);
+    if (!unknown.empty() && !crossesAny(s, g, unknown)) continue;
+    const double yaw = std::atan2(g.y - s.y, g.x - s.x);
+    const double quarter = std::numbers::pi / 2.0;
+    return {{roundPos(s.x), roundPos(s.y), roundYaw(std::round(yaw / quarter) * quarter)},
+            {roundPos(g.x), roundPos(g.y), roundYaw(std::round(yaw / quarter) * quarter)}};
+  }
+  throw Error("generator: found no start with a distant reachable goal");
+}
+
+std::vector<ScenarioTest> pickTests(const Layout& layout, const GenerateDef& def, Rng& rng) {
+  const Clearance clear(layout.map, def.robot_radius + kPoseClearance);
+  std::vector<ScenarioTest> tests;
+  for (const auto& [start, goal] : layout.test_hints) {
+    if (static_cast<int>(tests.size()) == def.tests) break;
+    const std::vector<int> steps = clear.stepsFrom({start.x, start.y});
+    const int gx = clear.info().worldToMapX(goal.x);
+    const int gy = clear.info().worldToMapY(goal.y);
+    if (!clear.clearAt(gx, gy) || steps[clear.info().index(gx, gy)] < 0) {
+      throw Error("generator: hinted test from (" + std::to_string(start.x) + ", " +
+                  std::to_string(start.y) + ") is not connected for the robot");
+    }
+    tests.push_back({"",
+                     {roundPos(start.x), roundPos(start.y), roundYaw(start.theta)},
+                     {roundPos(goal.x), roundPos(goal.y), roundYaw(goal.theta)},
+                     std::nullopt});
+  }
+  while (static_cast<int>(tests.size()) < def.tests) {
+    const auto [start, goal] = randomPair(clear, def.unknown, rng);
+    tests.push_back({"", start, goal, std::nullopt});
+  }
+  for (std::size_t i = 0; i < tests.size(); ++i) tests[i].name = "test" + std::to_string(i + 1);
+  return tests;
+}
+
+// People walk back and forth along a stretch of a lane, one person per lane in turn.
+std::vector<Pedestrian> lanePeople(const Layout& layout, const GenerateDef& def, Rng& rng) {
+  if (def.people > 0 && layout.lanes.empty()) {
+    throw Error("generator: this kind has no corridors for walking people (--people)");
+  }
+  std::vector<Pedestrian> people;
+  for (int i = 0; i < def.people; ++i) {
+    const generators::Segment& lane =
+        layout.lanes[static_cast<std::size_t>(i) % layout.lanes.size()];
+    const double len = std::hypot(lane.b.x - lane.a.x, lane.b.y - lane.a.y);
+    const double walk = std::max(std::min(len, kMinLaneLength), rng.uniform(0.6, 1.0) * len);
+    const double from = rng.uniform(0.0, (len - walk) / len);
+    auto at = [&](double f) {
+      return Vec2{roundPos(lane.a.x + f * (lane.b.x - lane.a.x)),
+                  roundPos(lane.a.y + f * (lane.b.y - lane.a.y))};
+    };
+    const Vec2 a = at(from);
+    const Vec2 b = at(from + walk / len);
+    const double t = std::round(std::hypot(b.x - a.x, b.y - a.y) /
+                                rng.uniform(kMinWalkerSpeed, kMaxWalkerSpeed) * 10.0) /
+                     10.0;
+    people.push_back(
+        {"person" + std::to_string(i + 1), 0.25, true, {{0.0, a}, {t, b}, {2.0 * t, a}}});
+  }
+  return people;
+}
+
+}  // namespace
+
+std::vector<std::string_view> generatorKinds() {
+  std::vector<std::string_view> names;
+  for (const Kind& k : kKinds) names.push_back(k.name);
+  return names;
+}
+
+GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def) {
+  const auto it = std::find_if(std::begin(kKinds), std::end(kKinds),
+                               [&](const Kind& k) { return k.name == kind; });
+  if (it == std::end(kKinds)) {
+    std::string known;
+    for (std::string_view k : generatorKinds()) known += " " + std::string(k);
+    throw Error("generate: unknown kind '" + std::string(kind) + "'; expected one of:" + known);
+  }
+  if (def.tests < 1) throw Error("generate: --tests must be at least 1");
+  if (!(def.resolution > 0.0)) throw Error("generate: --resolution must be positive");
+  Rng rng(def.seed);
+  Layout layout = it->make(def, rng);
+  GeneratedScenario out;
+  Scenario& s = out.scenario;
+  s.name = def.name.empty() ? std::string(kind) : def.name;
+  s.description = layout.description + " (mrpb generate " + std::string(kind) + ", seed " +
+                  std::to_string(def.seed) + ")";
+  s.pedestrians = layout.pedestrians;
+  if (s.pedestrians.empty()) s.pedestrians = lanePeople(layout, def, rng);
+  // Robots in dynamic corridors walk head-on against the people first.
+  for (std::size_t i = 0; i < layout.lanes.size() && i < static_cast<std::size_t>(def.people);
+       ++i) {
+    const generators::Segment& l = layout.lanes[i];
+    const double yaw = std::atan2(l.a.y - l.b.y, l.a.x - l.b.x);
+    layout.test_hints.push_back({{l.b.x, l.b.y, roundYaw(yaw)}, {l.a.x, l.a.y, roundYaw(yaw)}});
+  }
+  s.tests = pickTests(layout, def, rng);
+  s.family = !s.pedestrians.empty() ? ScenarioFamily::kDynamic
+             : !def.unknown.empty() ? ScenarioFamily::kPartiallyUnknown
+                                    : ScenarioFamily::kStatic;
+  s.sources.unknown_rectangles = def.unknown;
+  s.truth = layout.map;
+  s.prior = layout.map;
+  out.map = std::move(layout.map);
+  return out;
+}
+
+void writeGeneratedScenario(GeneratedScenario& generated,
+                            const std::filesystem::path& scenario_file,
+                            const std::filesystem::path& map_yaml) {
+  std::filesystem::create_directories(std::filesystem::absolute(map_yaml).parent_path());
+  saveMap(generated.map, map_yaml);
+  generated.scenario.sources.truth_map = std::filesystem::absolute(map_yaml).lexically_normal();
+  saveScenario(generated.scenario, scenario_file);
+  generated.scenario = loadScenario(scenario_file);
+}
+
+}  // namespace mrpb

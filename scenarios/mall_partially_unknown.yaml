@@ -1,0 +1,18 @@
+name: mall_partially_unknown
+family: partially_unknown
+description: "Shopping mall, 30 x 30 m: shops around a T of 4 m galleries with columns (mrpb generate mall, seed 3)"
+truth:
+  map: maps/mall.yaml
+prior:
+  unknown_rectangles:
+    - [-6.5, -3.85, 6.5, 3.85]
+tests:
+  - name: test1
+    start: [-11.85, 2.95, -0]
+    goal: [11.55, -4.05, -0]
+  - name: test2
+    start: [-10.55, 4.35, -0]
+    goal: [4.45, -8.35, -0]
+  - name: test3
+    start: [10.05, -5.55, 1.571]
+    goal: [-6.05, 14.45, 1.571]
