@@ -12,5 +12,8 @@ void addRecordCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addSuiteCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
+void addScenariosCommand(CLI::App& app);
+void addImportMrpbCommand(CLI::App& app);
+void addGenerateCommand(CLI::App& app);
 
 }  // namespace mrpb::cli

@@ -10,6 +10,9 @@ int main(int argc, char** argv) {
   CLI::App app{"mrpb: benchmark mobile-robot local planners (MRPB 1.0 metrics, C-ABI plugins)"};
   app.require_subcommand(1);
   app.failure_message(CLI::FailureMessage::help);
+  mrpb::cli::addScenariosCommand(app);
+  mrpb::cli::addImportMrpbCommand(app);
+  mrpb::cli::addGenerateCommand(app);
   mrpb::cli::addPluginsCommand(app);
   mrpb::cli::addRunCommand(app);
   mrpb::cli::addRecordCommand(app);
