@@ -1,0 +1,44 @@
+// Path extraction from a potential field: global_planner's GradientPath (half-cell steps down
+// the interpolated gradient) and GridPath (steepest descent over the 8 neighbours).
+// Points are in offset map coordinates (cell centres at integers), from the goal to the start.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "global_planner_wavefront.hpp"
+#include "mrpb/geometry.hpp"
+
+namespace mrpb::nav {
+
+struct Cell {
+  int x = 0;
+  int y = 0;
+  bool operator==(const Cell&) const = default;
+};
+
+class PathTracer {
+ public:
+  // Both return false with `why` set when the descent gets stuck or runs out of steps.
+  // The first point is the goal, the last the start.
+  bool gradientPath(const CellCosts& costs, const std::vector<float>& potential, Vec2 start,
+                    Vec2 goal, std::vector<Vec2>& path, std::string& why);
+  bool gridPath(const CellCosts& costs, const std::vector<float>& potential, Vec2 start,
+                Vec2 goal, std::vector<Vec2>& path, std::string& why);
+
+ private:
+  void startCall(std::size_t cells);
+  Vec2 cellGradient(const CellCosts& costs, const std::vector<float>& potential, Cell c);
+  Vec2 interpolatedGradient(const CellCosts& costs, const std::vector<float>& potential, Cell c,
+                            double dx, double dy);
+
+  // Normalised gradients, cached per cell for one call: stamp_[i] == generation_ marks a cell
+  // computed in this call, so nothing needs clearing between calls.
+  std::vector<Vec2> gradient_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+};
+
+}  // namespace mrpb::nav

@@ -1,0 +1,210 @@
+#include "global_planner_wavefront.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <utility>
+
+namespace mrpb::nav {
+namespace {
+
+constexpr float kInvSqrt2 = 0.70710678f;
+
+// Potential of cell n (with cost c) from its 4 neighbours. Quadratic: the two-neighbour
+// Eikonal update, its square root replaced by global_planner's polynomial fit; otherwise the
+// cheapest neighbour plus c.
+template <bool kQuadratic>
+inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t nx) {
+  const float tc = std::min(pot[n - 1], pot[n + 1]);
+  const float ta = std::min(pot[n - nx], pot[n + nx]);
+  if constexpr (!kQuadratic) {
+    return std::min(ta, tc) + c;
+  } else {
+    const float lo = std::min(ta, tc);
+    const float dc = std::abs(tc - ta);
+    if (dc >= c) return lo + c;
+    const float d = dc / c;
+    return lo + c * (-0.2301f * d * d + 0.5307f * d + 0.7040f);
+  }
+}
+
+// Both planner modes' cycle budget (global_planner passes 2 nx ny).
+std::size_t cycleLimit(const CellCosts& costs) {
+  return 2 * static_cast<std::size_t>(costs.width) * static_cast<std::size_t>(costs.height);
+}
+
+}  // namespace
+
+void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x,
+                    int robot_y, CellCosts& out) {
+  const float lethal = static_cast<float>(def.lethal_cost);
+  std::array<float, 256> lut{};
+  for (int c = 0; c < 256; ++c) {
+    const bool mapped = c < def.lethal_cost - 1 || (def.allow_unknown && c == kCostUnknown);
+    lut[c] = mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost),
+                               lethal - 1.0f)
+                    : lethal;
+  }
+  const int w = costmap.info.width, h = costmap.info.height;
+  out.width = w;
+  out.height = h;
+  out.lethal = lethal;
+  out.neutral = static_cast<float>(def.neutral_cost);
+  out.cost.resize(costmap.data.size());
+  std::transform(costmap.data.begin(), costmap.data.end(), out.cost.begin(),
+                 [&lut](std::uint8_t c) { return lut[c]; });
+  out.cost[out.index(robot_x, robot_y)] = lut[kCostFree];
+  for (int x = 0; x < w; ++x) {
+    out.cost[out.index(x, 0)] = lethal;
+    out.cost[out.index(x, h - 1)] = lethal;
+  }
+  for (int y = 0; y < h; ++y) {
+    out.cost[out.index(0, y)] = lethal;
+    out.cost[out.index(w - 1, y)] = lethal;
+  }
+}
+
+bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, double start_x,
+                          double start_y, int goal_x, int goal_y, std::vector<float>& potential) {
+  potential.assign(costs.cost.size(), kPotentialUnreached);
+  float* pot = potential.data();
+  if (def.use_dijkstra) {
+    const std::size_t goal = costs.index(goal_x, goal_y);
+    return def.use_quadratic ? dijkstra<true>(costs, start_x, start_y, goal, pot)
+                             : dijkstra<false>(costs, start_x, start_y, goal, pot);
+  }
+  return def.use_quadratic ? astar<true>(costs, start_x, start_y, goal_x, goal_y, pot)
+                           : astar<false>(costs, start_x, start_y, goal_x, goal_y, pot);
+}
+
+template <bool kQuadratic>
+void Wavefront::updateCell(const CellCosts& costs, std::size_t n, float* pot) {
+  const std::size_t nx = static_cast<std::size_t>(costs.width);
+  const float* cost = costs.cost.data();
+  const float p = cellPotential<kQuadratic>(pot, cost[n], n, nx);
+  if (!(p < pot[n])) return;
+  pot[n] = p;
+  // Cells below the threshold's neighbours go on in this band, the rest wait for the next one.
+  std::uint32_t* out = p < threshold_ ? next_.data() : over_.data();
+  std::size_t& end = p < threshold_ ? next_end_ : over_end_;
+  std::uint8_t* pending = pending_.data();
+  for (const std::size_t m : {n - 1, n + 1, n - nx, n + nx}) {
+    if (!pending[m] && pot[m] > p + kInvSqrt2 * cost[m]) {
+      out[end++] = static_cast<std::uint32_t>(m);
+      pending[m] = 1;
+    }
+  }
+}
+
+void Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double start_y,
+                             float* pot) {
+  const int kx = static_cast<int>(start_x), ky = static_cast<int>(start_y);
+  // Sub-cell offsets rounded to 1/100 cell, as global_planner does.
+  const float dx = std::floor(static_cast<float>(start_x - kx) * 100.0f + 0.5f) / 100.0f;
+  const float dy = std::floor(static_cast<float>(start_y - ky) * 100.0f + 0.5f) / 100.0f;
+  const float two_neutral = 2.0f * costs.neutral;
+  const std::array<std::pair<std::array<int, 2>, float>, 4> block{{
+      {{0, 0}, two_neutral * dx * dy},
+      {{1, 0}, two_neutral * (1 - dx) * dy},
+      {{0, 1}, two_neutral * dx * (1 - dy)},
+      {{1, 1}, two_neutral * (1 - dx) * (1 - dy)},
+  }};
+  // Unlike global_planner, a lethal cell of the block is not seeded, so that the path never
+  // descends into it.
+  for (const auto& [d, value] : block) {
+    const std::size_t i = costs.index(kx + d[0], ky + d[1]);
+    if (costs.passable(i)) pot[i] = value;
+  }
+  constexpr std::array<std::array<int, 2>, 8> kRing{
+      {{2, 0}, {-1, 0}, {-1, 1}, {2, 1}, {0, -1}, {1, -1}, {0, 2}, {1, 2}}};
+  for (const auto& d : kRing) {
+    const int x = kx + d[0], y = ky + d[1];
+    if (!costs.inside(x, y)) continue;
+    const std::size_t i = costs.index(x, y);
+    if (pending_[i]) continue;
+    current_[current_end_++] = static_cast<std::uint32_t>(i);
+    pending_[i] = 1;
+  }
+}
+
+template <bool kQuadratic>
+bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y,
+                         std::size_t goal, float* pot) {
+  const std::size_t ns = costs.cost.size();
+  current_.resize(ns);
+  next_.resize(ns);
+  over_.resize(ns);
+  pending_.resize(ns);
+  std::transform(costs.cost.begin(), costs.cost.end(), pending_.begin(),
+                 [lethal = costs.lethal](float c) { return c >= lethal ? 1 : 0; });
+  current_end_ = next_end_ = over_end_ = 0;
+  threshold_ = costs.lethal;
+  increment_ = 2.0f * costs.neutral;
+  seedDijkstra(costs, start_x, start_y, pot);
+
+  const std::size_t cycles = cycleLimit(costs);
+  for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
+    if (current_end_ == 0 && next_end_ == 0) return false;
+    for (std::size_t i = 0; i < current_end_; ++i) pending_[current_[i]] = 0;
+    for (std::size_t i = 0; i < current_end_; ++i) updateCell<kQuadratic>(costs, current_[i], pot);
+    std::swap(current_, next_);
+    current_end_ = std::exchange(next_end_, 0);
+    if (current_end_ == 0) {
+      threshold_ += increment_;
+      std::swap(current_, over_);
+      current_end_ = std::exchange(over_end_, 0);
+    }
+    if (pot[goal] < kPotentialUnreached) return true;
+  }
+  return false;
+}
+
+template <bool kQuadratic>
+bool Wavefront::astar(const CellCosts& costs, double start_x, double start_y, int goal_x,
+                      int goal_y, float* pot) {
+  const std::size_t nx = static_cast<std::size_t>(costs.width);
+  const std::size_t start = costs.index(static_cast<int>(std::lround(start_x)),
+                                        static_cast<int>(std::lround(start_y)));
+  const std::size_t goal = costs.index(goal_x, goal_y);
+  heap_.clear();
+  pot[start] = 0.0f;
+  heap_.emplace_back(0.0f, static_cast<std::uint32_t>(start));
+  const auto later = std::greater<>{};
+  const std::size_t cycles = cycleLimit(costs);
+  for (std::size_t cycle = 0; !heap_.empty() && cycle < cycles; ++cycle) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const std::size_t i = heap_.back().second;
+    heap_.pop_back();
+    if (i == goal) return true;
+    for (const std::size_t m : {i + 1, i - 1, i + nx, i - nx}) {
+      // Outer-ring cells are lethal, so m never leaves the grid.
+      if (pot[m] < kPotentialUnreached || !costs.passable(m)) continue;
+      pot[m] = kQuadratic ? cellPotential<true>(pot, costs.cost[m], m, nx) : pot[i] + costs.cost[m];
+      const int x = static_cast<int>(m % nx), y = static_cast<int>(m / nx);
+      const float h = static_cast<float>(std::abs(goal_x - x) + std::abs(goal_y - y)) * costs.neutral;
+      heap_.emplace_back(pot[m] + h, static_cast<std::uint32_t>(m));
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+  }
+  return false;
+}
+
+void clearEndpoint(const CostGrid& costmap, const CellCosts& costs, bool quadratic, int goal_x,
+                   int goal_y, int s, std::vector<float>& potential) {
+  const std::size_t nx = static_cast<std::size_t>(costs.width);
+  for (int i = -s; i <= s; ++i) {
+    for (int j = -s; j <= s; ++j) {
+      const int x = goal_x + i, y = goal_y + j;
+      if (x < 1 || y < 1 || x > costs.width - 2 || y > costs.height - 2) continue;
+      const std::size_t n = costs.index(x, y);
+      if (potential[n] < kPotentialUnreached) continue;
+      const float c = static_cast<float>(costmap.data[n]) + costs.neutral;
+      potential[n] = quadratic ? cellPotential<true>(potential.data(), c, n, nx)
+                               : cellPotential<false>(potential.data(), c, n, nx);
+    }
+  }
+}
+
+}  // namespace mrpb::nav

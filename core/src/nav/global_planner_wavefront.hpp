@@ -1,0 +1,75 @@
+// The potential propagation of the global planner (global_planner's DijkstraExpansion and
+// AStarExpansion with its potential calculators), over planner cell costs.
+//
+// Coordinates passed as doubles are "offset" map coordinates: cell (i, j) has its centre at
+// (i, j), so a world point w maps to (w - origin) / resolution - 0.5.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mrpb/global_planner.hpp"
+#include "mrpb/grid.hpp"
+
+namespace mrpb::nav {
+
+// Planner cost of every cell of one costmap. Cells costing `lethal` cannot be entered.
+struct CellCosts {
+  int width = 0;
+  int height = 0;
+  float lethal = 253.0f;
+  float neutral = 50.0f;
+  std::vector<float> cost;
+
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x);
+  }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+  bool passable(std::size_t i) const { return cost[i] < lethal; }
+};
+
+// Maps costmap values to planner costs (50 + 3 c below lethal_cost - 1, unknown as the def
+// says), frees the robot's cell and makes the outer ring of cells lethal (outline_map).
+void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x,
+                    int robot_y, CellCosts& out);
+
+class Wavefront {
+ public:
+  // Fills `potential` from the start point (offset map coordinates) until the goal cell
+  // (goal_x, goal_y) gets a potential; false if it never does. Dijkstra seeds the four cells
+  // around the start point bilinearly; A* seeds the start cell.
+  bool propagate(const CellCosts& costs, const GlobalPlannerDef& def, double start_x,
+                 double start_y, int goal_x, int goal_y, std::vector<float>& potential);
+
+ private:
+  template <bool kQuadratic>
+  bool dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
+                float* potential);
+  template <bool kQuadratic>
+  void updateCell(const CellCosts& costs, std::size_t n, float* potential);
+  void seedDijkstra(const CellCosts& costs, double start_x, double start_y, float* potential);
+  template <bool kQuadratic>
+  bool astar(const CellCosts& costs, double start_x, double start_y, int goal_x, int goal_y,
+             float* potential);
+
+  // Dijkstra's three priority blocks. A cell is in at most one of them at a time (its pending
+  // flag), so each needs room for every cell. Lethal cells stay pending, so they are never
+  // queued.
+  std::vector<std::uint32_t> current_, next_, over_;
+  std::size_t current_end_ = 0, next_end_ = 0, over_end_ = 0;
+  std::vector<std::uint8_t> pending_;
+  float threshold_ = 0.0f;
+  float increment_ = 0.0f;
+  // A*'s open list: (f, cell) min-heap.
+  std::vector<std::pair<float, std::uint32_t>> heap_;
+};
+
+// global_planner's clearEndpoint: gives every cell of the (2 s + 1)^2 block around the goal cell
+// that the wavefront did not reach a potential from its neighbours, at raw cost + neutral, so
+// that the gradient is defined right at the goal. Outer-ring cells are left alone.
+void clearEndpoint(const CostGrid& costmap, const CellCosts& costs, bool quadratic, int goal_x,
+                   int goal_y, int s, std::vector<float>& potential);
+
+}  // namespace mrpb::nav
