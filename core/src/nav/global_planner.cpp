@@ -114,8 +114,8 @@ class GlobalPlanner::Impl {
   std::string failure_;
 };
 
-bool GlobalPlanner::Impl::makePlan(const CostGrid& costmap, const Pose2& start,
-                                   const Pose2& goal, std::vector<Pose2>& plan) {
+bool GlobalPlanner::Impl::makePlan(const CostGrid& costmap, const Pose2& start, const Pose2& goal,
+                                   std::vector<Pose2>& plan) {
   checkCostmap(costmap);
   const GridInfo& info = costmap.info;
   potential_.clear();

@@ -38,8 +38,8 @@ bool blockReached(const CellCosts& costs, const std::vector<float>& pot, Cell c)
 Cell lowestNeighbour(const CellCosts& costs, const std::vector<float>& pot, Cell c,
                      bool with_centre) {
   Cell best = c;
-  float best_pot = with_centre && standable(costs, pot, c) ? potentialAt(costs, pot, c)
-                                                           : kPotentialUnreached;
+  float best_pot =
+      with_centre && standable(costs, pot, c) ? potentialAt(costs, pot, c) : kPotentialUnreached;
   for (int j = -1; j <= 1; ++j) {
     for (int i = -1; i <= 1; ++i) {
       const Cell n{c.x + i, c.y + j};
@@ -80,7 +80,7 @@ Vec2 PathTracer::cellGradient(const CellCosts& costs, const std::vector<float>& 
   };
   const float gx = side(-1, 0) - side(1, 0);
   const float gy = side(0, -1) - side(0, 1);
-  const float norm = std::hypot(gx, gy);
+  const float norm = std::sqrt(gx * gx + gy * gy);
   gradient_[n] = norm > 0.0f ? Vec2{gx / norm, gy / norm} : Vec2{};
   stamp_[n] = generation_;
   return gradient_[n];
@@ -88,8 +88,8 @@ Vec2 PathTracer::cellGradient(const CellCosts& costs, const std::vector<float>& 
 
 // Bilinear interpolation of the cell gradients at the four cells whose centres surround the
 // point c + (dx, dy), dx and dy in [0, 1).
-Vec2 PathTracer::interpolatedGradient(const CellCosts& costs, const std::vector<float>& pot,
-                                      Cell c, double dx, double dy) {
+Vec2 PathTracer::interpolatedGradient(const CellCosts& costs, const std::vector<float>& pot, Cell c,
+                                      double dx, double dy) {
   const Vec2 g00 = cellGradient(costs, pot, c);
   const Vec2 g10 = cellGradient(costs, pot, {c.x + 1, c.y});
   const Vec2 g01 = cellGradient(costs, pot, {c.x, c.y + 1});
@@ -115,7 +115,8 @@ bool PathTracer::gradientPath(const CellCosts& costs, const std::vector<float>& 
     }
     path.push_back(p);
     const std::size_t k = path.size();
-    const bool oscillation = k > 2 && path[k - 1].x == path[k - 3].x && path[k - 1].y == path[k - 3].y;
+    const bool oscillation =
+        k > 2 && path[k - 1].x == path[k - 3].x && path[k - 1].y == path[k - 3].y;
     bool jump = oscillation || !blockReached(costs, pot, c);
     Cell next = c;
     double ndx = 0.0, ndy = 0.0;

@@ -25,8 +25,8 @@ class PathTracer {
   // The first point is the goal, the last the start.
   bool gradientPath(const CellCosts& costs, const std::vector<float>& potential, Vec2 start,
                     Vec2 goal, std::vector<Vec2>& path, std::string& why);
-  bool gridPath(const CellCosts& costs, const std::vector<float>& potential, Vec2 start,
-                Vec2 goal, std::vector<Vec2>& path, std::string& why);
+  bool gridPath(const CellCosts& costs, const std::vector<float>& potential, Vec2 start, Vec2 goal,
+                std::vector<Vec2>& path, std::string& why);
 
  private:
   void startCall(std::size_t cells);

@@ -35,17 +35,51 @@ std::size_t cycleLimit(const CellCosts& costs) {
   return 2 * static_cast<std::size_t>(costs.width) * static_cast<std::size_t>(costs.height);
 }
 
+// One cycle's view of the grid and of the two blocks it pushes to. Kept in locals (not members)
+// so that the compiler can hold the block ends in registers: the pending flags are bytes,
+// which may alias anything.
+struct Band {
+  const float* cost;
+  float* pot;
+  std::uint8_t* pending;
+  std::size_t nx;
+  float threshold;
+  std::uint32_t* next;
+  std::size_t next_end;
+  std::uint32_t* over;
+  std::size_t over_end;
+};
+
+// Lowers cell n's potential from its neighbours; neighbours that this may lower in turn are
+// queued in this band (below the threshold) or the next one.
+template <bool kQuadratic>
+inline void updateCell(Band& b, std::size_t n) {
+  const float p = cellPotential<kQuadratic>(b.pot, b.cost[n], n, b.nx);
+  if (!(p < b.pot[n])) return;
+  b.pot[n] = p;
+  const bool now = p < b.threshold;
+  std::uint32_t* out = now ? b.next : b.over;
+  std::size_t end = now ? b.next_end : b.over_end;
+  for (const std::size_t m : {n - 1, n + 1, n - b.nx, n + b.nx}) {
+    if (!b.pending[m] && b.pot[m] > p + kInvSqrt2 * b.cost[m]) {
+      out[end++] = static_cast<std::uint32_t>(m);
+      b.pending[m] = 1;
+    }
+  }
+  (now ? b.next_end : b.over_end) = end;
+}
+
 }  // namespace
 
-void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x,
-                    int robot_y, CellCosts& out) {
+void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x, int robot_y,
+                    CellCosts& out) {
   const float lethal = static_cast<float>(def.lethal_cost);
   std::array<float, 256> lut{};
   for (int c = 0; c < 256; ++c) {
     const bool mapped = c < def.lethal_cost - 1 || (def.allow_unknown && c == kCostUnknown);
-    lut[c] = mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost),
-                               lethal - 1.0f)
-                    : lethal;
+    lut[c] =
+        mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost), lethal - 1.0f)
+               : lethal;
   }
   const int w = costmap.info.width, h = costmap.info.height;
   out.width = w;
@@ -79,27 +113,8 @@ bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, d
                            : astar<false>(costs, start_x, start_y, goal_x, goal_y, pot);
 }
 
-template <bool kQuadratic>
-void Wavefront::updateCell(const CellCosts& costs, std::size_t n, float* pot) {
-  const std::size_t nx = static_cast<std::size_t>(costs.width);
-  const float* cost = costs.cost.data();
-  const float p = cellPotential<kQuadratic>(pot, cost[n], n, nx);
-  if (!(p < pot[n])) return;
-  pot[n] = p;
-  // Cells below the threshold's neighbours go on in this band, the rest wait for the next one.
-  std::uint32_t* out = p < threshold_ ? next_.data() : over_.data();
-  std::size_t& end = p < threshold_ ? next_end_ : over_end_;
-  std::uint8_t* pending = pending_.data();
-  for (const std::size_t m : {n - 1, n + 1, n - nx, n + nx}) {
-    if (!pending[m] && pot[m] > p + kInvSqrt2 * cost[m]) {
-      out[end++] = static_cast<std::uint32_t>(m);
-      pending[m] = 1;
-    }
-  }
-}
-
-void Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double start_y,
-                             float* pot) {
+std::size_t Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double start_y,
+                                    float* pot) {
   const int kx = static_cast<int>(start_x), ky = static_cast<int>(start_y);
   // Sub-cell offsets rounded to 1/100 cell, as global_planner does.
   const float dx = std::floor(static_cast<float>(start_x - kx) * 100.0f + 0.5f) / 100.0f;
@@ -119,19 +134,21 @@ void Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double star
   }
   constexpr std::array<std::array<int, 2>, 8> kRing{
       {{2, 0}, {-1, 0}, {-1, 1}, {2, 1}, {0, -1}, {1, -1}, {0, 2}, {1, 2}}};
+  std::size_t queued = 0;
   for (const auto& d : kRing) {
     const int x = kx + d[0], y = ky + d[1];
     if (!costs.inside(x, y)) continue;
     const std::size_t i = costs.index(x, y);
     if (pending_[i]) continue;
-    current_[current_end_++] = static_cast<std::uint32_t>(i);
+    current_[queued++] = static_cast<std::uint32_t>(i);
     pending_[i] = 1;
   }
+  return queued;
 }
 
 template <bool kQuadratic>
-bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y,
-                         std::size_t goal, float* pot) {
+bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
+                         float* pot) {
   const std::size_t ns = costs.cost.size();
   current_.resize(ns);
   next_.resize(ns);
@@ -139,22 +156,29 @@ bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y,
   pending_.resize(ns);
   std::transform(costs.cost.begin(), costs.cost.end(), pending_.begin(),
                  [lethal = costs.lethal](float c) { return c >= lethal ? 1 : 0; });
-  current_end_ = next_end_ = over_end_ = 0;
-  threshold_ = costs.lethal;
-  increment_ = 2.0f * costs.neutral;
-  seedDijkstra(costs, start_x, start_y, pot);
-
+  std::size_t current_end = seedDijkstra(costs, start_x, start_y, pot);
+  std::uint32_t* current = current_.data();
+  Band b{costs.cost.data(),
+         pot,
+         pending_.data(),
+         static_cast<std::size_t>(costs.width),
+         costs.lethal,
+         next_.data(),
+         0,
+         over_.data(),
+         0};
+  const float increment = 2.0f * costs.neutral;
   const std::size_t cycles = cycleLimit(costs);
   for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
-    if (current_end_ == 0 && next_end_ == 0) return false;
-    for (std::size_t i = 0; i < current_end_; ++i) pending_[current_[i]] = 0;
-    for (std::size_t i = 0; i < current_end_; ++i) updateCell<kQuadratic>(costs, current_[i], pot);
-    std::swap(current_, next_);
-    current_end_ = std::exchange(next_end_, 0);
-    if (current_end_ == 0) {
-      threshold_ += increment_;
-      std::swap(current_, over_);
-      current_end_ = std::exchange(over_end_, 0);
+    if (current_end == 0 && b.next_end == 0) return false;
+    for (std::size_t i = 0; i < current_end; ++i) b.pending[current[i]] = 0;
+    for (std::size_t i = 0; i < current_end; ++i) updateCell<kQuadratic>(b, current[i]);
+    std::swap(current, b.next);
+    current_end = std::exchange(b.next_end, 0);
+    if (current_end == 0) {
+      b.threshold += increment;
+      std::swap(current, b.over);
+      current_end = std::exchange(b.over_end, 0);
     }
     if (pot[goal] < kPotentialUnreached) return true;
   }
@@ -165,8 +189,8 @@ template <bool kQuadratic>
 bool Wavefront::astar(const CellCosts& costs, double start_x, double start_y, int goal_x,
                       int goal_y, float* pot) {
   const std::size_t nx = static_cast<std::size_t>(costs.width);
-  const std::size_t start = costs.index(static_cast<int>(std::lround(start_x)),
-                                        static_cast<int>(std::lround(start_y)));
+  const std::size_t start =
+      costs.index(static_cast<int>(std::lround(start_x)), static_cast<int>(std::lround(start_y)));
   const std::size_t goal = costs.index(goal_x, goal_y);
   heap_.clear();
   pot[start] = 0.0f;
@@ -183,7 +207,8 @@ bool Wavefront::astar(const CellCosts& costs, double start_x, double start_y, in
       if (pot[m] < kPotentialUnreached || !costs.passable(m)) continue;
       pot[m] = kQuadratic ? cellPotential<true>(pot, costs.cost[m], m, nx) : pot[i] + costs.cost[m];
       const int x = static_cast<int>(m % nx), y = static_cast<int>(m / nx);
-      const float h = static_cast<float>(std::abs(goal_x - x) + std::abs(goal_y - y)) * costs.neutral;
+      const float h =
+          static_cast<float>(std::abs(goal_x - x) + std::abs(goal_y - y)) * costs.neutral;
       heap_.emplace_back(pot[m] + h, static_cast<std::uint32_t>(m));
       std::push_heap(heap_.begin(), heap_.end(), later);
     }

@@ -32,8 +32,8 @@ struct CellCosts {
 
 // Maps costmap values to planner costs (50 + 3 c below lethal_cost - 1, unknown as the def
 // says), frees the robot's cell and makes the outer ring of cells lethal (outline_map).
-void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x,
-                    int robot_y, CellCosts& out);
+void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x, int robot_y,
+                    CellCosts& out);
 
 class Wavefront {
  public:
@@ -47,9 +47,10 @@ class Wavefront {
   template <bool kQuadratic>
   bool dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
                 float* potential);
-  template <bool kQuadratic>
-  void updateCell(const CellCosts& costs, std::size_t n, float* potential);
-  void seedDijkstra(const CellCosts& costs, double start_x, double start_y, float* potential);
+  // Seeds the potential around the start and queues the ring around the seeds in current_;
+  // returns how many cells it queued.
+  std::size_t seedDijkstra(const CellCosts& costs, double start_x, double start_y,
+                           float* potential);
   template <bool kQuadratic>
   bool astar(const CellCosts& costs, double start_x, double start_y, int goal_x, int goal_y,
              float* potential);
@@ -58,10 +59,7 @@ class Wavefront {
   // flag), so each needs room for every cell. Lethal cells stay pending, so they are never
   // queued.
   std::vector<std::uint32_t> current_, next_, over_;
-  std::size_t current_end_ = 0, next_end_ = 0, over_end_ = 0;
   std::vector<std::uint8_t> pending_;
-  float threshold_ = 0.0f;
-  float increment_ = 0.0f;
   // A*'s open list: (f, cell) min-heap.
   std::vector<std::pair<float, std::uint32_t>> heap_;
 };

@@ -54,7 +54,8 @@ TEST_P(RandomFields, PlansExactlyWhenConnectedAndNeverEntersInscribedCells) {
       gx = ux(rng), gy = uy(rng);
     } while (g.at(gx, gy) != kCostFree);
     std::uniform_real_distribution<double> jitter(-0.024, 0.024);
-    const Pose2 start{g.info.mapToWorldX(sx) + jitter(rng), g.info.mapToWorldY(sy) + jitter(rng), 0};
+    const Pose2 start{g.info.mapToWorldX(sx) + jitter(rng), g.info.mapToWorldY(sy) + jitter(rng),
+                      0};
     const Pose2 goal{g.info.mapToWorldX(gx) + jitter(rng), g.info.mapToWorldY(gy) + jitter(rng), 1};
     CostGrid ringed = g;
     testing::outline(ringed);
@@ -101,7 +102,8 @@ TEST(GlobalPlannerLength, NearTheShortestGridPathOnRandomMaps) {
     testing::outline(g);
     testing::fillRect(g, 2, 2, 8, 8, kCostFree);
     testing::fillRect(g, 110, 90, 118, 98, kCostFree);
-    expectNearShortest(g, cellPose(g, 4, 4), cellPose(g, 114, 94), {}, "seed " + std::to_string(seed));
+    expectNearShortest(g, cellPose(g, 4, 4), cellPose(g, 114, 94), {},
+                       "seed " + std::to_string(seed));
   }
 }
 

@@ -270,8 +270,7 @@ TEST(GlobalPlanner, RejectsBadDefAndBadCostmap) {
   CostGrid g = freeGrid(10, 10, 0.1);
   g.data.pop_back();
   EXPECT_THROW(planner.makePlan(g, {0.5, 0.5, 0}, {0.6, 0.6, 0}, plan), Error);
-  EXPECT_THROW(planner.makePlan(freeGrid(2, 10, 0.1), {0.15, 0.5, 0}, {0.15, 0.6, 0}, plan),
-               Error);
+  EXPECT_THROW(planner.makePlan(freeGrid(2, 10, 0.1), {0.15, 0.5, 0}, {0.15, 0.6, 0}, plan), Error);
 }
 
 // Buffers kept between calls on maps of other sizes change nothing: bit-identical plans.

@@ -96,8 +96,8 @@ inline void inflate(CostGrid& g, const InflationSpec& spec = {}) {
 
 // Random discs and boxes of lethal cells.
 inline void scatterObstacles(CostGrid& g, std::mt19937& rng, int count) {
-  std::uniform_int_distribution<int> ux(0, g.info.width - 1), uy(0, g.info.height - 1),
-      size(2, 8), kind(0, 1);
+  std::uniform_int_distribution<int> ux(0, g.info.width - 1), uy(0, g.info.height - 1), size(2, 8),
+      kind(0, 1);
   for (int k = 0; k < count; ++k) {
     const int cx = ux(rng), cy = uy(rng), s = size(rng);
     if (kind(rng) == 0) {
