@@ -139,9 +139,16 @@ bool PathTracer::gradientPath(const CellCosts& costs, const std::vector<float>& 
     if (jump) {
       next = lowestNeighbour(costs, pot, c, true);
       ndx = ndy = 0.0;
-      if (!standable(costs, pot, next) || (next == c && dx == 0.0 && dy == 0.0)) {
-        why = "the gradient descent got stuck before reaching the start";
+      if (!standable(costs, pot, next)) {
+        why = "the gradient descent left the reached cells";
         return false;
+      }
+      // Every reached cell but the start's seeds has a lower neighbour, so this is the seed
+      // block. (global_planner only stops within half a cell of the start and oscillates here
+      // when the seeds are equal or the start lies on the map's inner edge.)
+      if (next == c) {
+        path.push_back(start);
+        return true;
       }
     }
     c = next;

@@ -1,6 +1,7 @@
 // Property checks on random obstacle fields and on a real MRPB map, against brute force.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ std::vector<Variant> variants() {
   linear.use_quadratic = false;
   return {{"Default", {}}, {"AStar", astar}, {"GridPath", grid}, {"Linear", linear}};
 }
+
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
 
 class RandomFields : public ::testing::TestWithParam<Variant> {};
 

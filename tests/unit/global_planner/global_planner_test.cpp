@@ -175,6 +175,28 @@ TEST(GlobalPlanner, StartEqualsGoal) {
   }
 }
 
+// The descent must end at the start wherever it lies in its cell (a 0.01-cell sweep), also on
+// the map's inner edge, where global_planner's bilinear seeds can tie at 0 and its descent
+// oscillates without getting within half a cell of the start.
+TEST(GlobalPlanner, ReachesTheStartFromAnyOffset) {
+  const CostGrid g = freeGrid(30, 8, 1.0);
+  GlobalPlanner planner;
+  std::vector<Pose2> plan;
+  for (const int sy : {1, 3}) {
+    for (int ix = 0; ix < 100; ++ix) {
+      for (int iy = 0; iy < 100; ++iy) {
+        const Pose2 start{20.005 + ix * 0.01, sy + 0.005 + iy * 0.01, 0.0};
+        for (const Pose2& goal : {cellPose(g, 5, 2), cellPose(g, 20, 6)}) {
+          ASSERT_TRUE(planner.makePlan(g, start, goal, plan))
+              << start.x << ", " << start.y << ": " << planner.lastFailure();
+          ASSERT_EQ(plan.front().x, start.x);
+          ASSERT_EQ(plan.front().y, start.y);
+        }
+      }
+    }
+  }
+}
+
 TEST(GlobalPlanner, StartOrGoalOffTheInnerCells) {
   const CostGrid g = freeGrid(30, 30, 0.1);
   GlobalPlanner planner;

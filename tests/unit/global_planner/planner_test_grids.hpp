@@ -72,7 +72,7 @@ inline void inflate(CostGrid& g, const InflationSpec& spec = {}) {
       for (int j = std::max(0, y - r); j <= std::min(h - 1, y + r); ++j) {
         for (int i = std::max(0, x - r); i <= std::min(w - 1, x + r); ++i) {
           double& d = dist[g.info.index(i, j)];
-          d = std::min(d, std::hypot(i - x, j - y));
+          d = std::min(d, std::sqrt(static_cast<double>((i - x) * (i - x) + (j - y) * (j - y))));
         }
       }
     }
