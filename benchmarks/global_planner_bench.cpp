@@ -29,18 +29,20 @@ const std::optional<mrpb::CostGrid>& office02Costs() {
   return costs;
 }
 
-void planOffice02(benchmark::State& state, const mrpb::GlobalPlannerDef& def) {
+const mrpb::Pose2 kStart{-12.547, 8.542, 0.0};
+
+void planOffice02(benchmark::State& state, const mrpb::GlobalPlannerDef& def,
+                  const mrpb::Pose2& goal, bool reachable) {
   const auto& costs = office02Costs();
   if (!costs) {
     state.SkipWithError("MRPB data not found: set MRPB_DATA");
     return;
   }
-  const mrpb::Pose2 start{-12.547, 8.542, 0.0}, goal{13.059, 1.702, 0.0};
   mrpb::GlobalPlanner planner(def);
   std::vector<mrpb::Pose2> plan;
   for (auto _ : state) {
-    if (!planner.makePlan(*costs, start, goal, plan)) {
-      state.SkipWithError("no plan");
+    if (planner.makePlan(*costs, kStart, goal, plan) != reachable) {
+      state.SkipWithError("unexpected planning outcome");
       return;
     }
     benchmark::DoNotOptimize(plan.data());
@@ -48,14 +50,23 @@ void planOffice02(benchmark::State& state, const mrpb::GlobalPlannerDef& def) {
   state.counters["poses"] = static_cast<double>(plan.size());
 }
 
-void BM_GlobalPlanOffice02(benchmark::State& state) { planOffice02(state, {}); }
+const mrpb::Pose2 kGoal{13.059, 1.702, 0.0};
+
+void BM_GlobalPlanOffice02(benchmark::State& state) { planOffice02(state, {}, kGoal, true); }
 BENCHMARK(BM_GlobalPlanOffice02)->Unit(benchmark::kMillisecond);
 
 void BM_GlobalPlanOffice02AStar(benchmark::State& state) {
   mrpb::GlobalPlannerDef def;
   def.use_dijkstra = false;
-  planOffice02(state, def);
+  planOffice02(state, def, kGoal, true);
 }
 BENCHMARK(BM_GlobalPlanOffice02AStar)->Unit(benchmark::kMillisecond);
+
+// The worst case at 1 Hz: a goal in a wall, so the wavefront floods every reachable cell
+// (unknown ones included) before giving up.
+void BM_GlobalPlanOffice02UnreachableGoal(benchmark::State& state) {
+  planOffice02(state, {}, {-13.375, 0.025, 0.0}, false);
+}
+BENCHMARK(BM_GlobalPlanOffice02UnreachableGoal)->Unit(benchmark::kMillisecond);
 
 }  // namespace

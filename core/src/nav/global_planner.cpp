@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "global_planner_path.hpp"
 #include "global_planner_wavefront.hpp"
@@ -41,6 +43,10 @@ void checkCostmap(const CostGrid& costmap) {
   if (info.width < 3 || info.height < 3) {
     throw Error("global planner costmap: expected at least 3 x 3 cells, got " +
                 std::to_string(info.width) + " x " + std::to_string(info.height));
+  }
+  if (info.size() > std::numeric_limits<std::uint32_t>::max()) {
+    throw Error("global planner costmap: expected fewer than 2^32 cells, got " +
+                std::to_string(info.size()));
   }
   if (costmap.data.size() != info.size()) {
     throw Error("global planner costmap: expected " + std::to_string(info.size()) +

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mrpb/global_planner.hpp"
@@ -55,9 +56,9 @@ class Wavefront {
   bool astar(const CellCosts& costs, double start_x, double start_y, int goal_x, int goal_y,
              float* potential);
 
-  // Dijkstra's three priority blocks. A cell is in at most one of them at a time (its pending
-  // flag), so each needs room for every cell. Lethal cells stay pending, so they are never
-  // queued.
+  // Dijkstra's three priority blocks (cell indices). A cell's pending flag keeps it from being
+  // queued twice, so a block never holds more than every cell once. Lethal cells stay pending,
+  // so they are never queued.
   std::vector<std::uint32_t> current_, next_, over_;
   std::vector<std::uint8_t> pending_;
   // A*'s open list: (f, cell) min-heap.
