@@ -166,14 +166,11 @@ bool PathTracer::gridPath(const CellCosts& costs, const std::vector<float>& pot,
   Cell c = containing(goal);
   const std::size_t max_steps = 4 * costs.cost.size();
   for (std::size_t step = 0; step < max_steps; ++step) {
-    if (c == target) {
+    // Strict descent: only the start's seeds have no lower neighbour (see gradientPath).
+    const Cell next = lowestNeighbour(costs, pot, c, true);
+    if (c == target || next == c) {
       path.push_back(start);
       return true;
-    }
-    const Cell next = lowestNeighbour(costs, pot, c, false);
-    if (next == c) {
-      why = "the grid descent found no reached neighbour";
-      return false;
     }
     c = next;
     if (!(c == target)) path.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});

@@ -178,9 +178,13 @@ TEST(GlobalPlanner, StartEqualsGoal) {
 // The descent must end at the start wherever it lies in its cell (a 0.01-cell sweep), also on
 // the map's inner edge, where global_planner's bilinear seeds can tie at 0 and its descent
 // oscillates without getting within half a cell of the start.
-TEST(GlobalPlanner, ReachesTheStartFromAnyOffset) {
+class StartOffsets : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StartOffsets, DescentReachesTheStart) {
   const CostGrid g = freeGrid(30, 8, 1.0);
-  GlobalPlanner planner;
+  GlobalPlannerDef def;
+  def.use_grid_path = GetParam();
+  GlobalPlanner planner(def);
   std::vector<Pose2> plan;
   for (const int sy : {1, 3}) {
     for (int ix = 0; ix < 100; ++ix) {
@@ -196,6 +200,9 @@ TEST(GlobalPlanner, ReachesTheStartFromAnyOffset) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(GlobalPlanner, StartOffsets, ::testing::Bool(),
+                         [](const auto& p) { return p.param ? "GridPath" : "GradientPath"; });
 
 TEST(GlobalPlanner, StartOrGoalOffTheInnerCells) {
   const CostGrid g = freeGrid(30, 30, 0.1);
