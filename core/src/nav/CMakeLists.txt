@@ -1,2 +1,3 @@
-# Sources of mrpb_core for this concern: target_sources(mrpb_core PRIVATE ...)
+# The navigation stack of the host: costmaps and the global planner.
 include(costmap.cmake)
+include(global_planner.cmake)
