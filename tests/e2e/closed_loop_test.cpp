@@ -3,9 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "mrpb/episode.hpp"
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/map_io.hpp"
+#include "mrpb/param_file.hpp"
 #include "mrpb/observation_log.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/scenario.hpp"
