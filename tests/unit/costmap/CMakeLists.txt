@@ -3,4 +3,5 @@ mrpb_add_test(costmap_test SOURCES
   costmap_obstacle_test.cpp
   costmap_inflation_test.cpp
   costmap_rolling_test.cpp
-  costmap_bounds_test.cpp)
+  costmap_bounds_test.cpp
+  costmap_map_test.cpp)

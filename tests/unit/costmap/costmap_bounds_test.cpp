@@ -58,30 +58,6 @@ LaserScan scanOfDisc(const Pose2& sensor, double cx, double cy, double radius,
   return scan;
 }
 
-// Brute-force inflation of a grid of merged layer costs, from the spec's C(d), with every
-// obstacle taken slack cells farther than it is.
-CostGrid bruteForceInflation(const CostGrid& merged, const CostmapDef& def, double inscribed,
-                             double slack) {
-  const int rc = static_cast<int>(std::ceil(def.inflation_radius / def.resolution));
-  CostGrid out = merged;
-  const GridInfo& info = merged.info;
-  for (int y = 0; y < info.height; ++y) {
-    for (int x = 0; x < info.width; ++x) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int oy = std::max(0, y - rc); oy <= std::min(info.height - 1, y + rc); ++oy) {
-        for (int ox = std::max(0, x - rc); ox <= std::min(info.width - 1, x + rc); ++ox) {
-          if (merged.at(ox, oy) == kCostLethal) best = std::min(best, std::hypot(x - ox, y - oy));
-        }
-      }
-      if (best > rc) continue;
-      const int c = testing::specInflationCost(best == 0.0 ? 0.0 : best + slack, def, inscribed);
-      std::uint8_t& cell = out.at(x, y);
-      if (cell != kCostUnknown || c >= kCostInscribed) cell = std::max<std::uint8_t>(cell, c);
-    }
-  }
-  return out;
-}
-
 TEST(CostmapBounds, GlobalPresetIsMrpbs) {
   const CostmapDef def = CostmapDef::global();
   EXPECT_FALSE(def.rolling_window);
@@ -166,14 +142,15 @@ TEST(CostmapBounds, IncrementalUpdatesEqualInflatingTheMergedLayersFromScratch) 
     full.update(s.robot, &scan);
     merged.update(s.robot, &scan);
     const double r_i = full.inscribedRadius();
-    const CostGrid exact = bruteForceInflation(merged.grid(), def, r_i, 0.0);
+    const CostGrid exact = testing::bruteForceInflation(merged.grid(), def, r_i, 0.0);
     const CostGrid farther =
-        bruteForceInflation(merged.grid(), def, r_i, testing::kWavefrontSlackCells);
+        testing::bruteForceInflation(merged.grid(), def, r_i, testing::kWavefrontSlackCells);
     int differing = 0;
     for (std::size_t i = 0; i < exact.data.size(); ++i) {
       const int got = full.grid().data[i];
-      ASSERT_LE(got, exact.data[i]) << "step " << (&s - steps.data()) << " cell " << i;
-      ASSERT_GE(got, farther.data[i]) << "step " << (&s - steps.data()) << " cell " << i;
+      ASSERT_TRUE(testing::withinWavefrontSlack(got, exact.data[i], farther.data[i]))
+          << "step " << (&s - steps.data()) << " cell " << i << ": " << got << " not in ["
+          << int{farther.data[i]} << ", " << int{exact.data[i]} << "]";
       differing += got != exact.data[i];
     }
     EXPECT_LT(differing, 200);

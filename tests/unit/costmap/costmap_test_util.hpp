@@ -1,6 +1,7 @@
 // Hand-made maps and scans for the costmap tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -53,6 +54,43 @@ inline int specInflationCost(double d_cells, const CostmapDef& def, double inscr
 // costmap_2d's wavefront reaches a cell from an obstacle that may be a little farther than the
 // nearest one, so its cost lies between C(d) and C(d + this), d the exact distance in cells.
 inline constexpr double kWavefrontSlackCells = 0.5;
+
+// Brute-force inflation of a grid of merged layer costs, from the spec's C(d), with every
+// obstacle taken slack cells farther than it is.
+inline CostGrid bruteForceInflation(const CostGrid& merged, const CostmapDef& def, double inscribed,
+                                    double slack) {
+  const int rc = static_cast<int>(std::ceil(def.inflation_radius / def.resolution));
+  CostGrid out = merged;
+  const GridInfo& info = merged.info;
+  for (int y = 0; y < info.height; ++y) {
+    for (int x = 0; x < info.width; ++x) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int oy = std::max(0, y - rc); oy <= std::min(info.height - 1, y + rc); ++oy) {
+        for (int ox = std::max(0, x - rc); ox <= std::min(info.width - 1, x + rc); ++ox) {
+          if (merged.at(ox, oy) == kCostLethal) best = std::min(best, std::hypot(x - ox, y - oy));
+        }
+      }
+      if (best > rc) continue;
+      const int c = specInflationCost(best == 0.0 ? 0.0 : best + slack, def, inscribed);
+      std::uint8_t& cell = out.at(x, y);
+      if (cell != kCostUnknown) {
+        cell = std::max<std::uint8_t>(cell, static_cast<std::uint8_t>(c));
+      } else if (c >= kCostInscribed) {  // unknown takes only inscribed and lethal costs
+        cell = static_cast<std::uint8_t>(c);
+      }
+    }
+  }
+  return out;
+}
+
+// Whether a wavefront cost lies between the brute-force costs of the exact and the farther
+// distances. Unknown breaks the order: a cell stays 255 when its cost is below 253.
+inline bool withinWavefrontSlack(int got, int exact, int farther) {
+  if (exact == kCostUnknown) return got == kCostUnknown;
+  if (farther == kCostUnknown)
+    return got == kCostUnknown || (got >= kCostInscribed && got <= exact);
+  return got >= farther && got <= exact;
+}
 
 // The cell under a world point of the costmap's grid.
 inline std::uint8_t costAt(const LayeredCostmap& costmap, double wx, double wy) {
