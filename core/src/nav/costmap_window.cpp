@@ -40,7 +40,7 @@ void scrollTo(CostGrid& grid, double new_origin_x, double new_origin_y, std::uin
   const int y1 = std::clamp(cell_oy + info.height, 0, info.height);
 
   std::vector<std::uint8_t> moved(info.size(), fill);
-  for (int y = y0; y < y1; ++y) {
+  for (int y = y0; x0 < x1 && y < y1; ++y) {
     std::memcpy(&moved[info.index(x0 - cell_ox, y - cell_oy)], &grid.data[info.index(x0, y)],
                 static_cast<std::size_t>(x1 - x0));
   }
