@@ -2,6 +2,8 @@
 // map, an obstacle layer fed by laser scans (raytrace clearing, marking) and an inflation layer,
 // merged into one master grid of costs 0 free .. 253 inscribed, 254 lethal, 255 unknown.
 // Each update recomputes only the box of cells that can have changed (costmap_2d updateBounds).
+// Inflation is costmap_2d's own wavefront (cells inherit their source obstacle), not a distance
+// transform, so costs equal costmap_2d's, which may sit slightly below C(exact distance).
 #pragma once
 
 #include <memory>
