@@ -1,6 +1,6 @@
 image: crowd.pgm
 resolution: 0.1
-origin: [-6, -6, 0.0]
+origin: [-6, -6, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196

@@ -1,6 +1,6 @@
 image: mall.pgm
 resolution: 0.1
-origin: [-15, -15, 0.0]
+origin: [-15, -15, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196

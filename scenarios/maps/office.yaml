@@ -1,6 +1,6 @@
 image: office.pgm
 resolution: 0.1
-origin: [-15, -11, 0.0]
+origin: [-15, -11, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196

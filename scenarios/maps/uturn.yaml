@@ -1,6 +1,6 @@
 image: uturn.pgm
 resolution: 0.05
-origin: [-5, -5, 0.0]
+origin: [-5, -5, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196
