@@ -1,6 +1,6 @@
 name: mall_partially_unknown
 family: partially_unknown
-description: "Shopping mall, 30 x 30 m: shops around a T of 4 m galleries with columns (mrpb generate mall, seed 3)"
+description: "Shopping mall, 30 x 30 m: shops around a T of 4 m galleries with columns (mrpb generate mall, seed 3); 1 unknown rectangle(s) in the prior"
 truth:
   map: maps/mall.yaml
 prior:

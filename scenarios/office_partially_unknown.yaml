@@ -1,6 +1,6 @@
 name: office_partially_unknown
 family: partially_unknown
-description: "Office floor, 30 x 22 m: offices along a 2 m main corridor and two 1.8 m crossing corridors (mrpb generate office, seed 7)"
+description: "Office floor, 30 x 22 m: offices along a 2 m main corridor and two 1.8 m crossing corridors (mrpb generate office, seed 7); 1 unknown rectangle(s) in the prior"
 truth:
   map: maps/office.yaml
 prior:

@@ -180,6 +180,11 @@ GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def
              : !def.unknown.empty() ? ScenarioFamily::kPartiallyUnknown
                                     : ScenarioFamily::kStatic;
   s.sources.unknown_rectangles = def.unknown;
+  if (!def.unknown.empty())
+    s.description +=
+        "; " + std::to_string(def.unknown.size()) + " unknown rectangle(s) in the prior";
+  if (!s.pedestrians.empty())
+    s.description += "; " + std::to_string(s.pedestrians.size()) + " walking people";
   s.truth = layout.map;
   s.prior = layout.map;
   out.map = std::move(layout.map);
