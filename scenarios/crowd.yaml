@@ -1,6 +1,6 @@
 name: crowd
 family: dynamic
-description: Open space crossed by 6 walking people (mrpb generate crowd, seed 6); 6 walking people
+description: Open space crossed by 6 walking people (mrpb generate crowd, seed 6)
 truth:
   map: maps/crowd.yaml
 tests:

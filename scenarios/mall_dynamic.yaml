@@ -1,6 +1,6 @@
 name: mall_dynamic
 family: dynamic
-description: "Shopping mall, 30 x 30 m: shops around a T of 4 m galleries with columns (mrpb generate mall, seed 3); 2 walking people"
+description: "Shopping mall, 30 x 30 m: shops around a T of 4 m galleries with columns (mrpb generate mall, seed 3); 2 people walking the corridors"
 truth:
   map: maps/mall.yaml
 tests:

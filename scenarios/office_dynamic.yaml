@@ -1,6 +1,6 @@
 name: office_dynamic
 family: dynamic
-description: "Office floor, 30 x 22 m: offices along a 2 m main corridor and two 1.8 m crossing corridors (mrpb generate office, seed 7); 2 walking people"
+description: "Office floor, 30 x 22 m: offices along a 2 m main corridor and two 1.8 m crossing corridors (mrpb generate office, seed 7); 2 people walking the corridors"
 truth:
   map: maps/office.yaml
 tests:

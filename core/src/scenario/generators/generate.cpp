@@ -183,8 +183,9 @@ GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def
   if (!def.unknown.empty())
     s.description +=
         "; " + std::to_string(def.unknown.size()) + " unknown rectangle(s) in the prior";
-  if (!s.pedestrians.empty())
-    s.description += "; " + std::to_string(s.pedestrians.size()) + " walking people";
+  if (def.people > 0 && !layout.lanes.empty()) {
+    s.description += "; " + std::to_string(def.people) + " people walking the corridors";
+  }
   s.truth = layout.map;
   s.prior = layout.map;
   out.map = std::move(layout.map);
