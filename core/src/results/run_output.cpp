@@ -31,8 +31,8 @@ void writeAtomically(const std::filesystem::path& file, const std::string& text)
 
 std::string csvWithStats(const EpisodeResult& r) {
   std::string out = "t,x,y,theta,v,omega,d,c,person_d,ttc,status";
-  for (const auto& n : r.stat_names) out += "," + n;
-  out += "\n";
+  for (const auto& n : r.stat_names) out.append(",").append(n);
+  out += '\n';
   char buf[64];
   auto num = [&](double v) {
     std::snprintf(buf, sizeof(buf), "%.17g", v);
@@ -40,10 +40,10 @@ std::string csvWithStats(const EpisodeResult& r) {
   };
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     const LogRow& w = r.log[i];
-    for (double v : {w.t, w.x, w.y, w.theta, w.v, w.omega, w.d, w.c, w.person_d, w.ttc}) out += num(v) + ",";
+    for (double v : {w.t, w.x, w.y, w.theta, w.v, w.omega, w.d, w.c, w.person_d, w.ttc}) out.append(num(v)).append(",");
     out += std::to_string(i < r.call_status.size() ? r.call_status[i] : 0);
     if (i < r.stats.size())
-      for (double v : r.stats[i]) out += "," + num(v);
+      for (double v : r.stats[i]) out.append(",").append(num(v));
     out += "\n";
   }
   return out;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/record_codec.hpp"
 #include "mrpb/results_db.hpp"
