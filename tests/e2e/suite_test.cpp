@@ -108,10 +108,14 @@ TEST(Suite, AKilledSuiteResumesWithNothingLostOrRepeated) {
   const auto db = dir / "results.db";
   pid_t pid = startSuite(scenario, db);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (count(db, "SELECT COUNT(*) FROM episodes") < 2 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(-pid, SIGKILL);
   int status = 0;
+  bool exited = false;
+  while (!exited && count(db, "SELECT COUNT(*) FROM episodes") < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  ASSERT_FALSE(exited) << "the suite stopped on its own";
+  kill(-pid, SIGKILL);
   waitpid(pid, &status, 0);
   const int before = count(db, "SELECT COUNT(*) FROM episodes");
   ASSERT_GE(before, 2);

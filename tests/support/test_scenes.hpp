@@ -22,7 +22,8 @@ inline std::filesystem::path freshDir(const std::string& name) {
   return dir;
 }
 
-// A 8 x 3 m corridor (0.05 m cells, walls around) with `tests` tests from x = 1 to x = 7.
+// A 8 x 3 m corridor (0.05 m cells, walls around) with `tests` tests from x = 1 to x = 7, each
+// in its own lane.
 inline std::filesystem::path writeCorridorScenario(const std::filesystem::path& dir, int tests = 1,
                                                    const std::string& name = "corridor") {
   OccupancyGrid map(GridInfo{160, 60, 0.05, 0.0, 0.0}, kOccupancyFree);
@@ -32,9 +33,10 @@ inline std::filesystem::path writeCorridorScenario(const std::filesystem::path& 
   std::ofstream f(dir / (name + ".yaml"));
   f << "name: " << name << "\nfamily: static\ndescription: test corridor\ntruth:\n  map: " << name
     << "_map.yaml\ntests:\n";
-  for (int i = 1; i <= tests; ++i)
-    f << "  - name: test" << i << "\n    start: [1.0, " << 0.9 + 0.3 * i << ", 0.0]\n    goal: [7.0, "
-      << 0.9 + 0.3 * i << ", 0.0]\n";
+  for (int i = 1; i <= tests; ++i) {
+    const double y = 0.6 + 1.8 * i / (tests + 1);  // lanes across the corridor
+    f << "  - name: test" << i << "\n    start: [1.0, " << y << ", 0.0]\n    goal: [7.0, " << y << ", 0.0]\n";
+  }
   return dir / (name + ".yaml");
 }
 

@@ -54,7 +54,7 @@ TEST(ResultsDb, StoresMetricsAndCallsAndSkipsKnownKeys) {
     db.insert(record("test1", 5.0), mrpb::currentMachine());
     db.insert(record("test1", 9.0), mrpb::currentMachine());  // same key: ignored
     EXPECT_EQ(db.episodeCount(), 1);
-    EXPECT_EQ(db.doneKeys().count(record("test1", 0).key.text()), 1u);
+    EXPECT_EQ(db.doneKeys().count(record("test1", 5.0).key.text()), 1u);
   }
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT S FROM episodes"), 1.0);
