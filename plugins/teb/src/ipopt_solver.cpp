@@ -19,24 +19,27 @@ std::mutex& ipoptMutex() {
   return m;
 }
 
+// The band problem of one round as an Ipopt TNLP. One object is kept per solver and re-bound to
+// each round's problem, so that Ipopt can re-optimise (reusing MUMPS' analysis) while the
+// structure stays the same.
 class BandTnlp final : public Ipopt::TNLP {
  public:
-  BandTnlp(const Problem& problem, std::vector<double>& z, std::vector<double>& bound_multipliers,
-           double damping)
-      : problem_(problem),
-        damping_(damping),
-        z_(z),
-        z_lower_(bound_multipliers),
-        lower_(problem.lowerBounds()),
-        grad_(z.size()),
-        hessian_band_(z.size() * (Problem::kBandwidth + 1)) {}
+  void bind(const Problem& problem, std::vector<double>& z, double damping) {
+    problem_ = &problem;
+    z_ = &z;
+    damping_ = damping;
+    lower_ = problem.lowerBounds();
+    grad_.resize(z.size());
+    hessian_band_.resize(z.size() * (Problem::kBandwidth + 1));
+    objective_ = 0.0;
+  }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = static_cast<Ipopt::Index>(z_.size());
+    n = static_cast<Ipopt::Index>(z_->size());
     m = 0;
     nnz_jac_g = 0;
-    nnz_h_lag = problem_.hessianNonZeros();
+    nnz_h_lag = problem_->hessianNonZeros();
     index_style = C_STYLE;
     return true;
   }
@@ -54,7 +57,7 @@ class BandTnlp final : public Ipopt::TNLP {
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
                           Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool,
                           Ipopt::Number*) override {
-    if (init_x) std::copy(z_.begin(), z_.end(), x);
+    if (init_x) std::copy(z_->begin(), z_->end(), x);
     if (init_z) {
       const bool reuse = static_cast<Ipopt::Index>(z_lower_.size()) == n;
       for (Ipopt::Index k = 0; k < n; ++k) {
@@ -66,12 +69,12 @@ class BandTnlp final : public Ipopt::TNLP {
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
-    obj_value = problem_.evaluate(x, nullptr, nullptr);
+    obj_value = problem_->evaluate(x, nullptr, nullptr);
     return std::isfinite(obj_value);
   }
 
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
-    problem_.evaluate(x, grad_f, nullptr);
+    problem_->evaluate(x, grad_f, nullptr);
     return std::all_of(grad_f, grad_f + n, [](double g) { return std::isfinite(g); });
   }
 
@@ -88,16 +91,16 @@ class BandTnlp final : public Ipopt::TNLP {
               const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
               Ipopt::Index* jCol, Ipopt::Number* values) override {
     if (values == nullptr) {
-      problem_.hessianStructure(iRow, jCol);
+      problem_->hessianStructure(iRow, jCol);
       return true;
     }
-    problem_.evaluate(x, grad_.data(), hessian_band_.data());
+    problem_->evaluate(x, grad_.data(), hessian_band_.data());
     // Levenberg-Marquardt damping, as g2o adds lambda I: the Gauss-Newton model is singular
     // along directions where every penalty sits in its dead zone.
-    for (std::size_t r = 0; r < z_.size(); ++r) {
+    for (std::size_t r = 0; r < z_->size(); ++r) {
       hessian_band_[r * (Problem::kBandwidth + 1)] += damping_;
     }
-    problem_.packHessian(hessian_band_.data(), values);
+    problem_->packHessian(hessian_band_.data(), values);
     for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] *= obj_factor;
     return true;
   }
@@ -106,7 +109,7 @@ class BandTnlp final : public Ipopt::TNLP {
                          const Ipopt::Number* z_L, const Ipopt::Number*, Ipopt::Index,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    z_.assign(x, x + n);
+    z_->assign(x, x + n);
     z_lower_.assign(z_L, z_L + n);
     objective_ = obj_value;
   }
@@ -114,10 +117,10 @@ class BandTnlp final : public Ipopt::TNLP {
   double objective() const { return objective_; }
 
  private:
-  const Problem& problem_;
-  double damping_;
-  std::vector<double>& z_;
-  std::vector<double>& z_lower_;
+  const Problem* problem_ = nullptr;
+  std::vector<double>* z_ = nullptr;
+  double damping_ = 0.0;
+  std::vector<double> z_lower_;  // bound multipliers of the last solve, for warm starts
   std::vector<double> lower_;
   std::vector<double> grad_;
   std::vector<double> hessian_band_;
@@ -142,14 +145,22 @@ bool usable(Ipopt::ApplicationReturnStatus s) {
 
 struct IpoptSolver::App {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  std::vector<double> bound_multipliers;
+  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp();
+  // The structure Ipopt last set up: variables and Hessian mode (-1: none yet).
+  int solved_n = -1;
+  bool solved_limited_memory = false;
 };
 
 IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
   Ipopt::OptionsList& o = *app_->app->Options();
   o.SetStringValue("sb", "yes");
   o.SetIntegerValue("print_level", 0);
-  o.SetStringValue("mu_strategy", "adaptive");
+  // For bands of ~100 variables MUMPS' per-call overhead dominates; pre-scaling and a large
+  // workspace only add to it (profiled: see docs/planners/teb.md).
+  o.SetStringValue("linear_solver", "mumps");
+  o.SetIntegerValue("mumps_permuting_scaling", 0);
+  o.SetIntegerValue("mumps_scaling", 0);
+  o.SetIntegerValue("mumps_mem_percent", 5);
   std::istringstream no_option_file;  // never read an ipopt.opt from the working directory
   app_->app->Initialize(no_option_file);
 }
@@ -162,21 +173,28 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, i
       "max_iter",
       std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
   o.SetNumericValue("tol", def_.tol);
+  o.SetStringValue("mu_strategy", def_.adaptive_mu ? "adaptive" : "monotone");
   o.SetStringValue("hessian_approximation", def_.limited_memory ? "limited-memory" : "exact");
   o.SetIntegerValue("limited_memory_max_history", def_.limited_memory_history);
   o.SetStringValue("warm_start_init_point", def_.warm_start_init_point ? "yes" : "no");
 
-  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(problem, z, app_->bound_multipliers, def_.damping);
+  BandTnlp& tnlp = *app_->tnlp;
+  tnlp.bind(problem, z, def_.damping);
+  const bool same_structure = app_->solved_n == static_cast<int>(z.size()) &&
+                              app_->solved_limited_memory == def_.limited_memory;
   Ipopt::ApplicationReturnStatus status;
   {
     std::lock_guard<std::mutex> lock(ipoptMutex());
-    status = app_->app->OptimizeTNLP(tnlp);
+    status = same_structure ? app_->app->ReOptimizeTNLP(app_->tnlp)
+                            : app_->app->OptimizeTNLP(app_->tnlp);
   }
+  app_->solved_n = static_cast<int>(z.size());
+  app_->solved_limited_memory = def_.limited_memory;
   SolveReport r;
   r.status = static_cast<int>(status);
   r.ok =
       usable(status) && std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
-  r.objective = tnlp->objective();
+  r.objective = tnlp.objective();
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->app->Statistics();
   r.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
   return r;

@@ -22,6 +22,7 @@ struct IpoptTraits {
     double damping = 1.0;
     int limited_memory_history = 6;
     double tol = 1e-4;
+    std::string mu_strategy = "monotone";
     bool warm_start_init_point = true;
     double iteration_factor = 1.0;
   };
@@ -36,6 +37,8 @@ struct IpoptTraits {
         S::integer("ipopt.limited_memory_history", &Params::limited_memory_history, 1, 100, "",
                    "History of the limited-memory Hessian."),
         S::real("ipopt.tol", &Params::tol, 1e-12, 1.0, "", "Ipopt's convergence tolerance."),
+        S::choice("ipopt.mu_strategy", &Params::mu_strategy, {"monotone", "adaptive"},
+                  "Barrier update: Fiacco-McCormick monotone (cheaper here) or adaptive."),
         S::flag("ipopt.warm_start_init_point", &Params::warm_start_init_point,
                 "Start Ipopt as a warm start (smaller bound push, reused bound multipliers)."),
         S::real("ipopt.iteration_factor", &Params::iteration_factor, 0.1, 100.0, "",
@@ -44,7 +47,7 @@ struct IpoptTraits {
   }
   static void configure(Solver& solver, const Params& p) {
     solver.configure({p.hessian == "limited_memory", p.damping, p.limited_memory_history, p.tol,
-                      p.warm_start_init_point, p.iteration_factor});
+                      p.mu_strategy == "adaptive", p.warm_start_init_point, p.iteration_factor});
   }
 };
 

@@ -13,6 +13,7 @@ struct IpoptDef {
   double damping = 1.0;         // lambda added to the Gauss-Newton diagonal (LM damping)
   int limited_memory_history = 6;
   double tol = 1e-4;
+  bool adaptive_mu = false;  // mu_strategy adaptive (Ipopt's quality-function oracle) or monotone
   bool warm_start_init_point = true;
   double iteration_factor = 1.0;  // max_iter = iteration_factor * no_inner_iterations
 };
