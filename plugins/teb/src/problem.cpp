@@ -138,11 +138,12 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
   for (const E& edge : edges) {
     gather(edge, z, x, index);
     const typename E::Weights w = edge.weights(ctx_);
-    if (grad == nullptr) {
-      const auto e = edge.template error<double>(x, ctx_);
-      for (int d = 0; d < E::kDim; ++d) f += w[d] * e[d] * e[d];
-      continue;
-    }
+    const auto ev = edge.template error<double>(x, ctx_);
+    double fe = 0.0;
+    for (int d = 0; d < E::kDim; ++d) fe += w[d] * ev[d] * ev[d];
+    f += fe;
+    // The gradient 2 w e J vanishes with e; only the Gauss-Newton term needs J of a zero error.
+    if (grad == nullptr || (fe == 0.0 && hessian_band == nullptr)) continue;
     Ad xa[N];
     for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
     const auto e = edge.template error<Ad>(xa, ctx_);
@@ -150,7 +151,6 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
       const double ed = e[d].value();
       if (ed == 0.0 && e[d].derivatives().isZero(0.0)) continue;
       const auto& jac = e[d].derivatives();
-      f += w[d] * ed * ed;
       for (int k = 0; k < N; ++k) {
         if (index[k] < 0) continue;
         grad[index[k]] += 2.0 * w[d] * ed * jac[k];

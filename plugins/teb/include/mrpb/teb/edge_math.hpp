@@ -51,6 +51,19 @@ T penaltyBelow(const T& v, double a, double eps) {
   return T((a + eps) - v);
 }
 
+// x^p for x >= 0, by multiplication when p is a small whole number (TEB's exponent 4 is the
+// hot case).
+template <class T>
+T powNonNegative(const T& x, double p) {
+  using std::pow;
+  if (p == std::floor(p) && p >= 1.0 && p <= 8.0) {
+    T r = x;
+    for (int k = 1; k < static_cast<int>(p); ++k) r = T(r * x);
+    return r;
+  }
+  return T(pow(x, p));
+}
+
 // g(x) = x / (1 + |x|), TEB's fast sigmoid for the sign of the motion direction.
 template <class T>
 T fastSigmoid(const T& x) {

@@ -154,12 +154,12 @@ struct ObstacleEdge : EdgeShape<1, 0, 2> {
   }
   template <class T>
   Error<T> error(const T* x, const EdgeContext& c) const {
-    using std::pow;
     const TebConfig& g = c.cfg;
     const T d = smoothNorm(T(x[0] - obstacle.x), T(x[1] - obstacle.y));
     T e0 = penaltyBelow(d, g.min_obstacle_dist, g.penalty_epsilon);
     if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0 && valueOf(e0) > 0.0) {
-      e0 = T(g.min_obstacle_dist * pow(T(e0 / g.min_obstacle_dist), g.obstacle_cost_exponent));
+      e0 = T(g.min_obstacle_dist *
+             powNonNegative(T(e0 / g.min_obstacle_dist), g.obstacle_cost_exponent));
     }
     const T e1 =
         g.inflation_dist > g.min_obstacle_dist ? penaltyBelow(d, g.inflation_dist, 0.0) : T(0.0);
