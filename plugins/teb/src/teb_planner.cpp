@@ -131,10 +131,9 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   prunePlan(plan, robot, cfg.global_plan_prune_distance);
   const mrpb_costmap_view& costmap = obs.local_costmap;
   const double half_size = 0.5 * std::max(costmap.width, costmap.height) * costmap.resolution;
-  const PlanWindow window =
-      planWindow(plan, robot,
-                 {cfg.global_plan_prune_distance, cfg.max_global_plan_lookahead_dist, half_size,
-                  cfg.global_plan_overwrite_orientation});
+  const PlanWindow window = planWindow(
+      plan, robot,
+      {cfg.max_global_plan_lookahead_dist, half_size, cfg.global_plan_overwrite_orientation});
   prepareBand(cfg, window.poses);
 
   const std::vector<Vec2> via = viaPoints(window.poses, cfg.global_plan_viapoint_sep);

@@ -26,7 +26,7 @@ struct CorridorBand {
   CorridorBand() {
     std::vector<Pose2> plan;
     for (const mrpb_pose2& p : scene.path()) plan.push_back({p.x, p.y, p.theta});
-    const PlanWindow w = planWindow(plan, robot, {1.0, 3.0, 2.75, true});
+    const PlanWindow w = planWindow(plan, robot, {3.0, 2.75, true});
     band = initBandFromPlan(w.poses, {cfg.max_vel_x, cfg.max_vel_theta, true, false, 3, 1e-3});
     autoResize(band, cfg.dt_ref, cfg.dt_hysteresis, cfg.min_samples, cfg.max_samples, false);
     obstacles = costmapObstacles(scene.observation().local_costmap, robot, 1.5);

@@ -26,7 +26,7 @@ TEST(PlanWindow, PruneDropsPosesBeforeTheFirstOneNearTheRobot) {
 
 TEST(PlanWindow, StartsAtTheRobotAndStopsAtTheLookaheadLength) {
   const std::vector<Pose2> plan = lineAlongX(100, 0.125);
-  const PlanWindow w = planWindow(plan, {1.27, 0.05, 0.3}, {1.0, 3.0, 10.0, true});
+  const PlanWindow w = planWindow(plan, {1.27, 0.05, 0.3}, {3.0, 10.0, true});
   EXPECT_EQ(w.poses.front().x, 1.27);
   EXPECT_EQ(w.poses.front().theta, 0.3);
   // From x = 1.25, TEB counts the step into the first pose too and stops after the pose that
@@ -38,7 +38,7 @@ TEST(PlanWindow, StartsAtTheRobotAndStopsAtTheLookaheadLength) {
 
 TEST(PlanWindow, StopsAtEightyFivePercentOfTheCostmapHalfSize) {
   const std::vector<Pose2> plan = lineAlongX(100, 0.125);
-  const PlanWindow w = planWindow(plan, {0.0, 0.0, 0.0}, {1.0, 0.0, 2.0, true});
+  const PlanWindow w = planWindow(plan, {0.0, 0.0, 0.0}, {0.0, 2.0, true});
   // 0.85 * 2.0 = 1.7 m; TEB also takes the first pose beyond it.
   EXPECT_DOUBLE_EQ(w.poses.back().x, 1.75);
 }
@@ -47,18 +47,18 @@ TEST(PlanWindow, LocalGoalYawIsTheMeanOfTheNextBearings) {
   // A plan turning left by 90 degrees at x = 1: the window ends just past the corner.
   std::vector<Pose2> plan = lineAlongX(9, 0.125);
   for (int i = 1; i <= 8; ++i) plan.push_back({1.0, 0.125 * i, 0.0});
-  const PlanWindow w = planWindow(plan, {0.0, 0.0, 0.0}, {1.0, 1.0, 2.75, true});
+  const PlanWindow w = planWindow(plan, {0.0, 0.0, 0.0}, {1.0, 2.75, true});
   EXPECT_DOUBLE_EQ(w.poses.back().x, 1.0);
   EXPECT_DOUBLE_EQ(w.poses.back().y, 0.125);
   EXPECT_NEAR(w.poses.back().theta, M_PI / 2, 1e-9);
-  const PlanWindow keep = planWindow(plan, {0.0, 0.0, 0.0}, {1.0, 1.0, 2.75, false});
+  const PlanWindow keep = planWindow(plan, {0.0, 0.0, 0.0}, {1.0, 2.75, false});
   EXPECT_EQ(keep.poses.back().theta, 0.0);
 }
 
 TEST(PlanWindow, NearThePlanEndTheGoalKeepsItsYaw) {
   std::vector<Pose2> plan = lineAlongX(20, 0.1);
   plan.back().theta = 1.2;
-  const PlanWindow w = planWindow(plan, {1.5, 0.0, 0.0}, {1.0, 3.0, 2.75, true});
+  const PlanWindow w = planWindow(plan, {1.5, 0.0, 0.0}, {3.0, 2.75, true});
   EXPECT_TRUE(w.reaches_plan_end);
   EXPECT_EQ(w.poses.back().theta, 1.2);
   EXPECT_GE(w.poses.size(), 2u);

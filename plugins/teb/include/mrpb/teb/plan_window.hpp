@@ -9,7 +9,6 @@
 namespace mrpb::teb {
 
 struct PlanWindowDef {
-  double prune_distance = 1.0;      // m, global_plan_prune_distance
   double max_lookahead_dist = 3.0;  // m, max_global_plan_lookahead_dist (<= 0: unlimited)
   double costmap_half_size = 2.75;  // m, the larger half-extent of the local costmap
   bool overwrite_orientation = true;
