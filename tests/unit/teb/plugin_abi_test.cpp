@@ -6,9 +6,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "mrpb/error.hpp"
 #include "mrpb/planner.h"
+#include "mrpb/planner_instance.hpp"
+#include "mrpb/plugin_loader.hpp"
 #include "mrpb/teb/corridor_scene.hpp"
 
 namespace {
@@ -120,3 +126,29 @@ TEST_P(TebPluginAbi, DrivesDownTheCorridorWithoutTouchingTheWalls) {
 INSTANTIATE_TEST_SUITE_P(Planners, TebPluginAbi, ::testing::Values("teb_ipopt", "teb_nlopt"));
 
 }  // namespace
+
+// The host's loader accepts both planners, and their solver choices switch through set_param.
+TEST(TebPluginHost, LoaderRunsEverySolverChoice) {
+  const char* env = std::getenv("MRPB_PLUGIN_PATH");
+  mrpb::PluginRegistry registry;
+  registry.loadFile(std::filesystem::path(env != nullptr ? env : MRPB_TEB_PLUGIN_DIR) /
+                    "libmrpb_teb.so");
+  const std::pair<const char*, std::vector<std::pair<const char*, const char*>>> cases[] = {
+      {"teb_ipopt", {{"ipopt.hessian", "limited_memory"}, {"ipopt.mu_strategy", "adaptive"}}},
+      {"teb_nlopt", {{"nlopt.algorithm", "slsqp"}, {"nlopt.algorithm", "auglag"}}}};
+  CorridorScene scene;
+  const mrpb_observation obs = scene.observation();
+  for (const auto& [id, settings] : cases) {
+    for (const auto& [key, value] : settings) {
+      mrpb::PlannerInstance planner(registry.get(id), mrpb_robot_default());
+      planner.setParam(key, value);
+      ASSERT_EQ(planner.reset(7), MRPB_STATUS_OK);
+      mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
+      double seconds = 0.0;
+      ASSERT_EQ(planner.plan(obs, cmd, seconds), MRPB_STATUS_OK)
+          << id << " " << key << "=" << value << ": " << planner.lastError();
+      EXPECT_GT(cmd.velocity.vx, 0.0) << id << " " << key << "=" << value;
+      EXPECT_THROW(planner.setParam(key, "no_such_choice"), mrpb::Error);
+    }
+  }
+}
