@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(MrpbTest{"office02", {-12.547, 8.542, 0.0}, {13.059, 1.702, 0.0}},
                       MrpbTest{"maze", {8.671, -12.264, 1.571}, {2.881, 10.824, 3.142}},
                       MrpbTest{"narrow_graph", {3.902, -5.128, 1.571}, {4.564, -0.358, -1.571}}),
-    [](const auto& info) { return std::string(info.param.map); });
+    [](const auto& p) { return std::string(p.param.map); });
 
 TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
   MRPB_REQUIRE_DATA(data);
