@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"
@@ -13,7 +14,8 @@ class MrpbImport : public ::testing::Test {
   static void SetUpTestSuite() {
     const auto data = testing::mrpbDataDir();
     if (!data) return;
-    out_ = std::filesystem::temp_directory_path() / "mrpb_import_test";
+    // One folder per process: CTest runs each test of this suite in its own process, in parallel.
+    out_ = std::filesystem::temp_directory_path() / ("mrpb_import_test-" + std::to_string(getpid()));
     std::filesystem::remove_all(out_);
     result_ = importMrpb(*data, out_);
   }
