@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job: the benchmark suite on the built-in scenarios,
-# ending in a report whose path is printed last.
+# Sets up, builds and runs the main job: every shipped planner on every test of the built-in
+# scenarios (results/builtin.db, resumable), then the report; its index.html is printed last.
+# Extra arguments go to `mrpb suite` (e.g. --seeds 1,2,3 or --wall-limit 300).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-./build/core/cli/mrpb demo "$@"
+mrpb=build/core/cli/mrpb
+planners=dwa,teb_nlopt,teb_ipopt,ompl_geometric,ompl_control,pure_pursuit_c
+"$mrpb" suite --planners "$planners" --scenarios builtin --jobs "$(nproc)" \
+  --db results/builtin.db --name builtin "$@"
+"$mrpb" report results/builtin.db --out reports/builtin
