@@ -22,7 +22,8 @@ target_include_directories(mrpb_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(mrpb_test_support INTERFACE mrpb::core GTest::gtest)
 
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/abi)
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*
+  ${CMAKE_CURRENT_SOURCE_DIR}/abi)
 foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
