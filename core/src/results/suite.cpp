@@ -69,7 +69,8 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
   return jobs;
 }
 
-EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
+// What every record of this job carries, whatever the episode's fate.
+EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
   EpisodeRecord r;
   r.key = job.key;
   r.suite = def.name;
@@ -78,6 +79,11 @@ EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Jo
   r.scenario_file = job.scenario_file.string();
   r.family = job.family;
   r.started = timestampNow();
+  return r;
+}
+
+EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
+  EpisodeRecord r = jobRecord(def, config, job);
   const Scenario s = loadScenario(job.scenario_file);
   EpisodeDef ed = episodeFromScenario(s, job.test);
   ed.seed = job.key.seed;
@@ -121,14 +127,8 @@ struct Worker {
 // A record for an episode whose worker did not deliver one (crash, hang, setup error).
 EpisodeRecord failedRecord(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
                            Outcome outcome, std::string detail) {
-  EpisodeRecord r;
-  r.key = job.key;
-  r.suite = def.name;
-  r.planner_version = config.type->version();
-  r.params = config.full;
-  r.scenario_file = job.scenario_file.string();
-  r.family = job.family;
-  r.started = r.finished = timestampNow();
+  EpisodeRecord r = jobRecord(def, config, job);
+  r.finished = r.started;
   r.result.outcome = outcome;
   r.result.detail = std::move(detail);
   return r;
