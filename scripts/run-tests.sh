@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine (packages), builds, and runs every test with CTest.
+#   --sanitize   the same tests on an AddressSanitizer + UBSan build (./build-asan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
-ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
+dir=build
+if [[ "${1:-}" == "--sanitize" ]]; then
+  dir=build-asan
+  # Plugins run inside forked workers; a sanitizer report must fail the test, not hide.
+  export ASAN_OPTIONS=abort_on_error=0:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+fi
+bash scripts/build.sh "$@"
+ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" --timeout 900
