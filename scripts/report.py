@@ -321,6 +321,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--maps", default="")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--objectives", default="success,T,p_o,C", help="of the sweep's Pareto front")
+    ap.add_argument("--bench-json", default="", help="Google Benchmark JSON of the param_scaling benchmarks")
     a = ap.parse_args()
     con, episodes = load(a.db)
     if not episodes:
@@ -335,6 +337,10 @@ def main():
     sections = write_tables(a.out, episodes, planners, labels)
     write_csvs(a.out, con, episodes, labels)
     figures = [] if a.no_plots else write_plots(a.out, con, episodes, planners, labels, a.maps)
+    import sweep_report  # imports this module's helpers, so not at the top
+    if sweep_report.sweep_planners(episodes) or a.bench_json:
+        s, f = sweep_report.write(a.out, episodes, a.objectives.split(","), a.bench_json, not a.no_plots)
+        sections, figures = sections + s, figures + f
     write_index(a.out, sections, figures, a.db)
 
 

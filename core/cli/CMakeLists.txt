@@ -7,4 +7,4 @@ target_compile_definitions(mrpb PRIVATE MRPB_SOURCE_SCRIPTS_DIR="${PROJECT_SOURC
   MRPB_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/mrpb/scripts")
 mrpb_warnings(mrpb)
 install(TARGETS mrpb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)

@@ -4,6 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace mrpb::cli {
 
 void addPluginsCommand(CLI::App& app);
@@ -15,5 +19,10 @@ void addMergeCommand(CLI::App& app);
 void addScenariosCommand(CLI::App& app);
 void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
+
+// Shared by suite and sweep: "a,b,c" without empty items, and --shard K/N.
+std::vector<std::string> splitList(const std::string& text);
+std::pair<int, int> parseShard(const std::string& text);
 
 }  // namespace mrpb::cli

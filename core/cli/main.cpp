@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addRunCommand(app);
   mrpb::cli::addRecordCommand(app);
   mrpb::cli::addSuiteCommand(app);
+  mrpb::cli::addSweepCommand(app);
   mrpb::cli::addReportCommand(app);
   mrpb::cli::addMergeCommand(app);
   try {

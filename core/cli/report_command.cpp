@@ -88,15 +88,22 @@ void addReportCommand(CLI::App& app) {
   auto db = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto no_plots = std::make_shared<bool>(false);
+  auto objectives = std::make_shared<std::string>("success,T,p_o,C");
+  auto bench_json = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("report", "Write the paper's tables, CSV, plots and an index.html from a results database");
   cmd->add_option("db", *db, "Results database")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "Report folder")->required();
   cmd->add_flag("--no-plots", *no_plots, "Tables and CSV only");
-  cmd->callback([db, out, no_plots] {
+  cmd->add_option("--objectives", *objectives, "Metrics of a sweep's Pareto front")->capture_default_str();
+  cmd->add_option("--bench-json", *bench_json, "Google Benchmark JSON of param_scaling, for its plot")
+      ->check(CLI::ExistingFile);
+  cmd->callback([db, out, no_plots, objectives, bench_json] {
     const std::filesystem::path maps = std::filesystem::path(*out) / "maps";
     exportMaps(scenarioFiles(*db), maps);
     std::vector<std::string> args = {python(), reportScript(), *db, "--out", *out, "--maps", maps.string()};
     if (*no_plots) args.push_back("--no-plots");
+    args.insert(args.end(), {"--objectives", *objectives});
+    if (!bench_json->empty()) args.insert(args.end(), {"--bench-json", *bench_json});
     if (runScript(args) != 0) throw Error("report.py failed for " + *db);
     std::printf("report: %s\n", (std::filesystem::absolute(*out) / "index.html").c_str());
   });

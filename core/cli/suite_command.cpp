@@ -32,14 +32,6 @@ struct SuiteOptions {
   bool quiet = false;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // "[planner:]rest": the planner prefix is optional when the suite has one planner.
 std::pair<std::string, std::string> splitPlannerPrefix(const std::string& text, const SuiteDef& def,
                                                        const char* option) {
@@ -57,15 +49,6 @@ PlannerConfig& configOf(SuiteDef& def, const std::string& planner, const std::st
   for (auto& c : def.planners)
     if (c.planner_id == planner) return c;
   throw Error("'" + text + "': planner '" + planner + "' is not in --planners");
-}
-
-std::pair<int, int> parseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char slash = 0;
-  std::istringstream in(text);
-  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof())
-    throw Error("--shard '" + text + "': expected K/N, e.g. 2/8");
-  return {k, n};
 }
 
 SuiteDef suiteDef(const SuiteOptions& o) {
@@ -100,6 +83,23 @@ SuiteDef suiteDef(const SuiteOptions& o) {
 }
 
 }  // namespace
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  int k = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof())
+    throw Error("--shard '" + text + "': expected K/N, e.g. 2/8");
+  return {k, n};
+}
 
 void addSuiteCommand(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
