@@ -52,13 +52,15 @@ mrpb::PluginRegistry& registry() {
   return r;
 }
 
-mrpb::ObservationLog recordLog(const std::filesystem::path& data, const std::filesystem::path& file) {
+mrpb::ObservationLog recordLog(const std::filesystem::path& data,
+                               const std::filesystem::path& file) {
   const auto dir = std::filesystem::temp_directory_path() / "mrpb-param-scaling-scenarios";
   mrpb::Scenario scenario;
   for (const auto& f : mrpb::importMrpb(data, dir).scenario_files)
     if (f.stem() == "office02") scenario = mrpb::loadScenario(f);
   mrpb::EpisodeDef def = mrpb::episodeFromScenario(scenario, 0);
-  mrpb::PlannerInstance dwa(registry().get("dwa"), mrpb::toPluginRobot(def.robot, def.control_period));
+  mrpb::PlannerInstance dwa(registry().get("dwa"),
+                            mrpb::toPluginRobot(def.robot, def.control_period));
   mrpb::ObservationLog log(mrpb::toPluginRobot(def.robot, def.control_period));
   mrpb::EpisodeHooks hooks;
   hooks.on_call = [&](const mrpb::CallView& call) { log.add(call); };
@@ -74,7 +76,8 @@ const mrpb::ObservationLog* observations(std::string& why) {
   if (!log && error.empty()) {
     try {
       const char* env = std::getenv("MRPB_PARAM_SCALING_OBS");
-      const auto cached = std::filesystem::temp_directory_path() / "mrpb-param-scaling-office02.obs";
+      const auto cached =
+          std::filesystem::temp_directory_path() / "mrpb-param-scaling-office02.obs";
       if (env != nullptr && *env != '\0') {
         log = mrpb::ObservationLog::load(env);
       } else if (std::filesystem::exists(cached)) {
@@ -118,7 +121,8 @@ void replay(benchmark::State& state, const Axis& axis, const std::string& value)
     planner->setGlobalPath(pathBefore(*log, first));
     double total = 0.0;
     for (std::size_t i = first; i < last; ++i) {
-      if (i > first && !log->newGlobalPath(i).empty()) planner->setGlobalPath(log->newGlobalPath(i));
+      if (i > first && !log->newGlobalPath(i).empty())
+        planner->setGlobalPath(log->newGlobalPath(i));
       mrpb_command cmd{};
       double seconds = 0.0;
       if (planner->plan(log->observation(i), cmd, seconds) != MRPB_STATUS_OK) ++failures;
@@ -133,8 +137,9 @@ void replay(benchmark::State& state, const Axis& axis, const std::string& value)
 const bool registered = [] {
   for (const Axis& axis : axes())
     for (const std::string& value : axis.values)
-      benchmark::RegisterBenchmark(("param_scaling/" + axis.planner + "/" + axis.key + "=" + value).c_str(),
-                                   [&axis, value](benchmark::State& s) { replay(s, axis, value); })
+      benchmark::RegisterBenchmark(
+          ("param_scaling/" + axis.planner + "/" + axis.key + "=" + value).c_str(),
+          [&axis, value](benchmark::State& s) { replay(s, axis, value); })
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
   return true;

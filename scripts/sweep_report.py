@@ -114,14 +114,18 @@ def sensitivity_plots(plt, out, planner, configs, keys, metrics):
         numeric = all(as_number(v) is not None for v in values)
         levels = sorted(set(values), key=as_number if numeric else str)
         xs = [as_number(v) if numeric else levels.index(v) for v in values]
-        fig, axes = plt.subplots(1, len(metrics), figsize=(3.0 * len(metrics), 2.8), squeeze=False)
-        for ax, m in zip(axes[0], metrics):
+        cols = min(4, len(metrics))
+        rows = math.ceil(len(metrics) / cols)
+        fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 2.6 * rows), squeeze=False)
+        for ax in list(axes.flat)[len(metrics):]:
+            ax.axis("off")
+        for ax, m in zip(axes.flat, metrics):
             ys = [c.get(m) for c in configs]
             ax.scatter([x for x, y in zip(xs, ys) if y is not None], [y for y in ys if y is not None], s=14, alpha=0.6)
             marginal = [mean(y for v, y in zip(values, ys) if v == level) for level in levels]
             lx = [as_number(l) if numeric else i for i, l in enumerate(levels)]
             ax.plot([x for x, y in zip(lx, marginal) if y is not None], [y for y in marginal if y is not None], "-o",
-                    color="C3", ms=3, label="mean over the others")
+                    color="C3", ms=3, label="mean per value")
             ax.set_xlabel(key)
             ax.set_title(f"{m} ({UNITS.get(m, '')})", fontsize=9)
             if not numeric:

@@ -93,7 +93,9 @@ std::vector<std::string> allChoices(const ParamInfo& p) {
   return p.choices;
 }
 
-bool discrete(const ParamInfo& p) { return p.kind == MRPB_PARAM_BOOL || p.kind == MRPB_PARAM_CHOICE; }
+bool discrete(const ParamInfo& p) {
+  return p.kind == MRPB_PARAM_BOOL || p.kind == MRPB_PARAM_CHOICE;
+}
 
 Axis gridAxis(const PlannerType& planner, const std::string& text) {
   const std::string option = "--grid '" + text + "':";
@@ -118,7 +120,8 @@ std::vector<std::string> steppedLevels(const std::string& option, const std::str
   const double n = std::floor((hi - lo) / step + 1e-9) + 1.0;
   if (n > static_cast<double>(kMaxConfigs)) throw Error(option + " " + key + ": too many steps");
   std::vector<std::string> levels;
-  for (int i = 0; i < static_cast<int>(n); ++i) levels.push_back(formatFixed(lo + i * step, digits));
+  for (int i = 0; i < static_cast<int>(n); ++i)
+    levels.push_back(formatFixed(lo + i * step, digits));
   return levels;
 }
 
@@ -132,7 +135,8 @@ Axis rangeAxis(const PlannerType& planner, const std::string& text, bool sampled
     if (discrete(*a.info)) {
       a.levels = allChoices(*a.info);
     } else if (!sampled) {
-      throw Error(option + " " + a.key + ": a grid needs lo:hi:step (only --random/--lhs draw without a step)");
+      throw Error(option + " " + a.key +
+                  ": a grid needs lo:hi:step (only --random/--lhs draw without a step)");
     } else {
       a.lo = a.info->min_value;
       a.hi = a.info->max_value;
@@ -140,18 +144,22 @@ Axis rangeAxis(const PlannerType& planner, const std::string& text, bool sampled
     return a;
   }
   if (discrete(*a.info))
-    throw Error(option + " " + a.key + " takes no range: give its values with --grid or name it alone");
+    throw Error(option + " " + a.key +
+                " takes no range: give its values with --grid or name it alone");
   const auto parts = split(text.substr(eq + 1), ':');
-  if (parts.size() != 2 && parts.size() != 3) throw Error(option + " " + a.key + ": expected lo:hi or lo:hi:step");
+  if (parts.size() != 2 && parts.size() != 3)
+    throw Error(option + " " + a.key + ": expected lo:hi or lo:hi:step");
   for (std::size_t i = 0; i < 2; ++i) check(planner, option, a.key, parts[i]);
   a.lo = number(option, a.key, parts[0]);
   a.hi = number(option, a.key, parts[1]);
-  if (a.lo > a.hi) throw Error(option + " " + a.key + ": lo " + parts[0] + " is above hi " + parts[1]);
+  if (a.lo > a.hi)
+    throw Error(option + " " + a.key + ": lo " + parts[0] + " is above hi " + parts[1]);
   if (parts.size() == 3) {
     a.levels = steppedLevels(option, a.key, parts);
     for (const auto& v : a.levels) check(planner, option, a.key, v);
   } else if (!sampled) {
-    throw Error(option + " " + a.key + ": a grid needs lo:hi:step (only --random/--lhs draw without a step)");
+    throw Error(option + " " + a.key +
+                ": a grid needs lo:hi:step (only --random/--lhs draw without a step)");
   }
   return a;
 }
@@ -172,7 +180,8 @@ std::string valueAt(const Axis& a, double u) {
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // u[point][axis]: independent uniforms, or a Latin hypercube (each axis's N strata hit once).
-std::vector<std::vector<double>> samplePoints(std::size_t n, std::size_t axes, bool lhs, std::uint64_t seed) {
+std::vector<std::vector<double>> samplePoints(std::size_t n, std::size_t axes, bool lhs,
+                                              std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<std::vector<double>> u(n, std::vector<double>(axes));
   for (std::size_t d = 0; d < axes; ++d) {
@@ -180,7 +189,8 @@ std::vector<std::vector<double>> samplePoints(std::size_t n, std::size_t axes, b
     std::iota(strata.begin(), strata.end(), 0);
     for (std::size_t i = n; lhs && i > 1; --i) std::swap(strata[i - 1], strata[rng() % i]);
     for (std::size_t i = 0; i < n; ++i)
-      u[i][d] = lhs ? (static_cast<double>(strata[i]) + unit(rng)) / static_cast<double>(n) : unit(rng);
+      u[i][d] =
+          lhs ? (static_cast<double>(strata[i]) + unit(rng)) / static_cast<double>(n) : unit(rng);
   }
   return u;
 }
@@ -223,7 +233,8 @@ SweepDesign makeSweepDesign(const PlannerType& planner, const SweepDesignDef& de
   if (def.random > 0 && def.lhs > 0) throw Error("give either --random or --lhs, not both");
   const bool sampled = def.random > 0 || def.lhs > 0;
   const std::size_t n = static_cast<std::size_t>(std::max(def.random, def.lhs));
-  if (n > kMaxConfigs) throw Error("--random/--lhs: at most " + std::to_string(kMaxConfigs) + " points");
+  if (n > kMaxConfigs)
+    throw Error("--random/--lhs: at most " + std::to_string(kMaxConfigs) + " points");
   const std::vector<Axis> axes = axesOf(planner, def, sampled);
 
   std::vector<std::vector<std::string>> points;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -18,12 +19,15 @@ using mrpb::SweepDesignDef;
 std::shared_ptr<mrpb::PlannerType> forward() {
   static mrpb::PluginRegistry registry;
   static bool loaded = false;
-  if (!loaded) registry.loadFile(std::filesystem::path(MRPB_TEST_PLUGIN_DIR) / "libtest_two_planners.so");
+  if (!loaded)
+    registry.loadFile(std::filesystem::path(MRPB_TEST_PLUGIN_DIR) / "libtest_two_planners.so");
   loaded = true;
   return registry.get("forward_cxx");
 }
 
-mrpb::SweepDesign design(const SweepDesignDef& def) { return mrpb::makeSweepDesign(*forward(), def); }
+mrpb::SweepDesign design(const SweepDesignDef& def) {
+  return mrpb::makeSweepDesign(*forward(), def);
+}
 
 // The values of one key across the configurations, in order.
 std::vector<std::string> column(const mrpb::SweepDesign& d, const std::string& key) {
@@ -61,9 +65,11 @@ TEST(SweepDesign, SteppedRangesIncludeBothEndsAndKeepTheGivenDecimals) {
   def.ranges = {"speed=0.1:0.5:0.2", "repeats=1:10:3"};
   const auto d = design(def);
   ASSERT_EQ(d.configs.size(), 12u);
-  EXPECT_EQ(column(d, "speed"), (std::vector<std::string>{"0.1", "0.1", "0.1", "0.1", "0.3", "0.3", "0.3",
-                                                          "0.3", "0.5", "0.5", "0.5", "0.5"}));
-  EXPECT_EQ(std::vector<std::string>(column(d, "repeats").begin(), column(d, "repeats").begin() + 4),
+  EXPECT_EQ(column(d, "speed"),
+            (std::vector<std::string>{"0.1", "0.1", "0.1", "0.1", "0.3", "0.3", "0.3", "0.3", "0.5",
+                                      "0.5", "0.5", "0.5"}));
+  const auto repeats = column(d, "repeats");
+  EXPECT_EQ(std::vector<std::string>(repeats.begin(), repeats.begin() + 4),
             (std::vector<std::string>{"1", "4", "7", "10"}));
 }
 
@@ -97,7 +103,9 @@ TEST(SweepDesign, RandomDrawsStayInTheDeclaredOrGivenBounds) {
     const double v = std::stod(s);
     EXPECT_GE(v, 0.0);
     EXPECT_LE(v, 1.0);
-    EXPECT_LE(s.size(), 8u) << s;  // six significant digits
+    char six[32];
+    std::snprintf(six, sizeof(six), "%.6g", v);
+    EXPECT_EQ(s, six);  // six significant digits
   }
   for (const auto& r : column(d, "repeats")) repeats.insert(r);
   EXPECT_EQ(repeats, (std::set<std::string>{"2", "3", "4", "5"}));
@@ -155,7 +163,8 @@ TEST(SweepDesign, RepeatedPointsAreKeptOnce) {
 TEST(SweepDesign, ErrorsNameTheKeyAndTheValue) {
   auto expectIn = [](const SweepDesignDef& def, std::vector<std::string> parts) {
     const std::string msg = failure(def);
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
   };
   SweepDesignDef d;
   d.grid = {"sped=0.1,0.2"};
