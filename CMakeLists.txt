@@ -40,6 +40,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+include(MrpbPackage)
 
 if(MRPB_BUILD_TESTS)
   enable_testing()

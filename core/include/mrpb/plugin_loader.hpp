@@ -58,7 +58,8 @@ mrpb_param_value parseParamValue(const PlannerType& type, std::string_view key,
 // Every planner found in the plugin search path, by id.
 class PluginRegistry {
  public:
-  // MRPB_PLUGIN_PATH (colon-separated), then the build tree's plugins/, then the install prefix.
+  // MRPB_PLUGIN_PATH (colon-separated), then, for an installed mrpb, <prefix>/lib/mrpb/plugins
+  // beside its bin/; otherwise the build tree's plugins/, then the configured install prefix's.
   static std::vector<std::filesystem::path> defaultSearchPath();
 
   // Loads one library and registers its planners. Throws mrpb::Error when the file is missing,

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "../common/install_layout.hpp"
 #include "mrpb/error.hpp"
 
 namespace mrpb {
@@ -219,6 +220,11 @@ std::vector<std::filesystem::path> PluginRegistry::defaultSearchPath() {
     std::stringstream ss(env);
     for (std::string dir; std::getline(ss, dir, ':');)
       if (!dir.empty()) dirs.emplace_back(dir);
+  }
+  // An installed mrpb uses its own plugins, never those of the build tree it was made in.
+  if (std::filesystem::path installed = installedDir(MRPB_PLUGIN_INSTALL_DIR); !installed.empty()) {
+    dirs.push_back(installed);
+    return dirs;
   }
   dirs.emplace_back(MRPB_PLUGIN_BUILD_DIR);
   dirs.emplace_back(MRPB_PLUGIN_INSTALL_DIR);

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../common/install_layout.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/scenario.hpp"
 
@@ -52,6 +53,9 @@ std::vector<fs::path> searchDirs(const fs::path& builtin_dir) {
 fs::path builtinScenarioDir() {
   if (const char* env = std::getenv("MRPB_BUILTIN_SCENARIOS"); env != nullptr && *env != '\0') {
     return env;
+  }
+  if (fs::path installed = installedDir(MRPB_INSTALL_SCENARIOS_DIR); !installed.empty()) {
+    return installed;
   }
   if (fs::is_directory(MRPB_INSTALL_SCENARIOS_DIR)) return MRPB_INSTALL_SCENARIOS_DIR;
   return MRPB_SOURCE_SCENARIOS_DIR;
