@@ -1,0 +1,149 @@
+// mrpb as others build against it: docs/examples/my_planner (the plugin of
+// docs/writing-a-planner.md) configured and built out of tree against the build tree's CMake
+// package, loaded by `mrpb plugins` and driven by `mrpb run`; and `cmake --install` into a
+// fresh prefix, whose `mrpb` finds the installed plugins and built-in scenarios, not the build
+// tree's.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "process.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mrpb::testing::ProcessResult;
+using mrpb::testing::runProcess;
+using ::testing::HasSubstr;
+
+const fs::path kSource = MRPB_SOURCE_DIR;
+const fs::path kBuild = MRPB_BUILD_DIR;
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// Configures and builds the documented example against the package in `mrpb_dir`.
+fs::path buildExample(const fs::path& scratch, const fs::path& mrpb_dir) {
+  const fs::path build = scratch / "my_planner-build";
+  const ProcessResult configure =
+      runProcess({MRPB_CMAKE, "-S", (kSource / "docs/examples/my_planner").string(), "-B",
+                  build.string(), "-G", MRPB_CMAKE_GENERATOR, "-DCMAKE_BUILD_TYPE=Release",
+                  "-DCMAKE_CXX_COMPILER=" MRPB_CXX_COMPILER, "-Dmrpb_DIR=" + mrpb_dir.string()},
+                 scratch);
+  EXPECT_EQ(configure.status, 0) << configure.out << configure.err;
+  const ProcessResult compile = runProcess({MRPB_CMAKE, "--build", build.string()}, scratch);
+  EXPECT_EQ(compile.status, 0) << compile.out << compile.err;
+  return build;
+}
+
+TEST(OutOfTreePlugin, TheDocumentedExampleBuildsAgainstTheBuildTreeAndRuns) {
+  const fs::path dir = mrpb::testing::freshDir("install");
+  const fs::path plugin_dir = buildExample(dir, kBuild);
+  ASSERT_TRUE(fs::exists(plugin_dir / "libmy_planner.so"));
+  const std::vector<std::string> env = {"MRPB_PLUGIN_PATH=" + plugin_dir.string()};
+
+  const ProcessResult listed = runProcess({MRPB_CLI, "plugins"}, dir, env);
+  ASSERT_EQ(listed.status, 0) << listed.err;
+  EXPECT_THAT(listed.out, HasSubstr("my_planner  My planner (carrot follower)  v1.0.0"));
+  EXPECT_THAT(listed.out, HasSubstr("lookahead"));
+  EXPECT_THAT(listed.out, HasSubstr("reverse_at_walls"));
+  EXPECT_THAT(listed.err, ::testing::Not(HasSubstr("skipped")));
+
+  const fs::path scenario = mrpb::testing::writeCorridorScenario(dir);
+  const ProcessResult run =
+      runProcess({MRPB_CLI, "run", "--planner", "my_planner", "--scenario", scenario.string(),
+                  "--param", "max_speed=0.4", "--out", (dir / "run").string()},
+                 dir, env);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto summary =
+      nlohmann::json::parse(mrpb::testing::readWholeFile(dir / "run/summary.json"));
+  EXPECT_EQ(summary["outcome"], "success") << summary["detail"];
+  EXPECT_EQ(summary["planner"]["id"], "my_planner");
+  EXPECT_EQ(summary["planner"]["params"]["max_speed"], "0.4");
+  EXPECT_GT(summary["metrics"]["S"].get<double>(), 5.5);  // start and goal are 6 m apart
+  const auto csv = linesOf(mrpb::testing::readWholeFile(dir / "run/log.csv"));
+  ASSERT_FALSE(csv.empty());
+  EXPECT_THAT(csv[0], ::testing::EndsWith(",carrot_index,clearance"));
+}
+
+// Each test installs into its own prefix: CTest runs the tests of this file in parallel.
+class Installed : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch = mrpb::testing::freshDir("install");
+    const ProcessResult r = runProcess(
+        {MRPB_CMAKE, "--install", kBuild.string(), "--prefix", prefix().string()}, scratch);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+  }
+  void TearDown() override { fs::remove_all(scratch); }
+  // The installed mrpb, with none of the environment that would point it elsewhere.
+  ProcessResult installedMrpb(const std::vector<std::string>& args) const {
+    std::vector<std::string> argv = {(prefix() / MRPB_INSTALL_BINDIR / "mrpb").string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, scratch, {"MRPB_PLUGIN_PATH=", "MRPB_BUILTIN_SCENARIOS="});
+  }
+  fs::path prefix() const { return scratch / "prefix"; }
+  fs::path scratch;
+};
+
+TEST_F(Installed, ThePrefixHoldsTheProgramHeadersPackageScenariosAndScripts) {
+  for (const fs::path f : {fs::path(MRPB_INSTALL_BINDIR) / "mrpb",
+                           fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.h",
+                           fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.hpp",
+                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfig.cmake",
+                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfigVersion.cmake",
+                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbTargets.cmake",
+                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/MrpbPlannerPlugin.cmake",
+                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report.py",
+                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/office.yaml",
+                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/maps/office.pgm"})
+    EXPECT_TRUE(fs::exists(prefix() / f)) << f;
+  // The package's target points at the installed headers, not at the source tree.
+  const std::string targets =
+      mrpb::testing::readWholeFile(prefix() / MRPB_INSTALL_LIBDIR / "cmake/mrpb/mrpbTargets.cmake");
+  EXPECT_THAT(targets, HasSubstr("mrpb::planner_api"));
+  EXPECT_THAT(targets, ::testing::Not(HasSubstr(kSource.string())));
+}
+
+TEST_F(Installed, ItListsTheInstalledPlugins) {
+  const ProcessResult r = installedMrpb({"plugins", "--brief"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (const char* id :
+       {"dwa", "teb_ipopt", "teb_nlopt", "ompl_geometric", "ompl_control", "pure_pursuit_c"})
+    EXPECT_THAT(r.out, HasSubstr(std::string(id) + "  ")) << id;
+  const fs::path plugins = prefix() / MRPB_INSTALL_LIBDIR / "mrpb/plugins";
+  int from = 0;
+  for (const std::string& line : linesOf(r.out)) {
+    if (!line.starts_with("  from ")) continue;
+    EXPECT_THAT(line, ::testing::StartsWith("  from " + plugins.string() + "/")) << line;
+    ++from;
+  }
+  EXPECT_EQ(from, 6);
+}
+
+TEST_F(Installed, ItListsTheBuiltInScenariosFromShare) {
+  const ProcessResult r = installedMrpb({"scenarios", "builtin"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path share = prefix() / MRPB_INSTALL_DATADIR / "mrpb/scenarios";
+  std::set<std::string> expected, listed;
+  for (const auto& e : fs::directory_iterator(kSource / "scenarios"))
+    if (e.path().extension() == ".yaml") expected.insert(e.path().filename().string());
+  for (const std::string& line : linesOf(r.out)) {
+    if (!line.starts_with("    file ")) continue;
+    const fs::path file = line.substr(9);
+    EXPECT_EQ(file.parent_path(), share) << line;
+    listed.insert(file.filename().string());
+  }
+  EXPECT_EQ(listed, expected);
+}
+
+}  // namespace
