@@ -139,22 +139,26 @@ fs::path writeOpenSpace(const fs::path& out_dir, const std::vector<Pedestrian>& 
   return yaml;
 }
 
-// How well the world's shapes agree with the truth map: the share of shape cells that have an
-// occupied truth cell within one cell. A check on both the pose chain and the map.
-double agreement(const scenario::GazeboWorld& world, const OccupancyGrid& truth) {
-  OccupancyGrid shapes(truth.info, kOccupancyFree);
+// How well the world's shapes agree with the 5 cm map: the share of shape cells the map does not
+// contradict, i.e. that are unknown there or have an occupied cell within one cell. The maps
+// were drawn by a wavefront from the origin, which marks only the wall surface it reaches and
+// leaves the wall's inside and far side unknown: counting only occupied cells would score a
+// correctly placed 15 cm wall at about one half (track's walls did). A shape misplaced by the
+// pose chain lands on floor the map has as free.
+double agreement(const scenario::GazeboWorld& world, const OccupancyGrid& map) {
+  OccupancyGrid shapes(map.info, kOccupancyFree);
   scenario::rasterize(world, shapes);
+  auto value = [&](int x, int y) {
+    return map.info.contains(x, y) ? map.at(x, y) : kOccupancyFree;
+  };
   long total = 0, matched = 0;
   for (int y = 0; y < shapes.info.height; ++y) {
     for (int x = 0; x < shapes.info.width; ++x) {
       if (shapes.at(x, y) != kOccupancyOccupied) continue;
       ++total;
-      bool hit = false;
+      bool hit = value(x, y) == kOccupancyUnknown;
       for (int dy = -1; dy <= 1 && !hit; ++dy) {
-        for (int dx = -1; dx <= 1 && !hit; ++dx) {
-          hit =
-              truth.info.contains(x + dx, y + dy) && truth.at(x + dx, y + dy) == kOccupancyOccupied;
-        }
+        for (int dx = -1; dx <= 1 && !hit; ++dx) hit = value(x + dx, y + dy) == kOccupancyOccupied;
       }
       matched += hit ? 1 : 0;
     }
@@ -170,7 +174,7 @@ std::string worldReport(const scenario::GazeboWorld& w, const fs::path& file,
     << " shapes above/below that plane, " << w.actors.size() << " actors";
   if (truth)
     s << "; " << std::lround(100.0 * agreement(w, *truth))
-      << "% of their cells are occupied in the 5 cm map";
+      << "% of their cells agree with the 5 cm map (occupied within a cell, or unknown)";
   s << (def.world_geometry ? " (added to the truth)" : " (not used: the 5 cm map is the truth)");
   for (const std::string& m : w.meshes) s << "\n  mesh not used as geometry: " << m;
   for (const std::string& u : w.unsupported) s << "\n  shape not used: " << u;

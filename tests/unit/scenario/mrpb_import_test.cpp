@@ -15,7 +15,8 @@ class MrpbImport : public ::testing::Test {
     const auto data = testing::mrpbDataDir();
     if (!data) return;
     // One folder per process: CTest runs each test of this suite in its own process, in parallel.
-    out_ = std::filesystem::temp_directory_path() / ("mrpb_import_test-" + std::to_string(getpid()));
+    out_ =
+        std::filesystem::temp_directory_path() / ("mrpb_import_test-" + std::to_string(getpid()));
     std::filesystem::remove_all(out_);
     result_ = importMrpb(*data, out_);
   }
@@ -77,7 +78,19 @@ TEST_F(MrpbImport, PartiallyUnknownUsesTheCompleteTruthAndTheBlurredPrior) {
 
 TEST_F(MrpbImport, DynamicScenariosHaveTheWorldsPeople) {
   MRPB_REQUIRE_DATA(data);
-  EXPECT_EQ(load("office02_dynamic").pedestrians.size(), 2u);
+  const Scenario office = load("office02_dynamic");
+  ASSERT_EQ(office.pedestrians.size(), 2u);
+  // office02_dynamic.world, actor1's trajectory, read by hand: (t, x, y).
+  const double office_wp[][3] = {{0, 0, 8},  {20, 0, 4}, {25, 1, 4}, {45, 7, 4},
+                                 {50, 6, 4}, {65, 0, 4}, {70, 0, 5}, {80, 0, 8}};
+  for (const auto& [wt, wx, wy] : office_wp) {
+    const Vec2 p = office.pedestrians[0].positionAt(wt);
+    EXPECT_NEAR(p.x, wx, 1e-12) << "t = " << wt;
+    EXPECT_NEAR(p.y, wy, 1e-12) << "t = " << wt;
+  }
+  EXPECT_NEAR(office.pedestrians[0].positionAt(35.0).x, 4.0, 1e-12);  // (1,4) -> (7,4)
+  EXPECT_NEAR(office.pedestrians[1].positionAt(0.0).x, -1.0, 1e-12);
+  EXPECT_NEAR(office.pedestrians[1].positionAt(20.0).x, 4.0, 1e-12);
   EXPECT_EQ(load("shopping_mall_dynamic").pedestrians.size(), 2u);
   const Scenario six = load("six_people");
   EXPECT_EQ(six.family, ScenarioFamily::kDynamic);
@@ -95,6 +108,13 @@ TEST_F(MrpbImport, DynamicScenariosHaveTheWorldsPeople) {
     EXPECT_EQ(a1.waypoints[i].position.x, 1.0);
     EXPECT_EQ(a1.waypoints[i].position.y, y[i]);
   }
+  // positionAt meets every waypoint at its time, and starts over after the last one.
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(a1.positionAt(t[i]).x, 1.0) << t[i];
+    EXPECT_NEAR(a1.positionAt(t[i]).y, y[i], 1e-12) << t[i];
+    EXPECT_NEAR(a1.positionAt(50.0 + t[i]).y, y[i], 1e-12) << 50.0 + t[i];
+  }
+  EXPECT_NEAR(a1.positionAt(10.0).y, 2.5, 1e-12);  // halfway from (1,5) to (1,0)
   // actor5's second pose has 7 numbers in the world file; x and y are still (1, -1).
   EXPECT_EQ(six.pedestrians[4].waypoints[1].time, 30.0);
   EXPECT_EQ(six.pedestrians[4].waypoints[1].position.x, 1.0);
@@ -126,6 +146,12 @@ TEST_F(MrpbImport, LogReportsWorldShapesAndMeshes) {
   for (const std::string& line : result_.log) log += line + "\n";
   EXPECT_NE(log.find("office01add.world: 69 boxes and 16 cylinders"), std::string::npos) << log;
   EXPECT_NE(log.find("mesh not used as geometry: table_marble"), std::string::npos);
+  // Track's 0.15 m walls, whose inside and far side the 5 cm map has as unknown, agree fully
+  // once unknown cells count (with the pose chain wrong, 62 % would).
+  EXPECT_NE(log.find("track.world: 87 boxes and 0 cylinders cut at 0.2 m, 0 shapes above/below "
+                     "that plane, 0 actors; 100% of their cells agree"),
+            std::string::npos)
+      << log;
 }
 
 }  // namespace
