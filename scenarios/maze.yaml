@@ -1,18 +1,18 @@
 name: maze
 family: static
-description: Maze 17 x 17 cells, 1.2 m corridors, 24 x 24 m (mrpb generate maze, seed 5)
+description: Maze 16 x 17 cells, 1.3 m corridors with loops, 23 x 25 m (mrpb generate maze, seed 5)
 truth:
   map: maps/maze.yaml
 tests:
   - name: test1
-    start: [-11.2, -11.2, 0]
-    goal: [11.2, 11.2, 0]
+    start: [-10.875, -11.6, 0]
+    goal: [10.875, 11.6, 0]
   - name: test2
-    start: [9.65, -7.05, 3.142]
-    goal: [-6.85, -4.25, 3.142]
+    start: [5.4, -4.625, 3.142]
+    goal: [-8.95, 4.825, 3.142]
   - name: test3
-    start: [5.75, 2.85, -3.142]
-    goal: [-9.15, -9.45, -3.142]
+    start: [3.1, 0.175, 1.571]
+    goal: [6.45, 6.925, 1.571]
   - name: test4
-    start: [11.45, 4.05, -3.142]
-    goal: [-10.35, -1.15, -3.142]
+    start: [3.55, -1.675, 0]
+    goal: [11.05, -1.125, 0]

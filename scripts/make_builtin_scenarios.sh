@@ -7,11 +7,12 @@ cd "$(dirname "$0")/.."
 mrpb=${1:-build/core/cli/mrpb}
 out=scenarios
 gen() { "$mrpb" generate "$@"; }
-# Large office and mall at 10 cm cells (keeps the committed maps small); the partially unknown
+# Large office and mall at 10 cm cells (keeps the committed maps small; the maze keeps 5 cm, as
+# its 0.15 m walls would be one or two cells at 10 cm); the partially unknown
 # and dynamic variants share their maps (same kind, seed and size give the same map).
 gen office --seed 7 --resolution 0.1 --name office --out $out/office.yaml --map $out/maps/office.yaml --tests 4
 gen mall --seed 3 --resolution 0.1 --width 30 --height 30 --name mall --out $out/mall.yaml --map $out/maps/mall.yaml --tests 4
-gen maze --seed 5 --resolution 0.1 --name maze --out $out/maze.yaml --map $out/maps/maze.yaml --tests 4
+gen maze --seed 5 --name maze --out $out/maze.yaml --map $out/maps/maze.yaml --tests 4
 gen house --seed 11 --width 11 --height 9 --name house_a --out $out/house_a.yaml --map $out/maps/house_a.yaml
 gen house --seed 12 --width 11 --height 9 --name house_b --out $out/house_b.yaml --map $out/maps/house_b.yaml
 gen uturn --seed 2 --name uturn --out $out/uturn.yaml --map $out/maps/uturn.yaml

@@ -1,6 +1,6 @@
 image: maze.pgm
-resolution: 0.1
-origin: [-11.999999999999998, -11.999999999999998, 0]
+resolution: 0.05
+origin: [-11.674999999999999, -12.399999999999999, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196

@@ -144,9 +144,11 @@ void furnish(const FloorPlanDef& fp, const std::vector<Rect>& rooms, double robo
   }
 }
 
-// Clutter of a lived-in house; objects that would cut the floor apart are left out.
+// Clutter of a lived-in house; objects that would cut the floor apart are left out. The passages
+// left open are at least 2 x (radius + 0.15) = 0.64 m for MRPB's robot: the narrowest gaps on
+// MRPB's own house tests (room02, office01add) measure 0.65-0.85 m (docs/scenarios.md).
 void furnishDense(const std::vector<Rect>& rooms, double robot_radius, Canvas& canvas, Rng& rng) {
-  Clearance clearance(canvas.grid(), robot_radius + 0.05);
+  Clearance clearance(canvas.grid(), robot_radius + 0.15);
   for (const Rect& room : rooms) {
     const double in = kWall + 0.3;
     auto spot = [&] {

@@ -1,4 +1,6 @@
-// A perfect maze (recursive backtracker): one path between any two cells, long and winding.
+// A braided maze: a recursive backtracker's perfect maze with a share of its remaining inner
+// walls knocked down, so that, as in MRPB's maze, there are loops and the way between two
+// points is not the one long winding path of a perfect maze.
 #include <cmath>
 
 #include "layout.hpp"
@@ -6,8 +8,10 @@
 namespace mrpb::generators {
 namespace {
 
-constexpr double kCorridor = 1.2;  // m, free width between walls
-constexpr double kWall = 0.2;      // m
+// MRPB's maze (maze.world): 0.15 m walls; the ridge widths of its 5 cm map are mostly 1.0-1.4 m.
+constexpr double kCorridor = 1.3;  // m, free width between walls
+constexpr double kWall = 0.15;     // m
+constexpr double kBraid = 0.15;    // share of the perfect maze's inner walls knocked down
 
 }  // namespace
 
@@ -23,6 +27,21 @@ Layout makeMaze(const GenerateDef& def, Rng& rng) {
   auto centre = [&](int cx, int cy) {
     return Vec2{-w / 2 + kWall + (cx + 0.5) * kCorridor + cx * kWall,
                 -h / 2 + kWall + (cy + 0.5) * kCorridor + cy * kWall};
+  };
+  // The free strip between two neighbouring cells' centres, and whether it is free already.
+  auto openWall = [&](int ax, int ay, int bx, int by) {
+    const Vec2 a = centre(ax, ay);
+    const Vec2 b = centre(bx, by);
+    canvas.rect(std::min(a.x, b.x) - kCorridor / 2, std::min(a.y, b.y) - kCorridor / 2,
+                std::max(a.x, b.x) + kCorridor / 2, std::max(a.y, b.y) + kCorridor / 2,
+                kOccupancyFree);
+  };
+  auto isOpen = [&](int ax, int ay, int bx, int by) {
+    const Vec2 a = centre(ax, ay);
+    const Vec2 b = centre(bx, by);
+    const GridInfo& g = canvas.grid().info;
+    return canvas.grid().at(g.worldToMapX(0.5 * (a.x + b.x)), g.worldToMapY(0.5 * (a.y + b.y))) ==
+           kOccupancyFree;
   };
   std::vector<char> visited(static_cast<std::size_t>(nx * ny), 0);
   std::vector<std::pair<int, int>> stack{{0, 0}};
@@ -47,19 +66,25 @@ Layout makeMaze(const GenerateDef& def, Rng& rng) {
     const int d = open[static_cast<std::size_t>(rng.below(static_cast<int>(open.size())))];
     const int x = cx + dirs[d][0];
     const int y = cy + dirs[d][1];
-    const Vec2 n = centre(x, y);
-    // Knock down the wall between the two cells.
-    canvas.rect(std::min(c.x, n.x) - kCorridor / 2, std::min(c.y, n.y) - kCorridor / 2,
-                std::max(c.x, n.x) + kCorridor / 2, std::max(c.y, n.y) + kCorridor / 2,
-                kOccupancyFree);
+    openWall(cx, cy, x, y);
     visited[static_cast<std::size_t>(y * nx + x)] = 1;
     stack.emplace_back(x, y);
+  }
+  // Loops: each wall between two neighbouring cells that still stands falls with kBraid.
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      if (cx + 1 < nx && !isOpen(cx, cy, cx + 1, cy) && rng.chance(kBraid))
+        openWall(cx, cy, cx + 1, cy);
+      if (cy + 1 < ny && !isOpen(cx, cy, cx, cy + 1) && rng.chance(kBraid))
+        openWall(cx, cy, cx, cy + 1);
+    }
   }
   Layout layout;
   layout.map = std::move(canvas.grid());
   layout.description = "Maze " + std::to_string(nx) + " x " + std::to_string(ny) + " cells, " +
-                       "1.2 m corridors, " + std::to_string(static_cast<int>(std::round(w))) +
-                       " x " + std::to_string(static_cast<int>(std::round(h))) + " m";
+                       "1.3 m corridors with loops, " +
+                       std::to_string(static_cast<int>(std::round(w))) + " x " +
+                       std::to_string(static_cast<int>(std::round(h))) + " m";
   // Corner to corner first: the longest kind of trip through the maze.
   const Vec2 a = centre(0, 0);
   const Vec2 b = centre(nx - 1, ny - 1);
