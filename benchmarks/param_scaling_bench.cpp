@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench_data.hpp"
+#include "mrpb/param_file.hpp"
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/observation_log.hpp"
 #include "mrpb/planner_instance.hpp"

@@ -50,7 +50,7 @@ struct EpisodeDef {
   RobotDef robot;
   LaserDef laser;
   CostmapDef local_costmap = CostmapDef::local();
-  CostmapDef global_costmap = CostmapDef::global();
+  CostmapDef global_costmap = CostmapDef::global();  // at the prior's resolution
   GlobalPlannerDef global_planner;
   MetricsDef metrics;
 

@@ -62,7 +62,7 @@ class EpisodeRunner {
         laser_(def.laser, def.truth),
         truth_field_(def.truth),
         local_(def.local_costmap, &def.prior),
-        global_(def.global_costmap, &def.prior),
+        global_(globalCostmapDef(def), &def.prior),
         global_planner_(def.global_planner) {
     requireOnMap(def.start, "start");
     requireOnMap(def.goal, "goal");
@@ -90,6 +90,14 @@ class EpisodeRunner {
   }
 
  private:
+  // A fixed costmap takes the resolution of its static map, as costmap_2d's static layer
+  // resizes the master grid to the map (MRPB's global costmap is 10 cm, its prior's).
+  static CostmapDef globalCostmapDef(const EpisodeDef& def) {
+    CostmapDef d = def.global_costmap;
+    if (!d.rolling_window) d.resolution = def.prior.info.resolution;
+    return d;
+  }
+
   static WorldDef worldDef(const EpisodeDef& def) {
     WorldDef w;
     w.truth = def.truth;

@@ -95,7 +95,7 @@ class Installed : public ::testing::Test {
 };
 
 TEST_F(Installed, ThePrefixHoldsTheProgramHeadersPackageScenariosAndScripts) {
-  for (const fs::path f : {fs::path(MRPB_INSTALL_BINDIR) / "mrpb",
+  for (const fs::path& f : {fs::path(MRPB_INSTALL_BINDIR) / "mrpb",
                            fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.h",
                            fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.hpp",
                            fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfig.cmake",
