@@ -17,17 +17,18 @@ import html
 import json
 import math
 import os
+import re
 import sqlite3
 import sys
 
-PAPER = [  # (column, header, unit, best)
-    ("d_o", "d_o", "m", max),
-    ("p_o", "p_o", "%", min),
-    ("T", "T", "s", min),
-    ("C", "C", "ms", min),
-    ("f_ps", "f_ps", "m^2", min),
-    ("f_vs", "f_vs", "m/s^2", min),
-    ("S", "S", "m", min),
+PAPER = [  # (column, header, unit, best, digits in the paper tables)
+    ("d_o", "d_o", "m", max, 3),
+    ("p_o", "p_o", "%", min, 2),
+    ("T", "T", "s", min, 2),
+    ("C_ms", "C", "ms", min, 2),  # the database keeps C in s
+    ("f_ps", "f_ps", "m^2", min, 3),
+    ("f_vs", "f_vs", "m/s^2", min, 3),
+    ("S", "S", "m", min, 2),
 ]
 FAMILIES = [
     ("static", "Table II: static scenarios"),
@@ -42,12 +43,17 @@ EXTRAS = ["f_as", "jerk", "angle_over_length", "mean_clearance", "C_p95", "C_max
 def load(db):
     con = sqlite3.connect(db)
     con.row_factory = sqlite3.Row
-    episodes = [dict(r) for r in con.execute("SELECT * FROM episodes ORDER BY scenario, test, planner_id, seed")]
+    episodes = [dict(r) for r in con.execute("SELECT * FROM episodes")]
     for e in episodes:
         e["metrics"] = json.loads(e["metrics_json"])
-        if e["C"] is not None:
-            e["C"] = e["C"] * 1000.0  # stored in s, reported in ms as the paper
+        e["C_ms"] = None if e["C"] is None else e["C"] * 1000.0  # reported in ms, as the paper
+    episodes.sort(key=lambda e: (e["scenario"], natural_key(e["test"]), e["planner_id"], e["config_id"], e["seed"]))
     return con, episodes
+
+
+def natural_key(text):
+    """test2 before test10."""
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", text)]
 
 
 def planner_label(e, multi_config):
@@ -61,39 +67,40 @@ def fmt(v, digits=3):
 
 
 def family_rows(episodes, family, labels):
-    """Rows (scenario, test) -> {label: episode} for the family, first seed per cell."""
+    """Rows (scenario, test) -> {label: episode} for the family, lowest seed per cell, in
+    scenario and natural test order (episodes come sorted so)."""
     rows = {}
     for e in episodes:
         if e["family"] != family:
             continue
         cell = rows.setdefault((e["scenario"], e["test"]), {})
         cell.setdefault(labels[id(e)], e)
-    return dict(sorted(rows.items()))
+    return rows
 
 
-def best_values(cell, planners):
-    best = {}
-    for col, _, _, pick in PAPER:
-        vals = [cell[p][col] for p in planners if p in cell and cell[p]["outcome"] == "success" and cell[p][col] is not None]
-        best[col] = pick(vals) if vals else None
-    return best
+def paper_cell(e, col, digits):
+    """The paper's cell: the value as shown, "-" where the planner did not reach the goal."""
+    if e is None or e["outcome"] != "success" or e[col] is None:
+        return "-"
+    return fmt(e[col], digits)
 
 
 def paper_table(rows, planners, bold):
-    """Header and body cells of one paper table; `bold` wraps a best value."""
-    header = ["scenario", "test"] + [f"{p} {h} ({u})" for p in planners for _, h, u, _ in PAPER]
+    """Header and body cells of one paper table; `bold` wraps the best value of each metric in a
+    row, compared as shown (values equal at the shown precision are all best)."""
+    header = ["scenario", "test"] + [f"{p} {h} ({u})" for p in planners for _, h, u, _, _ in PAPER]
     body = []
     for (scenario, test), cell in rows.items():
-        best = best_values(cell, planners)
+        texts = {(p, col): paper_cell(cell.get(p), col, digits) for p in planners for col, _, _, _, digits in PAPER}
+        best = {}
+        for col, _, _, pick, _ in PAPER:
+            shown = [float(texts[p, col]) for p in planners if texts[p, col] != "-"]
+            best[col] = pick(shown) if shown else None
         line = [scenario, test]
         for p in planners:
-            e = cell.get(p)
-            for col, _, _, _ in PAPER:
-                if e is None or e["outcome"] != "success" or e[col] is None:
-                    line.append("-")
-                    continue
-                text = fmt(e[col], 2 if col in ("p_o", "T", "C", "S") else 3)
-                line.append(bold(text) if best[col] is not None and e[col] == best[col] and len(planners) > 1 else text)
+            for col, _, _, _, _ in PAPER:
+                text = texts[p, col]
+                line.append(bold(text) if len(planners) > 1 and text != "-" and float(text) == best[col] else text)
         body.append(line)
     return header, body
 
@@ -115,13 +122,13 @@ def latex(header, body, caption):
 
 
 def summary_table(episodes, planners, labels):
-    header = ["planner", "episodes", "success %"] + [f"mean {h} ({u})" for _, h, u, _ in PAPER]
+    header = ["planner", "episodes", "success %"] + [f"mean {h} ({u})" for _, h, u, _, _ in PAPER]
     body = []
     for p in planners:
         eps = [e for e in episodes if labels[id(e)] == p]
         ok = [e for e in eps if e["outcome"] == "success"]
         line = [p, str(len(eps)), fmt(100.0 * len(ok) / len(eps) if eps else None, 1)]
-        for col, _, _, _ in PAPER:
+        for col, _, _, _, _ in PAPER:
             vals = [e[col] for e in ok if e[col] is not None]
             line.append(fmt(sum(vals) / len(vals) if vals else None))
         body.append(line)
@@ -228,7 +235,7 @@ def write_plots(out, con, episodes, planners, labels, maps):
     tests = {}
     for e in episodes:
         tests.setdefault((e["scenario"], e["test"]), []).append(e)
-    for (scenario, test), eps in sorted(tests.items()):
+    for (scenario, test), eps in tests.items():
         base = f"{scenario}__{test}".replace("/", "_").replace(" ", "_")
         fig, ax = plt.subplots(figsize=(6, 6))
         m = read_map(maps, scenario)
@@ -262,7 +269,7 @@ def write_plots(out, con, episodes, planners, labels, maps):
         plt.close(fig)
         figures.append((f"{scenario} / {test}", [base + "_trajectories.png", base + "_velocities.png"]))
     fig, axes = plt.subplots(2, 4, figsize=(14, 6))
-    for ax, (col, h, u, _) in zip(axes.flat, PAPER):
+    for ax, (col, h, u, _, _) in zip(axes.flat, PAPER):
         data = [[e[col] for e in episodes if labels[id(e)] == p and e["outcome"] == "success" and e[col] is not None]
                 for p in planners]
         ax.boxplot(data, labels=planners)

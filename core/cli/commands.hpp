@@ -15,5 +15,6 @@ void addMergeCommand(CLI::App& app);
 void addScenariosCommand(CLI::App& app);
 void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
+void addExportOmplCommand(CLI::App& app);
 
 }  // namespace mrpb::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addSuiteCommand(app);
   mrpb::cli::addReportCommand(app);
   mrpb::cli::addMergeCommand(app);
+  mrpb::cli::addExportOmplCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,117 @@
+// `mrpb report` and `mrpb export-ompl` on real suites: every number of the tables matches the
+// database, the CSVs hold every episode and call, every plot is shown; OMPL's own parser reads
+// the export with one run per episode and one progress sample per call.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "mrpb/scenario.hpp"
+#include "mrpb/scenario_import.hpp"
+#include "mrpb/suite.hpp"
+#include "mrpb_test_data.hpp"
+#include "report_check.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int runCli(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(MRPB_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  return std::system(cmd.c_str());
+}
+
+mrpb::SuiteDef suiteOn(const fs::path& scenario, const fs::path& dir) {
+  mrpb::SuiteDef def;
+  def.scenarios = {scenario};
+  def.db = dir / "results.db";
+  def.jobs = 2;
+  def.progress = false;
+  return def;
+}
+
+// pure_pursuit_c with two parameter sets, dwa, and a planner that always fails, on a corridor.
+class CorridorReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // One folder per process: CTest runs each test of this suite in its own process, in parallel.
+    dir_ = new fs::path(fs::temp_directory_path() / ("mrpb-report-corridor-" + std::to_string(getpid())));
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_);
+    mrpb::SuiteDef def = suiteOn(mrpb::testing::writeCorridorScenario(*dir_, 2), *dir_);
+    def.planners = {{"pure_pursuit_c", {}}, {"pure_pursuit_c", {{"max_speed", "0.3"}}}, {"dwa", {}}, {"test_nan", {}}};
+    def.plugin_files = {fs::path(MRPB_TEST_PLUGIN_DIR) / "libtest_nan.so"};
+    summary_ = mrpb::runSuite(def);
+  }
+  static void TearDownTestSuite() {
+    const auto* suite = ::testing::UnitTest::GetInstance()->current_test_suite();
+    if (suite != nullptr && suite->Passed()) fs::remove_all(*dir_);  // else kept to look at
+    delete dir_;
+  }
+  static fs::path db() { return *dir_ / "results.db"; }
+  static fs::path* dir_;
+  static mrpb::SuiteSummary summary_;
+};
+fs::path* CorridorReport::dir_ = nullptr;
+mrpb::SuiteSummary CorridorReport::summary_;
+
+TEST_F(CorridorReport, TablesCsvsAndPlotsMatchTheDatabase) {
+  ASSERT_EQ(summary_.ran, 8);
+  ASSERT_GE(summary_.succeeded, 1);
+  ASSERT_GE(summary_.failed, 2);  // test_nan on both tests: the tables must show "-"
+  const fs::path out = *dir_ / "report";
+  ASSERT_EQ(runCli("report " + db().string() + " --out " + out.string(), *dir_ / "report.txt"), 0);
+  mrpb::testing::expectReportMatchesDb(db(), out);
+}
+
+TEST_F(CorridorReport, OmplsParserReadsOneRunPerEpisodeAndOneSamplePerCall) {
+  const char* parser = "/usr/bin/ompl_benchmark_statistics";
+  if (!fs::exists(parser)) GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
+  const fs::path out = *dir_ / "ompl";
+  ASSERT_EQ(runCli("export-ompl " + db().string() + " --out " + out.string(), *dir_ / "export.txt"), 0);
+  const fs::path sql = *dir_ / "ompl.db";
+  const std::string cmd = std::string(parser) + " " + (out / "corridor.log").string() + " -d " + sql.string() +
+                          " > " + (*dir_ / "parser.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  using mrpb::testing::queryRows;
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM runs"), queryRows(db(), "SELECT COUNT(*) FROM episodes"));
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM progress"), queryRows(db(), "SELECT COUNT(*) FROM calls"));
+  EXPECT_EQ(queryRows(sql, "SELECT name FROM plannerConfigs ORDER BY name"),
+            queryRows(db(), "SELECT DISTINCT CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || '@' || config_id"
+                            " ELSE planner_id END AS n FROM episodes ORDER BY n"));
+  EXPECT_EQ(queryRows(sql, "SELECT SUM(solved), SUM(status = 5) FROM runs"),
+            queryRows(db(), "SELECT SUM(outcome = 'success'), SUM(outcome = 'invalid_command') FROM episodes"));
+  // Each run's metrics, as the paper's (C in ms), in the planners' order.
+  EXPECT_EQ(queryRows(sql, "SELECT ROUND(time, 9), ROUND(S, 9), ROUND(C, 9) FROM runs r JOIN plannerConfigs p"
+                           " ON p.id = r.plannerid ORDER BY p.name, r.test"),
+            queryRows(db(), "SELECT ROUND(T, 9), ROUND(S, 9), ROUND(C * 1000, 9) FROM episodes"
+                            " ORDER BY CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || '@' || config_id"
+                            " ELSE planner_id END, test"));
+}
+
+// One test of the MRPB scenario with the shortest first test, with dwa and pure_pursuit_c.
+TEST(MrpbReport, TablesMatchTheDatabaseOnAnMrpbScenario) {
+  MRPB_REQUIRE_DATA(data);
+  const fs::path dir = mrpb::testing::freshDir("report");
+  const auto imported = mrpb::importMrpb(data, dir / "imported");
+  mrpb::Scenario best;
+  double shortest = INFINITY;
+  for (const auto& file : imported.scenario_files) {
+    mrpb::Scenario s = mrpb::loadScenario(file);
+    const auto& t = s.tests.front();
+    const double d = std::hypot(t.goal.x - t.start.x, t.goal.y - t.start.y);
+    if (d < shortest) shortest = d, best = std::move(s);
+  }
+  best.tests.resize(1);
+  mrpb::saveScenario(best, dir / "imported" / "one_test.yaml");
+  mrpb::SuiteDef def = suiteOn(dir / "imported" / "one_test.yaml", dir);
+  def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}};
+  ASSERT_EQ(mrpb::runSuite(def).ran, 2);
+  ASSERT_EQ(runCli("report " + def.db.string() + " --out " + (dir / "report").string(), dir / "report.txt"), 0);
+  mrpb::testing::expectReportMatchesDb(def.db, dir / "report");
+}
+
+}  // namespace
