@@ -36,11 +36,14 @@ class Query {
   Query(const Query&) = delete;
   Query& operator=(const Query&) = delete;
 
-  void bind(int i, const std::string& v) { sqlite3_bind_text(stmt_, i, v.c_str(), -1, SQLITE_TRANSIENT); }
+  void bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), -1, SQLITE_TRANSIENT);
+  }
   void bind(int i, sqlite3_int64 v) { sqlite3_bind_int64(stmt_, i, v); }
   bool next() {
     const int rc = sqlite3_step(stmt_);
-    if (rc != SQLITE_ROW && rc != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errstr(rc));
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+      throw Error(file_.string() + ": " + sqlite3_errstr(rc));
     return rc == SQLITE_ROW;
   }
   void rewind() {
@@ -85,7 +88,7 @@ struct Episode {
   std::string suite, planner_id, planner_version, config_id, params_json;
   std::string scenario, scenario_file, family, test;
   sqlite3_int64 seed = 0;
-  int status = 0;  // index of the outcome in the status enum
+  int status = 0;        // index of the outcome in the status enum
   double paper[7] = {};  // d_o, p_o, T, C (s), f_ps, f_vs, S; NaN where NULL
   double time_limit = kNaN, wall_time = kNaN;
   std::string started, mrpb_version, git_revision, hostname, cpu_model;
@@ -112,8 +115,9 @@ std::vector<Episode> readEpisodes(sqlite3* db, const fs::path& file, const std::
   while (q.next()) {
     Episode e;
     e.id = q.integer(0);
-    std::string* texts[] = {&e.suite, &e.planner_id, &e.planner_version, &e.config_id, &e.params_json,
-                            &e.scenario, &e.scenario_file, &e.family, &e.test};
+    std::string* texts[] = {&e.suite,         &e.planner_id,  &e.planner_version,
+                            &e.config_id,     &e.params_json, &e.scenario,
+                            &e.scenario_file, &e.family,      &e.test};
     for (int i = 0; i < 9; ++i) *texts[i] = q.text(2 + i);
     e.seed = q.integer(11);
     e.status = outcomeIndex(q.text(12), file, q.text(1));
@@ -132,7 +136,8 @@ std::vector<Episode> readEpisodes(sqlite3* db, const fs::path& file, const std::
 bool naturalLess(const std::string& a, const std::string& b) {
   std::size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
       std::size_t ie = i, je = j;
       while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
       while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
@@ -152,7 +157,8 @@ bool naturalLess(const std::string& a, const std::string& b) {
 std::string token(const std::string& s) {
   std::string out = s;
   for (char& c : out)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && std::string_view("_-.,").find(c) == std::string_view::npos)
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        std::string_view("_-.,").find(c) == std::string_view::npos)
       c = '_';
   return out.empty() ? "_" : out;
 }
@@ -173,13 +179,14 @@ std::string joined(const std::set<std::string>& items, const char* sep) {
 }
 
 // A planner is named by its id alone unless the export holds several parameter sets of it.
+// The parser reads the name as the whole line, so it needs no escaping.
 std::map<std::string, std::string> plannerLabels(const std::vector<Episode>& episodes) {
   std::map<std::string, std::set<std::string>> configs;
   for (const Episode& e : episodes) configs[e.planner_id].insert(e.config_id);
   std::map<std::string, std::string> labels;  // planner_id/config_id -> label
   for (const Episode& e : episodes)
     labels[e.planner_id + "/" + e.config_id] =
-        token(configs[e.planner_id].size() > 1 ? e.planner_id + "@" + e.config_id : e.planner_id);
+        configs[e.planner_id].size() > 1 ? e.planner_id + "@" + e.config_id : e.planner_id;
   return labels;
 }
 
@@ -210,7 +217,8 @@ std::vector<Experiment> experiments(const std::vector<Episode>& episodes) {
   for (const Episode& e : episodes) {
     Experiment& x = by_scenario[e.scenario];
     x.name = e.scenario;
-    if (std::find(x.tests.begin(), x.tests.end(), e.test) == x.tests.end()) x.tests.push_back(e.test);
+    if (std::find(x.tests.begin(), x.tests.end(), e.test) == x.tests.end())
+      x.tests.push_back(e.test);
     x.planners[labels.at(e.planner_id + "/" + e.config_id)].push_back(&e);
   }
   std::vector<Experiment> out;
@@ -238,26 +246,32 @@ void writeHeader(std::ostream& out, const Experiment& x) {
   const auto families = collect(x, [](const Episode& e) { return e.family; });
   const auto files = collect(x, [](const Episode& e) { return e.scenario_file; });
   const auto suites = collect(x, [](const Episode& e) { return e.suite; });
-  const auto versions = collect(x, [](const Episode& e) { return e.mrpb_version + " (git " + e.git_revision + ")"; });
+  const auto versions =
+      collect(x, [](const Episode& e) { return e.mrpb_version + " (git " + e.git_revision + ")"; });
   out << "mrpb version " << version() << "\n"
       << "Experiment " << token(x.name) << "\n"
       << "3 experiment properties\n"
       << "family TEXT = " << joined(families, ",") << "\n"
       << "scenario_file TEXT = " << joined(files, ",") << "\n"
       << "suite TEXT = " << joined(suites, ",") << "\n"
-      << "Running on " << token(joined(collect(x, [](const Episode& e) { return e.hostname; }), ",")) << "\n"
+      << "Running on "
+      << token(joined(collect(x, [](const Episode& e) { return e.hostname; }), ",")) << "\n"
       << "Starting at " << *collect(x, [](const Episode& e) { return e.started; }).begin() << "\n";
-  out << "<<<|\nmrpb closed-loop episodes of scenario " << x.name << " (" << joined(families, ", ") << ")\n"
+  out << "<<<|\nmrpb closed-loop episodes of scenario " << x.name << " (" << joined(families, ", ")
+      << ")\n"
       << "scenario file: " << joined(files, ", ") << "\nsuite: " << joined(suites, ", ")
       << "\nrun by mrpb " << joined(versions, ", ") << "\n";
-  for (std::size_t i = 0; i < x.tests.size(); ++i) out << "test " << i + 1 << " = " << x.tests[i] << "\n";
-  out << "run properties: time = T (s, simulated travel time), d_o (m), p_o (%), C (ms, mean plan() time),"
+  for (std::size_t i = 0; i < x.tests.size(); ++i)
+    out << "test " << i + 1 << " = " << x.tests[i] << "\n";
+  out << "run properties: time = T (s, simulated travel time), d_o (m), p_o (%), C (ms, mean "
+         "plan() time),"
          " f_ps (m^2), f_vs (m/s^2), S (m), time_limit (s), wall_time (s)\n"
          "progress properties, one per plan() call: time = t (s, simulated), d (m, clearance),"
          " c (s, plan() time), v (m/s)\n|>>>\n";
   out << "<<<|\n";
   for (const auto& cpu : collect(x, [](const Episode& e) {
-         return e.hostname + ": " + e.cpu_model + ", " + std::to_string(e.cores) + " hardware threads";
+         return e.hostname + ": " + e.cpu_model + ", " + std::to_string(e.cores) +
+                " hardware threads";
        }))
     out << cpu << "\n";
   out << "|>>>\n";
@@ -283,23 +297,33 @@ void writeLimits(std::ostream& out, const Experiment& x) {
 }
 
 void writeCommon(std::ostream& out, const Episode& e) {
-  const auto params = nlohmann::json::parse(e.params_json).get<std::map<std::string, std::string>>();
+  const auto params =
+      nlohmann::json::parse(e.params_json).get<std::map<std::string, std::string>>();
   out << params.size() + 3 << " common properties\nplanner_id = " << e.planner_id
       << "\nplanner_version = " << e.planner_version << "\nconfig_id = " << e.config_id << "\n";
   for (const auto& [k, v] : params) out << k << " = " << v << "\n";
 }
 
-constexpr const char* kRunProperties[] = {"time REAL",      "solved BOOLEAN", "status ENUM", "d_o REAL",
-                                          "p_o REAL",       "C REAL",         "f_ps REAL",   "f_vs REAL",
-                                          "S REAL",         "seed INTEGER",   "test INTEGER", "time_limit REAL",
-                                          "wall_time REAL"};
+constexpr const char* kRunProperties[] = {
+    "time REAL",    "solved BOOLEAN",  "status ENUM",   "d_o REAL", "p_o REAL",
+    "C REAL",       "f_ps REAL",       "f_vs REAL",     "S REAL",   "seed INTEGER",
+    "test INTEGER", "time_limit REAL", "wall_time REAL"};
 
 void writeRun(std::ostream& out, const Experiment& x, const Episode& e) {
   const double* m = e.paper;  // d_o, p_o, T, C, f_ps, f_vs, S
-  const std::string values[] = {num(m[2]), e.status == static_cast<int>(Outcome::kSuccess) ? "1" : "0", std::to_string(e.status), num(m[0]),
-                                num(m[1]), num(m[3] * 1000.0), num(m[4]), num(m[5]), num(m[6]),
-                                std::to_string(e.seed), std::to_string(testIndex(x, e.test)),
-                                num(e.time_limit), num(e.wall_time)};
+  const std::string values[] = {num(m[2]),
+                                e.status == static_cast<int>(Outcome::kSuccess) ? "1" : "0",
+                                std::to_string(e.status),
+                                num(m[0]),
+                                num(m[1]),
+                                num(m[3] * 1000.0),
+                                num(m[4]),
+                                num(m[5]),
+                                num(m[6]),
+                                std::to_string(e.seed),
+                                std::to_string(testIndex(x, e.test)),
+                                num(e.time_limit),
+                                num(e.wall_time)};
   // Every value ends in "; ": the parser splits on "; " and drops the last piece.
   for (const auto& v : values) out << v << "; ";
   out << "\n";
@@ -323,7 +347,8 @@ void writePlanner(std::ostream& out, const Experiment& x, const std::string& lab
   for (const char* p : kRunProperties) out << p << "\n";
   out << runs.size() << " runs\n";
   for (const Episode* e : runs) writeRun(out, x, *e);
-  out << "4 progress properties for each run\ntime REAL\nd REAL\nc REAL\nv REAL\n" << runs.size() << " runs\n";
+  out << "4 progress properties for each run\ntime REAL\nd REAL\nc REAL\nv REAL\n"
+      << runs.size() << " runs\n";
   for (const Episode* e : runs) writeProgress(out, calls, *e);
   out << ".\n";
 }
@@ -337,11 +362,13 @@ void writeExperiment(std::ostream& out, const Experiment& x, Query& calls) {
 
 }  // namespace
 
-std::vector<fs::path> exportOmpl(const fs::path& db_file, const fs::path& out_dir, const OmplExportDef& def) {
+std::vector<fs::path> exportOmpl(const fs::path& db_file, const fs::path& out_dir,
+                                 const OmplExportDef& def) {
   ReadOnlyDb db(db_file);
   const std::vector<Episode> episodes = readEpisodes(db.get(), db_file, def.suite);
   if (episodes.empty())
-    throw Error(db_file.string() + ": no episodes" + (def.suite.empty() ? "" : " of suite '" + def.suite + "'"));
+    throw Error(db_file.string() + ": no episodes" +
+                (def.suite.empty() ? "" : " of suite '" + def.suite + "'"));
   Query calls(db.get(), "SELECT t, d, c, v FROM calls WHERE episode_id = ? ORDER BY i", db_file);
   fs::create_directories(out_dir);
   std::vector<fs::path> files;

@@ -27,10 +27,11 @@ struct Metric {
   int digits;
   double scale;  // database unit to table unit
 };
-constexpr Metric kPaper[] = {{"d_o", "d_o (m)", true, 3, 1.0},     {"p_o", "p_o (%)", false, 2, 1.0},
-                             {"T", "T (s)", false, 2, 1.0},          {"C", "C (ms)", false, 2, 1000.0},
-                             {"f_ps", "f_ps (m^2)", false, 3, 1.0},  {"f_vs", "f_vs (m/s^2)", false, 3, 1.0},
-                             {"S", "S (m)", false, 2, 1.0}};
+constexpr Metric kPaper[] = {
+    {"d_o", "d_o (m)", true, 3, 1.0},      {"p_o", "p_o (%)", false, 2, 1.0},
+    {"T", "T (s)", false, 2, 1.0},         {"C", "C (ms)", false, 2, 1000.0},
+    {"f_ps", "f_ps (m^2)", false, 3, 1.0}, {"f_vs", "f_vs (m/s^2)", false, 3, 1.0},
+    {"S", "S (m)", false, 2, 1.0}};
 
 struct Episode {
   std::string key, planner_id, config_id, scenario, test, family, outcome, label;
@@ -50,7 +51,8 @@ std::vector<std::string> naturalParts(const std::string& s) {
   std::vector<std::string> parts;
   for (char c : s) {
     const bool digit = std::isdigit(static_cast<unsigned char>(c)) != 0;
-    if (parts.empty() || digit != (std::isdigit(static_cast<unsigned char>(parts.back()[0])) != 0)) parts.emplace_back();
+    if (parts.empty() || digit != (std::isdigit(static_cast<unsigned char>(parts.back()[0])) != 0))
+      parts.emplace_back();
     parts.back() += c;
   }
   return parts;
@@ -58,40 +60,57 @@ std::vector<std::string> naturalParts(const std::string& s) {
 
 bool naturalLess(const std::string& a, const std::string& b) {
   const auto pa = naturalParts(a), pb = naturalParts(b);
-  return std::lexicographical_compare(pa.begin(), pa.end(), pb.begin(), pb.end(), [](const auto& x, const auto& y) {
-    if (std::isdigit(static_cast<unsigned char>(x[0])) && std::isdigit(static_cast<unsigned char>(y[0])))
-      return std::stoll(x) < std::stoll(y);
-    return x < y;
-  });
+  return std::lexicographical_compare(pa.begin(), pa.end(), pb.begin(), pb.end(),
+                                      [](const auto& x, const auto& y) {
+                                        if (std::isdigit(static_cast<unsigned char>(x[0])) &&
+                                            std::isdigit(static_cast<unsigned char>(y[0])))
+                                          return std::stoll(x) < std::stoll(y);
+                                        return x < y;
+                                      });
 }
 
+// Doubles read as doubles: SQLite's text of a REAL has only 15 digits.
 std::vector<Episode> readEpisodes(const fs::path& db) {
-  std::string cols = "key, planner_id, config_id, scenario, test, family, outcome, seed, "
-                     "(SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id)";
-  for (const Metric& m : kPaper) cols += std::string(", ") + m.column;
+  std::string sql =
+      "SELECT key, planner_id, config_id, scenario, test, family, outcome, seed, "
+      "(SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id)";
+  for (const Metric& m : kPaper) sql += std::string(", ") + m.column;
+  sqlite3* h = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << db;
+  sqlite3_stmt* s = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(h, (sql + " FROM episodes").c_str(), -1, &s, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(h);
   std::vector<Episode> out;
-  for (const std::string& line : queryRows(db, "SELECT " + cols + " FROM episodes")) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string item; std::getline(ss, item, '|');) f.push_back(item);
-    f.resize(9 + std::size(kPaper));
-    Episode e{f[0], f[1], f[2], f[3], f[4], f[5], f[6]};
-    e.seed = std::stol(f[7]);
-    e.calls = std::stoi(f[8]);
-    for (std::size_t i = 0; i < std::size(kPaper); ++i)
-      e.paper.push_back(f[9 + i] == "NULL" ? std::nullopt : std::optional(std::stod(f[9 + i]) * kPaper[i].scale));
+  while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
+    Episode e;
+    std::string* texts[] = {&e.key,  &e.planner_id, &e.config_id, &e.scenario,
+                            &e.test, &e.family,     &e.outcome};
+    for (int i = 0; i < 7; ++i)
+      *texts[i] = reinterpret_cast<const char*>(sqlite3_column_text(s, i));
+    e.seed = sqlite3_column_int64(s, 7);
+    e.calls = sqlite3_column_int(s, 8);
+    for (std::size_t i = 0; i < std::size(kPaper); ++i) {
+      const int col = 9 + static_cast<int>(i);
+      e.paper.push_back(sqlite3_column_type(s, col) == SQLITE_NULL
+                            ? std::nullopt
+                            : std::optional(sqlite3_column_double(s, col) * kPaper[i].scale));
+    }
     out.push_back(e);
   }
+  sqlite3_finalize(s);
+  sqlite3_close(h);
   // The report's order, so that its sums add up in the same order as ours.
   std::sort(out.begin(), out.end(), [](const Episode& a, const Episode& b) {
     if (a.scenario != b.scenario) return a.scenario < b.scenario;
     if (a.test != b.test) return naturalLess(a.test, b.test);
-    return std::tie(a.planner_id, a.config_id, a.seed) < std::tie(b.planner_id, b.config_id, b.seed);
+    return std::tie(a.planner_id, a.config_id, a.seed) <
+           std::tie(b.planner_id, b.config_id, b.seed);
   });
   std::map<std::string, std::set<std::string>> configs;
   for (const Episode& e : out) configs[e.planner_id].insert(e.config_id);
   for (Episode& e : out)
-    e.label = configs[e.planner_id].size() > 1 ? e.planner_id + "@" + e.config_id.substr(0, 6) : e.planner_id;
+    e.label = configs[e.planner_id].size() > 1 ? e.planner_id + "@" + e.config_id.substr(0, 6)
+                                               : e.planner_id;
   return out;
 }
 
@@ -136,7 +155,8 @@ std::string paperCell(const Episode* e, std::size_t metric) {
   return fixed(*e->paper[metric], kPaper[metric].digits);
 }
 
-void expectPaperTable(const fs::path& file, const std::string& family, const std::vector<Episode>& all) {
+void expectPaperTable(const fs::path& file, const std::string& family,
+                      const std::vector<Episode>& all) {
   const auto labels = labelsOf(all);
   // (scenario, test) in report order -> label -> the episode with the lowest seed.
   std::vector<std::pair<std::string, std::string>> order;
@@ -167,7 +187,8 @@ void expectPaperTable(const fs::path& file, const std::string& family, const std
         for (const auto& other : labels) {
           const std::string o = paperCell(cell.count(other) ? cell.at(other) : nullptr, m);
           if (best && o != "-")
-            best = kPaper[m].higher_is_better ? std::stod(o) <= std::stod(text) : std::stod(o) >= std::stod(text);
+            best = kPaper[m].higher_is_better ? std::stod(o) <= std::stod(text)
+                                              : std::stod(o) >= std::stod(text);
         }
         expected.push_back(best ? "**" + text + "**" : text);
       }
@@ -239,14 +260,18 @@ void expectCsvs(const fs::path& report, const std::vector<Episode>& all) {
 void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
   std::set<std::string> expected = {"metrics.png", "compute_time.png"};
   for (const Episode& e : all)
-    for (const char* kind : {"_trajectories.png", "_velocities.png"}) expected.insert(e.scenario + "__" + e.test + kind);
+    for (const char* kind : {"_trajectories.png", "_velocities.png"})
+      expected.insert(e.scenario + "__" + e.test + kind);
   std::set<std::string> found;
-  for (const auto& f : fs::directory_iterator(report / "plots")) found.insert(f.path().filename().string());
+  for (const auto& f : fs::directory_iterator(report / "plots"))
+    found.insert(f.path().filename().string());
   EXPECT_EQ(found, expected);
   const std::string index = readText(report / "index.html");
   for (const auto& name : found) {
-    EXPECT_EQ(readText(report / "plots" / name).substr(0, 8), "\x89PNG\r\n\x1a\n") << name << " is not a PNG";
-    EXPECT_NE(index.find("src='plots/" + name + "'"), std::string::npos) << "index.html does not show " << name;
+    EXPECT_EQ(readText(report / "plots" / name).substr(0, 8), "\x89PNG\r\n\x1a\n")
+        << name << " is not a PNG";
+    EXPECT_NE(index.find("src='plots/" + name + "'"), std::string::npos)
+        << "index.html does not show " << name;
   }
 }
 
@@ -261,12 +286,14 @@ std::vector<std::string> queryRows(const fs::path& db, const std::string& sql) {
     return out;
   }
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) ADD_FAILURE() << sql << ": " << sqlite3_errmsg(h);
+  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
+    ADD_FAILURE() << sql << ": " << sqlite3_errmsg(h);
   while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
     std::string line;
     for (int i = 0; i < sqlite3_column_count(s); ++i) {
       const auto* t = sqlite3_column_text(s, i);
-      line += (i ? "|" : "") + std::string(t != nullptr ? reinterpret_cast<const char*>(t) : "NULL");
+      if (i > 0) line += '|';
+      line += t != nullptr ? reinterpret_cast<const char*>(t) : "NULL";
     }
     out.push_back(line);
   }
@@ -280,7 +307,8 @@ void expectReportMatchesDb(const fs::path& db, const fs::path& report) {
   ASSERT_FALSE(all.empty()) << db;
   std::set<std::string> families;
   for (const Episode& e : all) families.insert(e.family);
-  for (const auto& family : families) expectPaperTable(report / "tables" / ("table_" + family + ".md"), family, all);
+  for (const auto& family : families)
+    expectPaperTable(report / "tables" / ("table_" + family + ".md"), family, all);
   expectSummary(report / "tables/summary.md", all);
   expectCsvs(report, all);
   expectPlots(report, all);

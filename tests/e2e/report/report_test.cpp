@@ -38,11 +38,15 @@ class CorridorReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // One folder per process: CTest runs each test of this suite in its own process, in parallel.
-    dir_ = new fs::path(fs::temp_directory_path() / ("mrpb-report-corridor-" + std::to_string(getpid())));
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("mrpb-report-corridor-" + std::to_string(getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     mrpb::SuiteDef def = suiteOn(mrpb::testing::writeCorridorScenario(*dir_, 2), *dir_);
-    def.planners = {{"pure_pursuit_c", {}}, {"pure_pursuit_c", {{"max_speed", "0.3"}}}, {"dwa", {}}, {"test_nan", {}}};
+    def.planners = {{"pure_pursuit_c", {}},
+                    {"pure_pursuit_c", {{"max_speed", "0.3"}}},
+                    {"dwa", {}},
+                    {"test_nan", {}}};
     def.plugin_files = {fs::path(MRPB_TEST_PLUGIN_DIR) / "libtest_nan.so"};
     summary_ = mrpb::runSuite(def);
   }
@@ -71,25 +75,36 @@ TEST_F(CorridorReport, OmplsParserReadsOneRunPerEpisodeAndOneSamplePerCall) {
   const char* parser = "/usr/bin/ompl_benchmark_statistics";
   if (!fs::exists(parser)) GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
   const fs::path out = *dir_ / "ompl";
-  ASSERT_EQ(runCli("export-ompl " + db().string() + " --out " + out.string(), *dir_ / "export.txt"), 0);
+  ASSERT_EQ(runCli("export-ompl " + db().string() + " --out " + out.string(), *dir_ / "export.txt"),
+            0);
   const fs::path sql = *dir_ / "ompl.db";
-  const std::string cmd = std::string(parser) + " " + (out / "corridor.log").string() + " -d " + sql.string() +
-                          " > " + (*dir_ / "parser.txt").string() + " 2>&1";
+  const std::string cmd = std::string(parser) + " " + (out / "corridor.log").string() + " -d " +
+                          sql.string() + " > " + (*dir_ / "parser.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   using mrpb::testing::queryRows;
-  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM runs"), queryRows(db(), "SELECT COUNT(*) FROM episodes"));
-  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM progress"), queryRows(db(), "SELECT COUNT(*) FROM calls"));
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM runs"),
+            queryRows(db(), "SELECT COUNT(*) FROM episodes"));
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM progress"),
+            queryRows(db(), "SELECT COUNT(*) FROM calls"));
   EXPECT_EQ(queryRows(sql, "SELECT name FROM plannerConfigs ORDER BY name"),
-            queryRows(db(), "SELECT DISTINCT CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || '@' || config_id"
-                            " ELSE planner_id END AS n FROM episodes ORDER BY n"));
-  EXPECT_EQ(queryRows(sql, "SELECT SUM(solved), SUM(status = 5) FROM runs"),
-            queryRows(db(), "SELECT SUM(outcome = 'success'), SUM(outcome = 'invalid_command') FROM episodes"));
+            queryRows(db(),
+                      "SELECT DISTINCT CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || "
+                      "'@' || config_id"
+                      " ELSE planner_id END AS n FROM episodes ORDER BY n"));
+  EXPECT_EQ(
+      queryRows(sql, "SELECT SUM(solved), SUM(status = 5) FROM runs"),
+      queryRows(db(),
+                "SELECT SUM(outcome = 'success'), SUM(outcome = 'invalid_command') FROM episodes"));
   // Each run's metrics, as the paper's (C in ms), in the planners' order.
-  EXPECT_EQ(queryRows(sql, "SELECT ROUND(time, 9), ROUND(S, 9), ROUND(C, 9) FROM runs r JOIN plannerConfigs p"
-                           " ON p.id = r.plannerid ORDER BY p.name, r.test"),
-            queryRows(db(), "SELECT ROUND(T, 9), ROUND(S, 9), ROUND(C * 1000, 9) FROM episodes"
-                            " ORDER BY CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || '@' || config_id"
-                            " ELSE planner_id END, test"));
+  EXPECT_EQ(
+      queryRows(sql,
+                "SELECT ROUND(time, 9), ROUND(S, 9), ROUND(C, 9) FROM runs r JOIN plannerConfigs p"
+                " ON p.id = r.plannerid ORDER BY p.name, r.test"),
+      queryRows(
+          db(),
+          "SELECT ROUND(T, 9), ROUND(S, 9), ROUND(C * 1000, 9) FROM episodes"
+          " ORDER BY CASE WHEN planner_id = 'pure_pursuit_c' THEN planner_id || '@' || config_id"
+          " ELSE planner_id END, test"));
 }
 
 // One test of the MRPB scenario with the shortest first test, with dwa and pure_pursuit_c.
@@ -110,7 +125,9 @@ TEST(MrpbReport, TablesMatchTheDatabaseOnAnMrpbScenario) {
   mrpb::SuiteDef def = suiteOn(dir / "imported" / "one_test.yaml", dir);
   def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}};
   ASSERT_EQ(mrpb::runSuite(def).ran, 2);
-  ASSERT_EQ(runCli("report " + def.db.string() + " --out " + (dir / "report").string(), dir / "report.txt"), 0);
+  ASSERT_EQ(runCli("report " + def.db.string() + " --out " + (dir / "report").string(),
+                   dir / "report.txt"),
+            0);
   mrpb::testing::expectReportMatchesDb(def.db, dir / "report");
 }
 

@@ -25,7 +25,8 @@ struct Paper {
   double d_o, p_o, T, C, f_ps, f_vs, S;
 };
 
-mrpb::EpisodeRecord record(const std::string& planner, const std::map<std::string, std::string>& params,
+mrpb::EpisodeRecord record(const std::string& planner,
+                           const std::map<std::string, std::string>& params,
                            const std::string& scenario, const std::string& test, std::uint64_t seed,
                            mrpb::Outcome outcome, std::vector<mrpb::LogRow> log, Paper m) {
   mrpb::EpisodeRecord r;
@@ -44,7 +45,9 @@ mrpb::EpisodeRecord record(const std::string& planner, const std::map<std::strin
   return r;
 }
 
-mrpb::LogRow row(double t, double v, double d, double c) { return {t, 0.0, 0.0, 0.0, v, 0.0, d, c}; }
+mrpb::LogRow row(double t, double v, double d, double c) {
+  return {t, 0.0, 0.0, 0.0, v, 0.0, d, c};
+}
 
 // Scenario "lane": alpha on test2 (seeds 1, 2) and test10, on two machines; scenario "hall":
 // two parameter sets of beta; one more alpha episode in another suite.
@@ -52,22 +55,26 @@ std::filesystem::path handMadeDb(const std::filesystem::path& dir) {
   const mrpb::MachineInfo a{"hostA", "Test CPU", 4, "Linux"}, b{"hostB", "Other CPU", 2, "Linux"};
   mrpb::ResultsDb db(dir / "r.db");
   auto success = mrpb::Outcome::kSuccess;
-  auto r = record("alpha", kAlpha, "lane", "test10", 1, success, {row(0, 0, 0.5, 0.001), row(0.2, 0.25, 0.75, 0.002)},
+  auto r = record("alpha", kAlpha, "lane", "test10", 1, success,
+                  {row(0, 0, 0.5, 0.001), row(0.2, 0.25, 0.75, 0.002)},
                   {0.5, 0, 0.2, 0.0015, 0, 1.25, 0.05});
   r.result.time_limit = 40, r.result.wall_time = 0.5;
   db.insert(r, a);
-  r = record("alpha", kAlpha, "lane", "test2", 1, mrpb::Outcome::kCollision, {row(0, 0, 0.1, 0.004)},
-             {0.1, 100, 0, 0.004, 0, kNaN, 0});
+  r = record("alpha", kAlpha, "lane", "test2", 1, mrpb::Outcome::kCollision,
+             {row(0, 0, 0.1, 0.004)}, {0.1, 100, 0, 0.004, 0, kNaN, 0});
   r.result.time_limit = 30, r.result.wall_time = 0.25;
   db.insert(r, a);
-  r = record("alpha", kAlpha, "lane", "test2", 2, success, {row(0, 0, 0.4, 0.001), row(0.2, 0.5, kInf, 0.001)},
+  r = record("alpha", kAlpha, "lane", "test2", 2, success,
+             {row(0, 0, 0.4, 0.001), row(0.2, 0.5, kInf, 0.001)},
              {0.4, 0, 0.2, 0.001, 0, 2.5, 0.1});
   r.result.time_limit = 30, r.result.wall_time = 0.125;
   db.insert(r, b);
   for (const char* k : {"1", "2"})
-    db.insert(record("beta", {{"k", k}}, "hall", "test1", 1, success, {row(0, 0, 1, 0.001)}, {1, 0, 0, 0.001, 0, 0, 0}),
+    db.insert(record("beta", {{"k", k}}, "hall", "test1", 1, success, {row(0, 0, 1, 0.001)},
+                     {1, 0, 0, 0.001, 0, 0, 0}),
               a);
-  r = record("alpha", kAlpha, "lane", "test2", 3, success, {row(0, 0, 1, 0.001)}, {1, 0, 0, 0.001, 0, 0, 0});
+  r = record("alpha", kAlpha, "lane", "test2", 3, success, {row(0, 0, 1, 0.001)},
+             {1, 0, 0, 0.001, 0, 0, 0});
   r.suite = "other";
   db.insert(r, a);
   return dir / "r.db";
@@ -95,10 +102,13 @@ std::string expectedLane() {
          "mrpb closed-loop episodes of scenario lane (static)\n"
          "scenario file: /s/lane.yaml\n"
          "suite: unit\n"
-         "run by mrpb " + v + " (git " + g + ")\n"
+         "run by mrpb " +
+         v + " (git " + g +
+         ")\n"
          "test 1 = test2\n"
          "test 2 = test10\n"
-         "run properties: time = T (s, simulated travel time), d_o (m), p_o (%), C (ms, mean plan() time),"
+         "run properties: time = T (s, simulated travel time), d_o (m), p_o (%), C (ms, mean "
+         "plan() time),"
          " f_ps (m^2), f_vs (m/s^2), S (m), time_limit (s), wall_time (s)\n"
          "progress properties, one per plan() call: time = t (s, simulated), d (m, clearance),"
          " c (s, plan() time), v (m/s)\n"
@@ -119,10 +129,13 @@ std::string expectedLane() {
          "4 common properties\n"
          "planner_id = alpha\n"
          "planner_version = 1.0\n"
-         "config_id = " + mrpb::configId(kAlpha) + "\n"
+         "config_id = " +
+         mrpb::configId(kAlpha) +
+         "\n"
          "gain = 2\n"
          "13 properties for each run\n"
-         "time REAL\nsolved BOOLEAN\nstatus ENUM\nd_o REAL\np_o REAL\nC REAL\nf_ps REAL\nf_vs REAL\nS REAL\n"
+         "time REAL\nsolved BOOLEAN\nstatus ENUM\nd_o REAL\np_o REAL\nC REAL\nf_ps REAL\nf_vs "
+         "REAL\nS REAL\n"
          "seed INTEGER\ntest INTEGER\ntime_limit REAL\nwall_time REAL\n"
          "3 runs\n"
          "0; 0; 1; 0.1; 100; 4; 0; ; 0; 1; 1; 30; 0.25; \n"
@@ -140,7 +153,8 @@ std::string expectedLane() {
 TEST(OmplExport, WritesTheExactLogOfAHandMadeDatabase) {
   const auto dir = mrpb::testing::freshDir("ompl");
   const auto files = mrpb::exportOmpl(handMadeDb(dir), dir / "out", {"unit"});
-  ASSERT_EQ(files, (std::vector<std::filesystem::path>{dir / "out/hall.log", dir / "out/lane.log"}));
+  ASSERT_EQ(files,
+            (std::vector<std::filesystem::path>{dir / "out/hall.log", dir / "out/lane.log"}));
   EXPECT_EQ(readText(files[1]), expectedLane());
 }
 
@@ -148,7 +162,8 @@ TEST(OmplExport, NamesAPlannerByItsConfigOnlyWhenItHasSeveral) {
   const auto dir = mrpb::testing::freshDir("ompl");
   const auto files = mrpb::exportOmpl(handMadeDb(dir), dir / "out");
   const std::string hall = readText(files[0]);
-  EXPECT_NE(hall.find("\n2 planners\nbeta@" + mrpb::configId({{"k", "1"}}) + "\n"), std::string::npos);
+  EXPECT_NE(hall.find("\n2 planners\nbeta@" + mrpb::configId({{"k", "1"}}) + "\n"),
+            std::string::npos);
   EXPECT_NE(hall.find("\n.\nbeta@" + mrpb::configId({{"k", "2"}}) + "\n"), std::string::npos);
   EXPECT_NE(hall.find("\nk = 2\n"), std::string::npos);
   const std::string lane = readText(files[1]);  // no suite filter: the "other" episode too
@@ -164,7 +179,8 @@ TEST(OmplExport, RefusesAMissingDatabaseAndAnEmptySelection) {
     mrpb::exportOmpl(handMadeDb(dir), dir / "out", {"nosuch"});
     FAIL() << "expected mrpb::Error";
   } catch (const mrpb::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("r.db: no episodes of suite 'nosuch'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("r.db: no episodes of suite 'nosuch'"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -173,13 +189,15 @@ std::vector<std::string> rows(const std::filesystem::path& db, const std::string
   sqlite3* h = nullptr;
   sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
   sqlite3_stmt* s = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql << ": " << sqlite3_errmsg(h);
+  EXPECT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK)
+      << sql << ": " << sqlite3_errmsg(h);
   std::vector<std::string> out;
   while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
     std::string line;
     for (int i = 0; i < sqlite3_column_count(s); ++i) {
       const auto* t = sqlite3_column_text(s, i);
-      line += (i ? "|" : "") + std::string(t != nullptr ? reinterpret_cast<const char*>(t) : "NULL");
+      if (i > 0) line += '|';
+      line += t != nullptr ? reinterpret_cast<const char*>(t) : "NULL";
     }
     out.push_back(line);
   }
@@ -192,33 +210,44 @@ using Rows = std::vector<std::string>;
 
 TEST(OmplExport, OmplsOwnParserReadsEveryRunAndProgressSample) {
   const char* parser = "/usr/bin/ompl_benchmark_statistics";
-  if (!std::filesystem::exists(parser)) GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
+  if (!std::filesystem::exists(parser))
+    GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
   const auto dir = mrpb::testing::freshDir("ompl");
   const auto files = mrpb::exportOmpl(handMadeDb(dir), dir / "out", {"unit"});
   const auto sql = dir / "ompl.db";
-  const std::string cmd = std::string(parser) + " " + files[0].string() + " " + files[1].string() + " -d " +
-                          sql.string() + " > " + (dir / "parser.txt").string() + " 2>&1";
+  const std::string cmd = std::string(parser) + " " + files[0].string() + " " + files[1].string() +
+                          " -d " + sql.string() + " > " + (dir / "parser.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "parser.txt");
   EXPECT_EQ(readText(dir / "parser.txt").find("Ignoring duplicate progress"), std::string::npos);
-  EXPECT_EQ(rows(sql, "SELECT name, hostname, seed, timelimit, memorylimit, runcount, totaltime, family, suite,"
-                      " version FROM experiments ORDER BY id"),
-            (Rows{"hall|hostA|1|0.0|-1.0|1|0.0|static|unit|mrpb " + std::string(mrpb::version()),
-                  "lane|hostA,hostB|1,2|40.0|-1.0|3|0.875|static|unit|mrpb " + std::string(mrpb::version())}));
+  EXPECT_EQ(
+      rows(
+          sql,
+          "SELECT name, hostname, seed, timelimit, memorylimit, runcount, totaltime, family, suite,"
+          " version FROM experiments ORDER BY id"),
+      (Rows{"hall|hostA|1|0.0|-1.0|1|0.0|static|unit|mrpb " + std::string(mrpb::version()),
+            "lane|hostA,hostB|1,2|40.0|-1.0|3|0.875|static|unit|mrpb " +
+                std::string(mrpb::version())}));
   EXPECT_EQ(rows(sql, "SELECT name FROM plannerConfigs ORDER BY id"),
-            (Rows{"beta@" + mrpb::configId({{"k", "1"}}), "beta@" + mrpb::configId({{"k", "2"}}), "alpha"}));
-  EXPECT_EQ(rows(sql, "SELECT time, solved, status, d_o, p_o, C, f_ps, f_vs, S, seed, test, time_limit, wall_time"
-                      " FROM runs WHERE experimentid = 2 ORDER BY id"),
+            (Rows{"beta@" + mrpb::configId({{"k", "1"}}), "beta@" + mrpb::configId({{"k", "2"}}),
+                  "alpha"}));
+  EXPECT_EQ(rows(sql,
+                 "SELECT time, solved, status, d_o, p_o, C, f_ps, f_vs, S, seed, test, time_limit, "
+                 "wall_time"
+                 " FROM runs WHERE experimentid = 2 ORDER BY id"),
             (Rows{"0.0|0|1|0.1|100.0|4.0|0.0|NULL|0.0|1|1|30.0|0.25",
                   "0.2|1|0|0.4|0.0|1.0|0.0|2.5|0.1|2|1|30.0|0.125",
                   "0.2|1|0|0.5|0.0|1.5|0.0|1.25|0.05|1|2|40.0|0.5"}));
   EXPECT_EQ(rows(sql, "SELECT COUNT(*) FROM runs"), Rows{"5"});
-  EXPECT_EQ(rows(sql, "SELECT r.id, COUNT(*), MIN(p.time), MAX(p.time), COUNT(p.d) FROM progress p"
-                      " JOIN runs r ON r.id = p.runid GROUP BY r.id ORDER BY r.id"),
-            (Rows{"1|1|0.0|0.0|1", "2|1|0.0|0.0|1", "3|1|0.0|0.0|1", "4|2|0.0|0.2|1", "5|2|0.0|0.2|2"}));
+  EXPECT_EQ(
+      rows(sql,
+           "SELECT r.id, COUNT(*), MIN(p.time), MAX(p.time), COUNT(p.d) FROM progress p"
+           " JOIN runs r ON r.id = p.runid GROUP BY r.id ORDER BY r.id"),
+      (Rows{"1|1|0.0|0.0|1", "2|1|0.0|0.0|1", "3|1|0.0|0.0|1", "4|2|0.0|0.2|1", "5|2|0.0|0.2|2"}));
   EXPECT_EQ(rows(sql, "SELECT value, description FROM enums WHERE name = 'status' ORDER BY value"),
-            (Rows{"0|success", "1|collision", "2|timeout", "3|no progress", "4|planner error", "5|invalid command",
-                  "6|crash", "7|hang"}));
-  EXPECT_EQ(rows(sql, "SELECT COUNT(*) FROM bestPlannerConfigs"), Rows{"3"});  // its views work on our columns
+            (Rows{"0|success", "1|collision", "2|timeout", "3|no progress", "4|planner error",
+                  "5|invalid command", "6|crash", "7|hang"}));
+  EXPECT_EQ(rows(sql, "SELECT COUNT(*) FROM bestPlannerConfigs"),
+            Rows{"3"});  // its views work on our columns
 }
 
 }  // namespace
