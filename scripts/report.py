@@ -10,6 +10,11 @@ distributions) and index.html, which shows it all without a server.
 
 `mrpb report` calls this after exporting each scenario's ground-truth map into MAPSDIR as
 <scenario>.pgm + <scenario>.json (resolution, origin). Plots need matplotlib; tables do not.
+
+Paper tables: one row per (scenario, test) in natural test order (test2 before test10), each
+planner's lowest seed, "-" where the episode did not succeed, and in bold the best value of each
+metric in the row as shown (ties at the shown precision are all bold). C is shown in ms; the CSV
+keeps the database's C in s and adds C_ms. tests/e2e/report checks every cell against the database.
 """
 import argparse
 import csv
