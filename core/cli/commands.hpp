@@ -20,6 +20,7 @@ void addScenariosCommand(CLI::App& app);
 void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
+void addExportOmplCommand(CLI::App& app);
 
 // Shared by suite and sweep: "a,b,c" without empty items, and --shard K/N.
 std::vector<std::string> splitList(const std::string& text);

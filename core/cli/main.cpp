@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addSweepCommand(app);
   mrpb::cli::addReportCommand(app);
   mrpb::cli::addMergeCommand(app);
+  mrpb::cli::addExportOmplCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help
