@@ -1,10 +1,18 @@
 # One Google Benchmark binary, `mrpb_bench`; each hot path has its own `*_bench.cpp` file, and
 # the scenes are the MRPB scenarios the tests use (found as tests/support/mrpb_test_data.hpp says).
+# support/ holds the main (registration after flag parsing), the MRPB scenes and the recordings.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-add_executable(mrpb_bench ${bench_sources})
-target_link_libraries(mrpb_bench PRIVATE mrpb::core benchmark::benchmark_main)
+add_executable(mrpb_bench ${bench_sources}
+  support/bench_main.cpp
+  support/bench_registration.cpp
+  support/mrpb_scenes.cpp
+  support/observation_recordings.cpp)
+target_link_libraries(mrpb_bench PRIVATE mrpb::core benchmark::benchmark)
 target_include_directories(mrpb_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mrpb_bench PRIVATE
   MRPB_DATA_DEFAULT_DIR="${PROJECT_SOURCE_DIR}/../shared/mrpb"
-  MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}")
+  MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}"
+  MRPB_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench_cache")
+# The per-call and closed-loop benchmarks load every planner plugin of the build tree.
+add_dependencies(mrpb_bench mrpb_dwa mrpb_teb mrpb_ompl mrpb_pure_pursuit_c)
 mrpb_warnings(mrpb_bench)

@@ -1,38 +1,17 @@
-// Costmap updates from one 1081-beam scan (the paper's laser: -135..135 deg, 0.25 deg):
-// the local rolling costmap (MRPB: 5.5 m at 0.05 m over the 10 cm prior, obstacle_range 3,
-// raytrace_range 4) and the global costmap over office02 at 5 cm.
-// Until the simulated laser is on main, the scan is closed-form: the walls of a 6 x 4 m room
-// around the sensor, with a doorway of no-return beams.
+// Costmap updates from one 1081-beam scan (the paper's laser: -135..135 deg, 0.25 deg) of
+// mrpb::Laser on office02's 5 cm ground truth: the local rolling costmap (MRPB: 5.5 m at 0.05 m
+// over the 10 cm prior, obstacle_range 3, raytrace_range 4) and the global costmap over office02
+// at 5 cm.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <limits>
-#include <numbers>
 #include <optional>
 
 #include "bench_data.hpp"
 #include "mrpb/costmap.hpp"
+#include "mrpb/laser.hpp"
 #include "mrpb/map_io.hpp"
 
 namespace {
-
-// Ranges from the sensor to an axis-aligned room of half-extents hx, hy centred on it.
-mrpb::LaserScan roomScan(const mrpb::Pose2& sensor, double hx, double hy) {
-  mrpb::LaserScan scan;
-  scan.origin = sensor;
-  scan.angle_min = -135.0 * std::numbers::pi / 180.0;
-  scan.angle_increment = 0.25 * std::numbers::pi / 180.0;
-  scan.ranges.resize(1081);
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double a = sensor.theta + scan.angleOf(i);
-    const double tx = std::abs(std::cos(a)) > 1e-12 ? hx / std::abs(std::cos(a)) : 1e9;
-    const double ty = std::abs(std::sin(a)) > 1e-12 ? hy / std::abs(std::sin(a)) : 1e9;
-    const bool doorway = scan.angleOf(i) > 0.7 && scan.angleOf(i) < 1.0;
-    scan.ranges[i] =
-        doorway ? std::numeric_limits<float>::infinity() : static_cast<float>(std::min(tx, ty));
-  }
-  return scan;
-}
 
 std::optional<mrpb::OccupancyGrid> loadDataMap(const char* relative) {
   const auto dir = mrpb::bench::mrpbDataDir();
@@ -45,9 +24,12 @@ std::optional<mrpb::OccupancyGrid> loadDataMap(const char* relative) {
 constexpr mrpb::Pose2 kPoseA{-12.547, 8.542, 0.0};
 constexpr mrpb::Pose2 kPoseB{-12.447, 8.542, 0.05};
 
-void runUpdates(benchmark::State& state, mrpb::LayeredCostmap& costmap) {
-  const mrpb::LaserScan scan_a = roomScan(kPoseA, 3.0, 2.0);
-  const mrpb::LaserScan scan_b = roomScan(kPoseB, 2.9, 2.0);
+void runUpdates(benchmark::State& state, const mrpb::OccupancyGrid& truth,
+                mrpb::LayeredCostmap& costmap) {
+  const mrpb::Laser laser({}, truth);
+  mrpb::LaserScan scan_a, scan_b;
+  laser.scan(kPoseA, {}, scan_a);
+  laser.scan(kPoseB, {}, scan_b);
   // Warm-up: the first two updates of a fixed costmap cover the whole map.
   for (int i = 0; i < 3; ++i) costmap.update(kPoseA, &scan_a);
   bool a = false;
@@ -59,13 +41,14 @@ void runUpdates(benchmark::State& state, mrpb::LayeredCostmap& costmap) {
 }
 
 void BM_LocalCostmapUpdate(benchmark::State& state) {
+  const auto truth = loadDataMap("maps/office02/map.yaml");
   const auto prior = loadDataMap("map10cm/office02/map.yaml");
-  if (!prior) {
+  if (!truth || !prior) {
     state.SkipWithError("MRPB data not found (set MRPB_DATA)");
     return;
   }
   mrpb::LayeredCostmap costmap(mrpb::CostmapDef::local(), &*prior);
-  runUpdates(state, costmap);
+  runUpdates(state, *truth, costmap);
 }
 BENCHMARK(BM_LocalCostmapUpdate)->Unit(benchmark::kMicrosecond);
 
@@ -76,7 +59,7 @@ void BM_GlobalCostmapUpdate(benchmark::State& state) {
     return;
   }
   mrpb::LayeredCostmap costmap(mrpb::CostmapDef::global(), &*map);
-  runUpdates(state, costmap);
+  runUpdates(state, *map, costmap);
 }
 BENCHMARK(BM_GlobalCostmapUpdate)->Unit(benchmark::kMicrosecond);
 

@@ -1,35 +1,31 @@
 // One global plan across office02 at 5 cm (600 x 600 cells), MRPB office02 test 1: what the
-// host pays at 1 Hz. Costs: occupied lethal, unknown 255, inflated (inscribed 0.18 m, radius
-// 0.5 m, scaling 10) by the exact brute force the planner tests use.
+// host pays at 1 Hz. The costs are the episode's global costmap (mrpb::LayeredCostmap with
+// CostmapDef::global(): static, obstacle and inflation layers) over office02's 5 cm map.
 #include <benchmark/benchmark.h>
 
 #include <optional>
 #include <vector>
 
-#include "../tests/unit/global_planner/planner_test_grids.hpp"
 #include "bench_data.hpp"
+#include "mrpb/costmap.hpp"
 #include "mrpb/global_planner.hpp"
 #include "mrpb/map_io.hpp"
 
 namespace {
+
+const mrpb::Pose2 kStart{-12.547, 8.542, 0.0};
 
 const std::optional<mrpb::CostGrid>& office02Costs() {
   static const std::optional<mrpb::CostGrid> costs = []() -> std::optional<mrpb::CostGrid> {
     const auto dir = mrpb::bench::mrpbDataDir();
     if (!dir) return std::nullopt;
     const mrpb::OccupancyGrid map = mrpb::loadMap(*dir / "maps/office02/map.yaml");
-    mrpb::CostGrid g(map.info, mrpb::kCostFree);
-    for (std::size_t i = 0; i < map.data.size(); ++i) {
-      if (map.data[i] == mrpb::kOccupancyUnknown) g.data[i] = mrpb::kCostUnknown;
-      if (map.data[i] >= mrpb::kOccupancyOccupied) g.data[i] = mrpb::kCostLethal;
-    }
-    mrpb::testing::inflate(g);
-    return g;
+    mrpb::LayeredCostmap costmap(mrpb::CostmapDef::global(), &map);
+    costmap.update(kStart, nullptr);
+    return costmap.grid();
   }();
   return costs;
 }
-
-const mrpb::Pose2 kStart{-12.547, 8.542, 0.0};
 
 void planOffice02(benchmark::State& state, const mrpb::GlobalPlannerDef& def,
                   const mrpb::Pose2& goal, bool reachable) {

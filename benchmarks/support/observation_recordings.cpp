@@ -1,0 +1,69 @@
+#include "observation_recordings.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "mrpb/error.hpp"
+
+namespace mrpb::bench {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void addUserFiles(const fs::path& entry, std::vector<Recording>& out) {
+  if (!fs::is_directory(entry)) {
+    out.push_back({entry.stem().string(), entry, std::nullopt});
+    return;
+  }
+  std::vector<fs::path> files;
+  for (const auto& f : fs::directory_iterator(entry))
+    if (f.path().extension() == ".obs") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) out.push_back({f.stem().string(), f, std::nullopt});
+}
+
+void record(const SceneRef& scene, const fs::path& file) {
+  const EpisodeDef def = mrpbEpisode(scene);
+  PlannerInstance planner(buildPlugins().get(kRecordingPlanner),
+                          toPluginRobot(def.robot, def.control_period));
+  ObservationLog log(toPluginRobot(def.robot, def.control_period));
+  EpisodeHooks hooks;
+  hooks.on_call = [&](const CallView& call) { log.add(call); };
+  const EpisodeResult result = runEpisode(def, planner, hooks);
+  fs::create_directories(file.parent_path());
+  log.save(file);
+  std::fprintf(stderr, "recorded %zu observations of %s with %s (%s) -> %s\n", log.size(),
+               sceneName(scene).c_str(), kRecordingPlanner,
+               std::string(outcomeName(result.outcome)).c_str(), file.c_str());
+}
+
+}  // namespace
+
+std::vector<Recording> recordings() {
+  std::vector<Recording> out;
+  if (const char* user = std::getenv("MRPB_OBSERVATIONS"); user != nullptr && *user != '\0') {
+    std::stringstream list(user);
+    for (std::string entry; std::getline(list, entry, ':');)
+      if (!entry.empty()) addUserFiles(entry, out);
+    return out;
+  }
+  for (const SceneRef& scene : defaultScenes()) {
+    const std::string name = sceneName(scene);
+    out.push_back(
+        {name, cacheDir() / "observations" / (name + "_" + kRecordingPlanner + ".obs"), scene});
+  }
+  return out;
+}
+
+ObservationLog loadRecording(const Recording& recording) {
+  if (!fs::exists(recording.file)) {
+    if (!recording.scene) throw Error(recording.file.string() + ": no such observation log");
+    record(*recording.scene, recording.file);
+  }
+  return ObservationLog::load(recording.file);
+}
+
+}  // namespace mrpb::bench
