@@ -13,6 +13,7 @@ packages=(
   libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
   ompl-demos time  # OMPL's ompl_benchmark_statistics (tests of export-ompl); /usr/bin/time -v
+  libbenchmark-tools python3-scipy  # compare.py for Google Benchmark JSON
 )
 
 missing=()
