@@ -174,6 +174,7 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, i
       std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
   o.SetNumericValue("tol", def_.tol);
   o.SetStringValue("mu_strategy", def_.adaptive_mu ? "adaptive" : "monotone");
+  o.SetNumericValue("mu_init", def_.mu_init);
   o.SetStringValue("hessian_approximation", def_.limited_memory ? "limited-memory" : "exact");
   o.SetIntegerValue("limited_memory_max_history", def_.limited_memory_history);
   o.SetStringValue("warm_start_init_point", def_.warm_start_init_point ? "yes" : "no");

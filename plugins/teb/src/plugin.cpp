@@ -23,6 +23,7 @@ struct IpoptTraits {
     int limited_memory_history = 6;
     double tol = 1e-4;
     std::string mu_strategy = "monotone";
+    double mu_init = 1e-4;
     bool warm_start_init_point = true;
     double iteration_factor = 1.0;
   };
@@ -39,6 +40,8 @@ struct IpoptTraits {
         S::real("ipopt.tol", &Params::tol, 1e-12, 1.0, "", "Ipopt's convergence tolerance."),
         S::choice("ipopt.mu_strategy", &Params::mu_strategy, {"monotone", "adaptive"},
                   "Barrier update: Fiacco-McCormick monotone (cheaper here) or adaptive."),
+        S::real("ipopt.mu_init", &Params::mu_init, 1e-12, 10.0, "",
+                "Initial barrier parameter (Ipopt's default is 0.1)."),
         S::flag("ipopt.warm_start_init_point", &Params::warm_start_init_point,
                 "Start Ipopt as a warm start (smaller bound push, reused bound multipliers)."),
         S::real("ipopt.iteration_factor", &Params::iteration_factor, 0.1, 100.0, "",
@@ -47,7 +50,8 @@ struct IpoptTraits {
   }
   static void configure(Solver& solver, const Params& p) {
     solver.configure({p.hessian == "limited_memory", p.damping, p.limited_memory_history, p.tol,
-                      p.mu_strategy == "adaptive", p.warm_start_init_point, p.iteration_factor});
+                      p.mu_strategy == "adaptive", p.mu_init, p.warm_start_init_point,
+                      p.iteration_factor});
   }
 };
 

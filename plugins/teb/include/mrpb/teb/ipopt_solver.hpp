@@ -14,6 +14,10 @@ struct IpoptDef {
   int limited_memory_history = 6;
   double tol = 1e-4;
   bool adaptive_mu = false;  // mu_strategy adaptive (Ipopt's quality-function oracle) or monotone
+  // Initial barrier parameter. The only bound (dt >= dt_min) is almost never active, so a large
+  // mu only distorts the objective (-mu log(dt - dt_min) slows the band) for the few iterations
+  // a round has.
+  double mu_init = 1e-4;
   bool warm_start_init_point = true;
   double iteration_factor = 1.0;  // max_iter = iteration_factor * no_inner_iterations
 };
