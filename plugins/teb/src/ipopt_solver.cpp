@@ -161,6 +161,11 @@ IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
   o.SetIntegerValue("mumps_permuting_scaling", 0);
   o.SetIntegerValue("mumps_scaling", 0);
   o.SetIntegerValue("mumps_mem_percent", 5);
+  // With m = 0 there is no constraint violation for second-order corrections to reduce, and the
+  // damped Gauss-Newton KKT matrix is positive definite, so MUMPS' direct solve needs no
+  // iterative refinement: both only added MUMPS calls (measured: 17 -> 13 ms CPU per plan()).
+  o.SetIntegerValue("max_soc", 0);
+  o.SetIntegerValue("min_refinement_steps", 0);
   std::istringstream no_option_file;  // never read an ipopt.opt from the working directory
   app_->app->Initialize(no_option_file);
 }
