@@ -25,7 +25,7 @@ from report import PAPER, fmt, load, markdown, write_csv
 
 DEFAULT_OBJECTIVES = ["success", "T", "p_o", "C"]
 MAXIMISED = {"success", "d_o", "mean_clearance", "spl", "barn_score", "closest_person", "min_ttc"}
-UNITS = {col: unit for col, _, unit, _ in PAPER} | {"success": "%"}
+UNITS = {col: unit for col, _, unit, *_ in PAPER} | {"success": "%"}
 
 
 def metric_of(e, name):
@@ -237,9 +237,10 @@ def sweep_planners(episodes):
 
 def write(out, episodes, objectives=None, bench_json=None, plots=True):
     """Tables, parameter files and plots of every sweep in `episodes`; returns (sections, figures)."""
-    objectives = objectives or DEFAULT_OBJECTIVES
+    # The paper's C is in ms: report.load keeps it as C_ms beside the database's C in s.
+    objectives = [("C_ms" if o == "C" else o) for o in (objectives or DEFAULT_OBJECTIVES)]
     check_objectives(episodes, objectives)
-    metrics = ["success"] + [col for col, _, _, _ in PAPER]
+    metrics = ["success"] + [col for col, *_ in PAPER]
     metrics += [o for o in objectives if o not in metrics]
     plt = None
     if plots:
@@ -266,7 +267,7 @@ def write(out, episodes, objectives=None, bench_json=None, plots=True):
 
 
 def check_objectives(episodes, objectives):
-    known = {"success"} | {col for col, _, _, _ in PAPER} | {k for e in episodes for k in e["metrics"]}
+    known = {"success"} | {col for col, *_ in PAPER} | {k for e in episodes for k in e["metrics"]}
     for o in objectives:
         if o not in known:
             sys.exit(f"sweep_report: objective '{o}' is not a metric; known: {', '.join(sorted(known))}")

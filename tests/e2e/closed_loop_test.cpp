@@ -71,7 +71,7 @@ TEST_P(DwaOnMrpb, ReachesTheGoalSafelyInPlausibleTime) {
 INSTANTIATE_TEST_SUITE_P(
     StaticTests, DwaOnMrpb,
     ::testing::Values(MrpbTest{"office02", {-12.547, 8.542, 0.0}, {13.059, 1.702, 0.0}},
-                      MrpbTest{"maze", {8.671, -12.264, 1.571}, {2.881, 10.824, 3.142}},
+                      MrpbTest{"maze", {0.630, 5.903, 3.142}, {-10.809, 10.942, 3.142}},  // test 2
                       MrpbTest{"narrow_graph", {3.902, -5.128, 1.571}, {4.564, -0.358, -1.571}}),
     [](const auto& p) { return std::string(p.param.map); });
 

@@ -263,8 +263,11 @@ void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
     for (const char* kind : {"_trajectories.png", "_velocities.png"})
       expected.insert(e.scenario + "__" + e.test + kind);
   std::set<std::string> found;
-  for (const auto& f : fs::directory_iterator(report / "plots"))
-    found.insert(f.path().filename().string());
+  for (const auto& f : fs::directory_iterator(report / "plots")) {
+    const std::string name = f.path().filename().string();
+    if (!name.starts_with("sweep_")) found.insert(name);  // a planner with several configurations
+  }
+  for (const std::string& name : expected) EXPECT_TRUE(found.count(name)) << "missing plot " << name;
   EXPECT_EQ(found, expected);
   const std::string index = readText(report / "index.html");
   for (const auto& name : found) {
