@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "bench_data.hpp"
-#include "mrpb/param_file.hpp"
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/observation_log.hpp"
+#include "mrpb/param_file.hpp"
 #include "mrpb/planner_instance.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"

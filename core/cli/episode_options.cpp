@@ -14,7 +14,8 @@ Pose2 poseOf(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 void fromScenario(const EpisodeOptions& o, PreparedEpisode& e) {
   const auto files = resolveScenarios(o.scenario, builtinScenarioDir());
-  if (files.size() != 1) throw Error("--scenario '" + o.scenario + "': expected exactly one scenario");
+  if (files.size() != 1)
+    throw Error("--scenario '" + o.scenario + "': expected exactly one scenario");
   const Scenario s = loadScenario(files.front());
   const std::size_t test = findTest(s, o.test);
   e.def = episodeFromScenario(s, test);
@@ -38,17 +39,24 @@ void fromMap(const EpisodeOptions& o, PreparedEpisode& e) {
 void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o) {
   cmd.add_option("--planner", o.planner, "Planner id (see `mrpb plugins`)")->required();
   cmd.add_option("--scenario", o.scenario, "Scenario NAME or FILE (see `mrpb scenarios`)");
-  cmd.add_option("--test", o.test, "Test of the scenario, by name or 1-based number")->capture_default_str();
-  cmd.add_option("--map", o.map, "Ground-truth map (ROS map.yaml), instead of a scenario")->check(CLI::ExistingFile);
-  cmd.add_option("--prior", o.prior, "Map the planner is given (default: the truth)")->check(CLI::ExistingFile);
+  cmd.add_option("--test", o.test, "Test of the scenario, by name or 1-based number")
+      ->capture_default_str();
+  cmd.add_option("--map", o.map, "Ground-truth map (ROS map.yaml), instead of a scenario")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--prior", o.prior, "Map the planner is given (default: the truth)")
+      ->check(CLI::ExistingFile);
   cmd.add_option("--start", o.start, "Start pose x,y,yaw (m, m, rad)")->expected(3)->delimiter(',');
   cmd.add_option("--goal", o.goal, "Goal pose x,y,yaw (m, m, rad)")->expected(3)->delimiter(',');
-  cmd.add_option("--plugin", o.plugin_files, "Also load this plugin file")->check(CLI::ExistingFile);
+  cmd.add_option("--plugin", o.plugin_files, "Also load this plugin file")
+      ->check(CLI::ExistingFile);
   cmd.add_option("--param", o.params, "Planner parameter key=value (repeatable)");
-  cmd.add_option("--params", o.params_file, "YAML file of planner parameters")->check(CLI::ExistingFile);
+  cmd.add_option("--params", o.params_file, "YAML file of planner parameters")
+      ->check(CLI::ExistingFile);
   cmd.add_option("--seed", o.seed, "Episode seed")->capture_default_str();
-  cmd.add_option("--time-limit", o.time_limit, "Simulated time limit in s (default: from the shortest path)");
-  cmd.add_flag("--track-pedestrians", o.track_pedestrians, "Give the planner the pedestrians as moving obstacles");
+  cmd.add_option("--time-limit", o.time_limit,
+                 "Simulated time limit in s (default: from the shortest path)");
+  cmd.add_flag("--track-pedestrians", o.track_pedestrians,
+               "Give the planner the pedestrians as moving obstacles");
 }
 
 std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
@@ -61,7 +69,8 @@ std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
   if (o.time_limit > 0.0) e->def.time_limit = o.time_limit;
   e->def.track_pedestrians = o.track_pedestrians;
 
-  e->planner = std::make_unique<PlannerInstance>(type, toPluginRobot(e->def.robot, e->def.control_period));
+  e->planner =
+      std::make_unique<PlannerInstance>(type, toPluginRobot(e->def.robot, e->def.control_period));
   ParamList params;
   if (!o.params_file.empty()) params = loadParamFile(o.params_file);
   for (const auto& p : o.params) params.push_back(parseParamAssignment(p));

@@ -12,10 +12,14 @@ namespace {
 
 const char* kindName(mrpb_param_kind k) {
   switch (k) {
-    case MRPB_PARAM_BOOL: return "bool";
-    case MRPB_PARAM_INT: return "int";
-    case MRPB_PARAM_DOUBLE: return "double";
-    case MRPB_PARAM_CHOICE: return "choice";
+    case MRPB_PARAM_BOOL:
+      return "bool";
+    case MRPB_PARAM_INT:
+      return "int";
+    case MRPB_PARAM_DOUBLE:
+      return "double";
+    case MRPB_PARAM_CHOICE:
+      return "choice";
   }
   return "?";
 }
@@ -45,10 +49,12 @@ void printPlanner(const PlannerType& t, bool verbose) {
 }  // namespace
 
 void addPluginsCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("plugins", "List the planners on the plugin search path with their parameters");
+  auto* cmd = app.add_subcommand(
+      "plugins", "List the planners on the plugin search path with their parameters");
   auto plugin_files = std::make_shared<std::vector<std::string>>();
   auto brief = std::make_shared<bool>(false);
-  cmd->add_option("--plugin", *plugin_files, "Also load this plugin file")->check(CLI::ExistingFile);
+  cmd->add_option("--plugin", *plugin_files, "Also load this plugin file")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--brief", *brief, "Planners only, without their parameters");
   cmd->callback([plugin_files, brief] {
     PluginRegistry registry;

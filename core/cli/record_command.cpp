@@ -13,7 +13,8 @@ namespace mrpb::cli {
 void addRecordCommand(CLI::App& app) {
   auto o = std::make_shared<EpisodeOptions>();
   auto out = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand("record", "Record the observations of one episode for the per-call benchmarks");
+  auto* cmd = app.add_subcommand(
+      "record", "Record the observations of one episode for the per-call benchmarks");
   addEpisodeOptions(*cmd, *o);
   cmd->add_option("--out", *out, "Observation log file to write")->required();
   cmd->callback([o, out] {

@@ -30,12 +30,14 @@ std::set<std::string> scenarioFiles(const std::string& db_file) {
   }
   std::set<std::string> files;
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT DISTINCT scenario_file FROM episodes", -1, &s, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db, "SELECT DISTINCT scenario_file FROM episodes", -1, &s, nullptr) !=
+      SQLITE_OK) {
     std::string why = sqlite3_errmsg(db);
     sqlite3_close(db);
     throw Error(db_file + ": not an mrpb results database (" + why + ")");
   }
-  while (sqlite3_step(s) == SQLITE_ROW) files.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+  while (sqlite3_step(s) == SQLITE_ROW)
+    files.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
   sqlite3_finalize(s);
   sqlite3_close(db);
   return files;
@@ -49,7 +51,8 @@ void exportMaps(const std::set<std::string>& files, const std::filesystem::path&
     const Scenario s = loadScenario(f);
     saveMap(s.truth, dir / (s.name + ".yaml"), SaveMapDef{65, 25, s.name + ".pgm"});
     std::ofstream meta(dir / (s.name + ".json"));
-    meta << "{\"resolution\": " << s.truth.info.resolution << ", \"origin_x\": " << s.truth.info.origin_x
+    meta << "{\"resolution\": " << s.truth.info.resolution
+         << ", \"origin_x\": " << s.truth.info.origin_x
          << ", \"origin_y\": " << s.truth.info.origin_y << "}\n";
   }
 }
@@ -64,7 +67,9 @@ std::string reportScript() {
 }
 
 // Debian's python3 has matplotlib; a user's own python3 on PATH may not.
-std::string python() { return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+std::string python() {
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
 
 int runScript(const std::vector<std::string>& args) {
   std::fflush(nullptr);
@@ -90,17 +95,21 @@ void addReportCommand(CLI::App& app) {
   auto no_plots = std::make_shared<bool>(false);
   auto objectives = std::make_shared<std::string>("success,T,p_o,C");
   auto bench_json = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand("report", "Write the paper's tables, CSV, plots and an index.html from a results database");
+  auto* cmd = app.add_subcommand(
+      "report", "Write the paper's tables, CSV, plots and an index.html from a results database");
   cmd->add_option("db", *db, "Results database")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "Report folder")->required();
   cmd->add_flag("--no-plots", *no_plots, "Tables and CSV only");
-  cmd->add_option("--objectives", *objectives, "Metrics of a sweep's Pareto front")->capture_default_str();
-  cmd->add_option("--bench-json", *bench_json, "Google Benchmark JSON of param_scaling, for its plot")
+  cmd->add_option("--objectives", *objectives, "Metrics of a sweep's Pareto front")
+      ->capture_default_str();
+  cmd->add_option("--bench-json", *bench_json,
+                  "Google Benchmark JSON of param_scaling, for its plot")
       ->check(CLI::ExistingFile);
   cmd->callback([db, out, no_plots, objectives, bench_json] {
     const std::filesystem::path maps = std::filesystem::path(*out) / "maps";
     exportMaps(scenarioFiles(*db), maps);
-    std::vector<std::string> args = {python(), reportScript(), *db, "--out", *out, "--maps", maps.string()};
+    std::vector<std::string> args = {python(), reportScript(), *db,          "--out",
+                                     *out,     "--maps",       maps.string()};
     if (*no_plots) args.push_back("--no-plots");
     args.insert(args.end(), {"--objectives", *objectives});
     if (!bench_json->empty()) args.insert(args.end(), {"--bench-json", *bench_json});

@@ -17,7 +17,8 @@ std::filesystem::path defaultOutDir(const std::string& planner) {
   for (char& c : stamp)
     if (c == ':') c = '-';
   for (int i = 1;; ++i) {
-    std::filesystem::path dir = std::filesystem::path("runs") / (stamp + "-" + planner + "-" + std::to_string(i));
+    std::filesystem::path dir =
+        std::filesystem::path("runs") / (stamp + "-" + planner + "-" + std::to_string(i));
     if (!std::filesystem::exists(dir)) return dir;
   }
 }
@@ -33,7 +34,8 @@ void addRunCommand(CLI::App& app) {
   cmd->callback([o, out] {
     auto e = prepareEpisode(*o);
     const EpisodeResult result = runEpisode(e->def, *e->planner);
-    const std::filesystem::path dir = out->empty() ? defaultOutDir(e->info.planner_id) : std::filesystem::path(*out);
+    const std::filesystem::path dir =
+        out->empty() ? defaultOutDir(e->info.planner_id) : std::filesystem::path(*out);
     writeRunOutput(dir, result, e->info);
     std::printf("%s", metricsTable(result).c_str());
     std::printf("output: %s\n", dir.c_str());

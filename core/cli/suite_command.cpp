@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "mrpb/error.hpp"
-#include "mrpb/scenario.hpp"
 #include "mrpb/results_db.hpp"
+#include "mrpb/scenario.hpp"
 #include "mrpb/suite.hpp"
 
 namespace mrpb::cli {
@@ -41,7 +41,8 @@ std::pair<std::string, std::string> splitPlannerPrefix(const std::string& text, 
     return {text.substr(0, colon), text.substr(colon + 1)};
   if (def.planners.size() != 1)
     throw Error(std::string(option) + " '" + text + "': name the planner as PLANNER:" +
-                (std::string(option) == "--param" ? "key=value" : "FILE") + " when the suite has several");
+                (std::string(option) == "--param" ? "key=value" : "FILE") +
+                " when the suite has several");
   return {def.planners.front().planner_id, text};
 }
 
@@ -55,7 +56,8 @@ SuiteDef suiteDef(const SuiteOptions& o) {
   SuiteDef def;
   def.name = o.name;
   for (const auto& id : splitList(o.planners)) def.planners.push_back({id, {}});
-  if (def.planners.empty()) throw Error("--planners: expected a comma-separated list of planner ids");
+  if (def.planners.empty())
+    throw Error("--planners: expected a comma-separated list of planner ids");
   for (const auto& f : o.params_files) {
     auto [planner, file] = splitPlannerPrefix(f, def, "--params");
     std::string named = planner;
@@ -70,7 +72,8 @@ SuiteDef suiteDef(const SuiteOptions& o) {
   const auto builtin = builtinScenarioDir();
   for (const auto& spec : splitList(o.scenarios))
     for (const auto& file : resolveScenarios(spec, builtin)) def.scenarios.push_back(file);
-  if (def.scenarios.empty()) throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
+  if (def.scenarios.empty())
+    throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
   def.seeds = o.seeds;
   def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
   def.db = o.db;
@@ -103,26 +106,37 @@ std::pair<int, int> parseShard(const std::string& text) {
 
 void addSuiteCommand(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
-  auto* cmd = app.add_subcommand("suite", "Run every planner on every test of the scenarios, into a results database");
+  auto* cmd = app.add_subcommand(
+      "suite", "Run every planner on every test of the scenarios, into a results database");
   cmd->add_option("--planners", o->planners, "Comma-separated planner ids")->required();
-  cmd->add_option("--scenarios", o->scenarios, "Comma list of builtin | NAME | FILE | DIR")->capture_default_str();
+  cmd->add_option("--scenarios", o->scenarios, "Comma list of builtin | NAME | FILE | DIR")
+      ->capture_default_str();
   cmd->add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
   cmd->add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
-  cmd->add_option("--plugin", o->plugin_files, "Also load this plugin file")->check(CLI::ExistingFile);
-  cmd->add_option("--seeds", o->seeds, "Comma-separated episode seeds")->delimiter(',')->capture_default_str();
+  cmd->add_option("--plugin", o->plugin_files, "Also load this plugin file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--seeds", o->seeds, "Comma-separated episode seeds")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--db", o->db, "Results database (SQLite)")->capture_default_str();
   cmd->add_option("--name", o->name, "Suite name stored with each episode")->capture_default_str();
-  cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--shard", o->shard, "Run only the K-th of N deterministic shards (K/N)")->capture_default_str();
-  cmd->add_option("--wall-limit", o->wall_limit, "Wall-clock seconds per episode before it counts as a hang")
+  cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_flag("--track-pedestrians", o->track_pedestrians, "Give planners the pedestrians as moving obstacles");
+  cmd->add_option("--shard", o->shard, "Run only the K-th of N deterministic shards (K/N)")
+      ->capture_default_str();
+  cmd->add_option("--wall-limit", o->wall_limit,
+                  "Wall-clock seconds per episode before it counts as a hang")
+      ->capture_default_str();
+  cmd->add_flag("--track-pedestrians", o->track_pedestrians,
+                "Give planners the pedestrians as moving obstacles");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([o] {
     const SuiteDef def = suiteDef(*o);
     const SuiteSummary s = runSuite(def);
-    std::printf("suite '%s': %d episodes in this shard, %d already done, %d run: %d succeeded, %d failed\n",
-                def.name.c_str(), s.total, s.skipped, s.ran, s.succeeded, s.failed);
+    std::printf(
+        "suite '%s': %d episodes in this shard, %d already done, %d run: %d succeeded, %d failed\n",
+        def.name.c_str(), s.total, s.skipped, s.ran, s.succeeded, s.failed);
     std::printf("results: %s\n", def.db.c_str());
   });
 }
@@ -132,7 +146,9 @@ void addMergeCommand(CLI::App& app) {
   auto from = std::make_shared<std::vector<std::string>>();
   auto* cmd = app.add_subcommand("merge", "Join results databases (e.g. the shards of one suite)");
   cmd->add_option("--into", *into, "Database to merge into (created if missing)")->required();
-  cmd->add_option("databases", *from, "Databases to merge from")->required()->check(CLI::ExistingFile);
+  cmd->add_option("databases", *from, "Databases to merge from")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->callback([into, from] {
     ResultsDb db(*into);
     for (const auto& f : *from) {

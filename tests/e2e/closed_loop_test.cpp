@@ -8,8 +8,8 @@
 #include "mrpb/episode.hpp"
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/map_io.hpp"
-#include "mrpb/param_file.hpp"
 #include "mrpb/observation_log.hpp"
+#include "mrpb/param_file.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb_test_data.hpp"
@@ -42,14 +42,17 @@ class ClosedLoop : public ::testing::Test {
     registry.loadFile(kTestPlugins / "libtest_nan.so");
   }
   mrpb::EpisodeResult run(const mrpb::EpisodeDef& def, const std::string& planner,
-                          const mrpb::ParamList& params = {}, const mrpb::EpisodeHooks& hooks = {}) {
-    mrpb::PlannerInstance p(registry.get(planner), mrpb::toPluginRobot(def.robot, def.control_period));
+                          const mrpb::ParamList& params = {},
+                          const mrpb::EpisodeHooks& hooks = {}) {
+    mrpb::PlannerInstance p(registry.get(planner),
+                            mrpb::toPluginRobot(def.robot, def.control_period));
     for (const auto& [k, v] : params) p.setParam(k, v);
     return mrpb::runEpisode(def, p, hooks);
   }
   mrpb::EpisodeDef corridor() {
     auto dir = mrpb::testing::freshDir("closed-loop");
-    return mrpb::episodeFromScenario(mrpb::loadScenario(mrpb::testing::writeCorridorScenario(dir)), 0);
+    return mrpb::episodeFromScenario(mrpb::loadScenario(mrpb::testing::writeCorridorScenario(dir)),
+                                     0);
   }
   mrpb::PluginRegistry registry;
 };
@@ -166,7 +169,8 @@ TEST_F(ClosedLoop, RecordedObservationsRoundTripThroughAFile) {
   EXPECT_EQ(a.scan.count, b.scan.count);
   EXPECT_EQ(a.scan.ranges[500], b.scan.ranges[500]);
   EXPECT_EQ(a.local_costmap.width, b.local_costmap.width);
-  EXPECT_EQ(0, std::memcmp(a.local_costmap.data, b.local_costmap.data, a.local_costmap.width * a.local_costmap.height));
+  EXPECT_EQ(0, std::memcmp(a.local_costmap.data, b.local_costmap.data,
+                           a.local_costmap.width * a.local_costmap.height));
   EXPECT_EQ(a.global_path.count, b.global_path.count);
 }
 

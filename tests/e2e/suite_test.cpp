@@ -24,7 +24,8 @@ std::map<std::string, std::string> outcomesByPlanner(const std::filesystem::path
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(h, "SELECT planner_id, outcome FROM episodes", -1, &s, nullptr);
   while (sqlite3_step(s) == SQLITE_ROW)
-    out[reinterpret_cast<const char*>(sqlite3_column_text(s, 0))] = reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
+    out[reinterpret_cast<const char*>(sqlite3_column_text(s, 0))] =
+        reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
   sqlite3_finalize(s);
   sqlite3_close(h);
   return out;
@@ -94,8 +95,9 @@ pid_t startSuite(const std::filesystem::path& scenario, const std::filesystem::p
   pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
-    execl(MRPB_CLI, MRPB_CLI, "suite", "--planners", "pure_pursuit_c", "--scenarios", scenario.c_str(), "--db",
-          db.c_str(), "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
+    execl(MRPB_CLI, MRPB_CLI, "suite", "--planners", "pure_pursuit_c", "--scenarios",
+          scenario.c_str(), "--db", db.c_str(), "--jobs", "1", "--quiet",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   setpgid(pid, pid);
@@ -110,7 +112,8 @@ TEST(Suite, AKilledSuiteResumesWithNothingLostOrRepeated) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int status = 0;
   bool exited = false;
-  while (!exited && count(db, "SELECT COUNT(*) FROM episodes") < 2 && std::chrono::steady_clock::now() < deadline) {
+  while (!exited && count(db, "SELECT COUNT(*) FROM episodes") < 2 &&
+         std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     exited = waitpid(pid, &status, WNOHANG) == pid;
   }

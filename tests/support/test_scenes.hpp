@@ -1,8 +1,8 @@
 // Small scenes written on the fly for tests that need a scenario but not the MRPB data.
 #pragma once
 
-#include <filesystem>
 #include <gtest/gtest.h>
+#include <filesystem>
 
 #include <fstream>
 #include <string>
@@ -35,7 +35,8 @@ inline std::filesystem::path writeCorridorScenario(const std::filesystem::path& 
     << "_map.yaml\ntests:\n";
   for (int i = 1; i <= tests; ++i) {
     const double y = 0.6 + 1.8 * i / (tests + 1);  // lanes across the corridor
-    f << "  - name: test" << i << "\n    start: [1.0, " << y << ", 0.0]\n    goal: [7.0, " << y << ", 0.0]\n";
+    f << "  - name: test" << i << "\n    start: [1.0, " << y << ", 0.0]\n    goal: [7.0, " << y
+      << ", 0.0]\n";
   }
   return dir / (name + ".yaml");
 }

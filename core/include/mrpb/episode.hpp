@@ -54,10 +54,10 @@ struct EpisodeDef {
   GlobalPlannerDef global_planner;
   MetricsDef metrics;
 
-  double sim_step = 0.01;        // s, world step
-  double control_period = 0.2;   // s between plan() calls
-  double replan_period = 1.0;    // s between global plans
-  double time_limit = 0.0;       // s; 0 = 4 x shortest path / max speed + 30 s
+  double sim_step = 0.01;             // s, world step
+  double control_period = 0.2;        // s between plan() calls
+  double replan_period = 1.0;         // s between global plans
+  double time_limit = 0.0;            // s; 0 = 4 x shortest path / max speed + 30 s
   double no_progress_timeout = 15.0;  // s
   double goal_xy_tolerance = 0.2;     // m
   double goal_yaw_tolerance = 0.1;    // rad

@@ -20,6 +20,7 @@ std::pair<std::string, std::string> parseParamAssignment(std::string_view text);
 ParamList loadParamFile(const std::filesystem::path& file, std::string* planner = nullptr);
 
 // Writes {planner: ID, params: {...}} atomically.
-void saveParamFile(const std::filesystem::path& file, std::string_view planner, const ParamList& params);
+void saveParamFile(const std::filesystem::path& file, std::string_view planner,
+                   const ParamList& params);
 
 }  // namespace mrpb

@@ -37,7 +37,7 @@ struct EpisodeRecord {
   std::string planner_version;
   std::map<std::string, std::string> params;  // full parameter set, defaults included
   std::string scenario_file;
-  std::string family;  // static | partially_unknown | dynamic
+  std::string family;             // static | partially_unknown | dynamic
   std::string started, finished;  // ISO 8601
   double max_speed = 0.55;        // m/s, the robot's, for SPL and BARN when metrics are recomputed
   EpisodeResult result;

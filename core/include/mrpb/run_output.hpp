@@ -28,7 +28,8 @@ struct RunInfo {
 std::string summaryJson(const EpisodeResult& result, const RunInfo& info);
 
 // Writes the three files into `dir` (created), each atomically.
-void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& result, const RunInfo& info);
+void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& result,
+                    const RunInfo& info);
 
 // The metrics as an aligned text table with the outcome on top.
 std::string metricsTable(const EpisodeResult& result);

@@ -28,8 +28,8 @@ struct SuiteDef {
   std::vector<std::filesystem::path> plugin_files;  // loaded besides the search path
   std::filesystem::path db = "mrpb-results.db";
   int jobs = 1;
-  int shard_index = 1;  // K of --shard K/N, 1-based
-  int shard_count = 1;  // N
+  int shard_index = 1;                // K of --shard K/N, 1-based
+  int shard_count = 1;                // N
   double episode_wall_limit = 600.0;  // s of wall-clock per episode before it counts as a hang
   bool track_pedestrians = false;
   bool progress = true;  // draw a progress bar on stderr when it is a terminal

@@ -16,7 +16,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::array<std::string_view, 8> kOutcomeNames = {
-    "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash", "hang"};
+    "success",       "collision",       "timeout", "no_progress",
+    "planner_error", "invalid_command", "crash",   "hang"};
 
 // Progress must beat the best remaining length by this much to count (m).
 constexpr double kProgressMargin = 0.05;
@@ -42,14 +43,24 @@ double timeToCollision(Vec2 dp, Vec2 dv, double radius_sum) {
 mrpb_pose2 toC(const Pose2& p) { return {p.x, p.y, p.theta}; }
 
 mrpb_costmap_view viewOf(const CostGrid& g) {
-  return {sizeof(mrpb_costmap_view), static_cast<uint32_t>(g.info.width),
-          static_cast<uint32_t>(g.info.height), g.info.resolution, g.info.origin_x,
-          g.info.origin_y, g.data.data()};
+  return {sizeof(mrpb_costmap_view),
+          static_cast<uint32_t>(g.info.width),
+          static_cast<uint32_t>(g.info.height),
+          g.info.resolution,
+          g.info.origin_x,
+          g.info.origin_y,
+          g.data.data()};
 }
 
 mrpb_scan_view viewOf(const LaserScan& s) {
-  return {sizeof(mrpb_scan_view), static_cast<uint32_t>(s.ranges.size()), s.angle_min,
-          s.angle_increment, s.range_min, s.range_max, toC(s.origin), s.ranges.data()};
+  return {sizeof(mrpb_scan_view),
+          static_cast<uint32_t>(s.ranges.size()),
+          s.angle_min,
+          s.angle_increment,
+          s.range_min,
+          s.range_max,
+          toC(s.origin),
+          s.ranges.data()};
 }
 
 class EpisodeRunner {
@@ -111,8 +122,8 @@ class EpisodeRunner {
   void requireOnMap(const Pose2& p, const char* what) const {
     const GridInfo& g = def_.truth.info;
     if (!g.contains(g.worldToMapX(p.x), g.worldToMapY(p.y)))
-      throw Error(std::string("episode: ") + what + " (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                  ") is outside the map");
+      throw Error(std::string("episode: ") + what + " (" + std::to_string(p.x) + ", " +
+                  std::to_string(p.y) + ") is outside the map");
   }
 
   // The length of the global planner's path on the inflated truth: the yardstick for timeouts,
@@ -167,7 +178,8 @@ class EpisodeRunner {
   // Returns whether a new path was handed to the planner.
   bool replan(const Pose2& pose) {
     std::vector<Pose2> path;
-    if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty()) return false;
+    if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty())
+      return false;
     plan_ = std::move(path);
     nearest_ = 0;
     prunePath(pose);
@@ -239,8 +251,8 @@ class EpisodeRunner {
     double seconds = 0.0;
     const mrpb_status status = planner_.plan(obs, cmd, seconds);
     if (hooks_.on_call) {
-      std::span<const mrpb_pose2> fresh = new_path ? std::span<const mrpb_pose2>(pruned_c_)
-                                                   : std::span<const mrpb_pose2>();
+      std::span<const mrpb_pose2> fresh =
+          new_path ? std::span<const mrpb_pose2>(pruned_c_) : std::span<const mrpb_pose2>();
       hooks_.on_call(CallView{obs, fresh, cmd});
     }
     logRow(t, pose, seconds, status);
@@ -260,9 +272,10 @@ class EpisodeRunner {
     world_.advance(def_.control_period);
     if (!world_.collisions().empty()) {
       const CollisionEvent& c = world_.collisions().front();
-      finish(Outcome::kCollision, c.kind == CollisionEvent::Kind::kStatic
-                                      ? "collision with static geometry"
-                                      : "collision with pedestrian " + std::to_string(c.pedestrian));
+      finish(Outcome::kCollision,
+             c.kind == CollisionEvent::Kind::kStatic
+                 ? "collision with static geometry"
+                 : "collision with pedestrian " + std::to_string(c.pedestrian));
     }
   }
 
@@ -286,8 +299,9 @@ class EpisodeRunner {
       const double surface = std::hypot(dp.x, dp.y) - p.radius;
       row.d = std::min(row.d, surface);
       row.person_d = std::min(row.person_d, surface);
-      row.ttc = std::min(row.ttc, timeToCollision(dp, {p.velocity.x - robot_v.x, p.velocity.y - robot_v.y},
-                                                  p.radius + def_.robot.radius));
+      row.ttc = std::min(row.ttc,
+                         timeToCollision(dp, {p.velocity.x - robot_v.x, p.velocity.y - robot_v.y},
+                                         p.radius + def_.robot.radius));
     }
     result_.log.push_back(row);
     result_.call_status.push_back(static_cast<int>(status));
@@ -342,7 +356,8 @@ mrpb_robot toPluginRobot(const RobotDef& r, double control_period) {
   return robot;
 }
 
-EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner, const EpisodeHooks& hooks) {
+EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner,
+                         const EpisodeHooks& hooks) {
   return EpisodeRunner(def, planner, hooks).run();
 }
 

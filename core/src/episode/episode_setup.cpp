@@ -28,7 +28,8 @@ void applyLaser(const LaserOverrides& o, LaserDef& l) {
 
 EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test) {
   if (test >= s.tests.size())
-    throw Error(s.file.string() + ": scenario '" + s.name + "' has no test " + std::to_string(test + 1));
+    throw Error(s.file.string() + ": scenario '" + s.name + "' has no test " +
+                std::to_string(test + 1));
   const ScenarioTest& t = s.tests[test];
   EpisodeDef def;
   def.truth = s.truth;
@@ -52,11 +53,12 @@ std::size_t findTest(const Scenario& s, const std::string& name) {
     if (s.tests[i].name == name) return i;
   std::size_t n = 0;
   auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), n);
-  if (ec == std::errc() && end == name.data() + name.size() && n >= 1 && n <= s.tests.size()) return n - 1;
+  if (ec == std::errc() && end == name.data() + name.size() && n >= 1 && n <= s.tests.size())
+    return n - 1;
   std::string known;
   for (const auto& t : s.tests) known += (known.empty() ? "" : ", ") + t.name;
-  throw Error(s.file.string() + ": scenario '" + s.name + "' has no test '" + name + "' (tests: " + known +
-              "; or a number 1.." + std::to_string(s.tests.size()) + ")");
+  throw Error(s.file.string() + ": scenario '" + s.name + "' has no test '" + name +
+              "' (tests: " + known + "; or a number 1.." + std::to_string(s.tests.size()) + ")");
 }
 
 }  // namespace mrpb

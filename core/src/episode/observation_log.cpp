@@ -21,7 +21,8 @@ class Writer {
   template <class T>
   void vec(const std::vector<T>& v) {
     pod(static_cast<std::uint32_t>(v.size()));
-    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+    out_.write(reinterpret_cast<const char*>(v.data()),
+               static_cast<std::streamsize>(v.size() * sizeof(T)));
   }
 
  private:
@@ -39,9 +40,12 @@ class Reader {
   void vec(std::vector<T>& v) {
     std::uint32_t n = 0;
     pod(n);
-    if (n > (1u << 28)) throw Error(file_.string() + ": corrupt observation log (array of " + std::to_string(n) + ")");
+    if (n > (1u << 28))
+      throw Error(file_.string() + ": corrupt observation log (array of " + std::to_string(n) +
+                  ")");
     v.resize(n);
-    if (!in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)))) truncated();
+    if (!in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+      truncated();
   }
 
  private:
@@ -81,10 +85,21 @@ mrpb_observation ObservationLog::observation(std::size_t i) const {
   o.pose = r.pose;
   o.velocity = r.velocity;
   o.goal = r.goal;
-  o.local_costmap = {sizeof(mrpb_costmap_view), r.map_width, r.map_height, r.map_resolution,
-                     r.map_origin_x, r.map_origin_y, r.map.data()};
-  o.scan = {sizeof(mrpb_scan_view), static_cast<std::uint32_t>(r.ranges.size()), r.angle_min,
-            r.angle_increment, r.range_min, r.range_max, r.sensor_pose, r.ranges.data()};
+  o.local_costmap = {sizeof(mrpb_costmap_view),
+                     r.map_width,
+                     r.map_height,
+                     r.map_resolution,
+                     r.map_origin_x,
+                     r.map_origin_y,
+                     r.map.data()};
+  o.scan = {sizeof(mrpb_scan_view),
+            static_cast<std::uint32_t>(r.ranges.size()),
+            r.angle_min,
+            r.angle_increment,
+            r.range_min,
+            r.range_max,
+            r.sensor_pose,
+            r.ranges.data()};
   o.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(r.path.size()),
                    r.path.empty() ? nullptr : r.path.data()};
   o.moving_obstacle_count = static_cast<std::uint32_t>(r.moving.size());
@@ -92,7 +107,9 @@ mrpb_observation ObservationLog::observation(std::size_t i) const {
   return o;
 }
 
-std::span<const mrpb_pose2> ObservationLog::newGlobalPath(std::size_t i) const { return records_.at(i).new_path; }
+std::span<const mrpb_pose2> ObservationLog::newGlobalPath(std::size_t i) const {
+  return records_.at(i).new_path;
+}
 
 void ObservationLog::save(const std::filesystem::path& file) const {
   std::filesystem::path tmp = file;
@@ -105,9 +122,11 @@ void ObservationLog::save(const std::filesystem::path& file) const {
     w.pod(static_cast<std::uint32_t>(records_.size()));
     for (const Record& r : records_) {
       w.pod(r.time), w.pod(r.pose), w.pod(r.goal), w.pod(r.velocity);
-      w.pod(r.map_width), w.pod(r.map_height), w.pod(r.map_resolution), w.pod(r.map_origin_x), w.pod(r.map_origin_y);
+      w.pod(r.map_width), w.pod(r.map_height), w.pod(r.map_resolution), w.pod(r.map_origin_x),
+          w.pod(r.map_origin_y);
       w.vec(r.map);
-      w.pod(r.angle_min), w.pod(r.angle_increment), w.pod(r.range_min), w.pod(r.range_max), w.pod(r.sensor_pose);
+      w.pod(r.angle_min), w.pod(r.angle_increment), w.pod(r.range_min), w.pod(r.range_max),
+          w.pod(r.sensor_pose);
       w.vec(r.ranges), w.vec(r.path), w.vec(r.new_path), w.vec(r.moving);
     }
     if (!out) throw Error(tmp.string() + ": cannot write observation log");
@@ -130,11 +149,13 @@ ObservationLog ObservationLog::load(const std::filesystem::path& file) {
   for (std::uint32_t i = 0; i < n; ++i) {
     Record r;
     rd.pod(r.time), rd.pod(r.pose), rd.pod(r.goal), rd.pod(r.velocity);
-    rd.pod(r.map_width), rd.pod(r.map_height), rd.pod(r.map_resolution), rd.pod(r.map_origin_x), rd.pod(r.map_origin_y);
+    rd.pod(r.map_width), rd.pod(r.map_height), rd.pod(r.map_resolution), rd.pod(r.map_origin_x),
+        rd.pod(r.map_origin_y);
     rd.vec(r.map);
     if (r.map.size() != static_cast<std::size_t>(r.map_width) * r.map_height)
       throw Error(file.string() + ": observation " + std::to_string(i) + ": costmap size mismatch");
-    rd.pod(r.angle_min), rd.pod(r.angle_increment), rd.pod(r.range_min), rd.pod(r.range_max), rd.pod(r.sensor_pose);
+    rd.pod(r.angle_min), rd.pod(r.angle_increment), rd.pod(r.range_min), rd.pod(r.range_max),
+        rd.pod(r.sensor_pose);
     rd.vec(r.ranges), rd.vec(r.path), rd.vec(r.new_path), rd.vec(r.moving);
     log.records_.push_back(std::move(r));
   }

@@ -52,7 +52,8 @@ ParamList loadParamFile(const std::filesystem::path& file, std::string* planner)
   return readMapping(file, root);
 }
 
-void saveParamFile(const std::filesystem::path& file, std::string_view planner, const ParamList& params) {
+void saveParamFile(const std::filesystem::path& file, std::string_view planner,
+                   const ParamList& params) {
   YAML::Emitter out;
   out << YAML::BeginMap << YAML::Key << "planner" << YAML::Value << std::string(planner);
   out << YAML::Key << "params" << YAML::Value << YAML::BeginMap;

@@ -18,15 +18,19 @@ std::string clockText(double seconds) {
 }  // namespace
 
 Progress::Progress(std::size_t total, bool enabled)
-    : total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0),
+    : total_(total),
+      enabled_(enabled),
+      tty_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 std::string Progress::bar() const {
   constexpr int kWidth = 30;
   const double frac = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   const int filled = static_cast<int>(frac * kWidth);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eta = done_ == 0 ? 0.0 : elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double eta =
+      done_ == 0 ? 0.0 : elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
   char buf[160];
   std::snprintf(buf, sizeof(buf), "[%s%s] %zu/%zu done, %zu failed, elapsed %s, ETA %s",
                 std::string(static_cast<std::size_t>(filled), '#').c_str(),

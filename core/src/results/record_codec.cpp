@@ -41,8 +41,11 @@ LogRow rowOf(const json& j) {
 }
 
 json keyJson(const EpisodeKey& k) {
-  return {{"planner_id", k.planner_id}, {"config_id", k.config_id}, {"scenario", k.scenario},
-          {"test", k.test}, {"seed", k.seed}};
+  return {{"planner_id", k.planner_id},
+          {"config_id", k.config_id},
+          {"scenario", k.scenario},
+          {"test", k.test},
+          {"seed", k.seed}};
 }
 
 }  // namespace
@@ -117,7 +120,8 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
       res.collisions.push_back({real(c.at(0)),
                                 c.at(1).get<int>() == 0 ? CollisionEvent::Kind::kStatic
                                                         : CollisionEvent::Kind::kPedestrian,
-                                c.at(2).get<int>(), {real(c.at(3)), real(c.at(4))}});
+                                c.at(2).get<int>(),
+                                {real(c.at(3)), real(c.at(4))}});
     res.wall_time = real(j.at("wall_time"));
     MetricsDef md = metrics_def;
     md.shortest_path_length = res.shortest_path_length;

@@ -151,14 +151,15 @@ int ResultsDb::episodeCount() {
 void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
   exec("BEGIN IMMEDIATE");
   try {
-    Statement e(db_,
-                "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
-                " params_json, scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o,"
-                " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, time_limit,"
-                " no_command_calls, limit_violations, stat_names_json, wall_time, started, finished,"
-                " mrpb_version, git_revision, hostname, cpu_model, cores) VALUES (?,?,?,?,?,?,?,?,?,"
-                "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                file_);
+    Statement e(
+        db_,
+        "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
+        " params_json, scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o,"
+        " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, time_limit,"
+        " no_command_calls, limit_violations, stat_names_json, wall_time, started, finished,"
+        " mrpb_version, git_revision, hostname, cpu_model, cores) VALUES (?,?,?,?,?,?,?,?,?,"
+        "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+        file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
     sqlite3_stmt* s = e.get();
@@ -207,7 +208,8 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
       sqlite3_bind_int64(cs, 1, id);
       sqlite3_bind_int64(cs, 2, static_cast<sqlite3_int64>(k));
       int j = 3;
-      for (double v : {row.t, row.x, row.y, row.theta, row.v, row.omega, row.d, row.c, row.person_d, row.ttc})
+      for (double v :
+           {row.t, row.x, row.y, row.theta, row.v, row.omega, row.d, row.c, row.person_d, row.ttc})
         bindReal(cs, j++, v);
       sqlite3_bind_int(cs, j++, k < res.call_status.size() ? res.call_status[k] : 0);
       if (k < res.stats.size())
@@ -234,18 +236,22 @@ int ResultsDb::mergeFrom(const std::filesystem::path& other) {
     // Copy new episodes, then their calls, mapping the other file's ids through the unique key.
     exec(
         "INSERT INTO episodes (key, suite, planner_id, planner_version, config_id, params_json,"
-        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, f_vs, S,"
+        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, "
+        "f_vs, S,"
         " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
         " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
         " cpu_model, cores) SELECT key, suite, planner_id, planner_version, config_id, params_json,"
-        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, f_vs, S,"
+        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, "
+        "f_vs, S,"
         " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
         " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
         " cpu_model, cores FROM other.episodes WHERE key NOT IN (SELECT key FROM main.episodes)");
     exec(
-        "INSERT OR IGNORE INTO calls SELECT me.id, oc.i, oc.t, oc.x, oc.y, oc.theta, oc.v, oc.omega,"
+        "INSERT OR IGNORE INTO calls SELECT me.id, oc.i, oc.t, oc.x, oc.y, oc.theta, oc.v, "
+        "oc.omega,"
         " oc.d, oc.c, oc.person_d, oc.ttc, oc.status, oc.stats_json FROM other.calls oc"
-        " JOIN other.episodes oe ON oe.id = oc.episode_id JOIN main.episodes me ON me.key = oe.key");
+        " JOIN other.episodes oe ON oe.id = oc.episode_id JOIN main.episodes me ON me.key = "
+        "oe.key");
     exec("COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);

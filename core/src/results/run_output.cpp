@@ -40,7 +40,8 @@ std::string csvWithStats(const EpisodeResult& r) {
   };
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     const LogRow& w = r.log[i];
-    for (double v : {w.t, w.x, w.y, w.theta, w.v, w.omega, w.d, w.c, w.person_d, w.ttc}) out.append(num(v)).append(",");
+    for (double v : {w.t, w.x, w.y, w.theta, w.v, w.omega, w.d, w.c, w.person_d, w.ttc})
+      out.append(num(v)).append(",");
     out += std::to_string(i < r.call_status.size() ? r.call_status[i] : 0);
     if (i < r.stats.size())
       for (double v : r.stats[i]) out.append(",").append(num(v));
@@ -64,8 +65,11 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["metrics"] = metrics;
   j["extras"] = extras;
   j["units"] = units;
-  j["planner"] = {{"id", info.planner_id}, {"version", info.planner_version}, {"params", info.params}};
-  j["scenario"] = {{"name", info.scenario}, {"test", info.test}, {"map", info.map},
+  j["planner"] = {
+      {"id", info.planner_id}, {"version", info.planner_version}, {"params", info.params}};
+  j["scenario"] = {{"name", info.scenario},
+                   {"test", info.test},
+                   {"map", info.map},
                    {"start", {info.start.x, info.start.y, info.start.theta}},
                    {"goal", {info.goal.x, info.goal.y, info.goal.theta}}};
   j["seed"] = info.seed;
@@ -76,7 +80,8 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["time_limit"] = number(r.time_limit);
   j["wall_time"] = number(r.wall_time);
   j["mrpb"] = {{"version", std::string(version())}, {"git_revision", std::string(gitRevision())}};
-  j["machine"] = {{"hostname", m.hostname}, {"cpu_model", m.cpu_model}, {"cores", m.cores}, {"os", m.os}};
+  j["machine"] = {
+      {"hostname", m.hostname}, {"cpu_model", m.cpu_model}, {"cores", m.cores}, {"os", m.os}};
   j["finished"] = timestampNow();
   return j.dump(2) + "\n";
 }

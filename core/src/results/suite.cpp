@@ -60,9 +60,12 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
     for (std::size_t c = 0; c < configs.size(); ++c)
       for (std::size_t t = 0; t < s.tests.size(); ++t)
         for (std::uint64_t seed : def.seeds)
-          jobs.push_back({c, file, std::string(toString(s.family)), t,
-                          {configs[c].type->id(), configId(configs[c].full), s.name,
-                           s.tests[t].name, seed}});
+          jobs.push_back(
+              {c,
+               file,
+               std::string(toString(s.family)),
+               t,
+               {configs[c].type->id(), configId(configs[c].full), s.name, s.tests[t].name, seed}});
   }
   std::sort(jobs.begin(), jobs.end(),
             [](const Job& a, const Job& b) { return a.key.text() < b.key.text(); });
@@ -106,7 +109,8 @@ struct Worker {
   bool killed_for_time = false;
 };
 
-[[noreturn]] void workerMain(const SuiteDef& def, const ResolvedConfig& config, const Job& job, int fd) {
+[[noreturn]] void workerMain(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
+                             int fd) {
   std::string text;
   int code = 0;
   try {
@@ -136,10 +140,15 @@ EpisodeRecord failedRecord(const SuiteDef& def, const ResolvedConfig& config, co
 
 class Pool {
  public:
-  Pool(const SuiteDef& def, const std::vector<ResolvedConfig>& configs, const std::vector<Job>& jobs,
-       ResultsDb& db, SuiteSummary& summary)
-      : def_(def), configs_(configs), jobs_(jobs), db_(db), summary_(summary),
-        machine_(currentMachine()), progress_(jobs.size(), def.progress) {}
+  Pool(const SuiteDef& def, const std::vector<ResolvedConfig>& configs,
+       const std::vector<Job>& jobs, ResultsDb& db, SuiteSummary& summary)
+      : def_(def),
+        configs_(configs),
+        jobs_(jobs),
+        db_(db),
+        summary_(summary),
+        machine_(currentMachine()),
+        progress_(jobs.size(), def.progress) {}
 
   void run() {
     std::size_t next = 0;
@@ -180,7 +189,8 @@ class Pool {
     }
     const double limit = def_.episode_wall_limit;
     for (Worker& w : workers_) {
-      if (!w.killed_for_time && std::chrono::duration<double>(Clock::now() - w.started).count() > limit) {
+      if (!w.killed_for_time &&
+          std::chrono::duration<double>(Clock::now() - w.started).count() > limit) {
         kill(w.pid, SIGKILL);
         w.killed_for_time = true;
       }
@@ -203,7 +213,8 @@ class Pool {
 
   static void drain(Worker& w) {
     char buf[65536];
-    for (ssize_t n; (n = read(w.fd, buf, sizeof(buf))) > 0;) w.output.append(buf, static_cast<std::size_t>(n));
+    for (ssize_t n; (n = read(w.fd, buf, sizeof(buf))) > 0;)
+      w.output.append(buf, static_cast<std::size_t>(n));
   }
 
   void record(const Worker& w, int status) {
@@ -212,7 +223,8 @@ class Pool {
     EpisodeRecord r;
     if (w.killed_for_time) {
       r = failedRecord(def_, config, job, Outcome::kHang,
-                       "worker exceeded the wall-clock limit of " + std::to_string(def_.episode_wall_limit) + " s");
+                       "worker exceeded the wall-clock limit of " +
+                           std::to_string(def_.episode_wall_limit) + " s");
     } else if (WIFSIGNALED(status)) {
       r = failedRecord(def_, config, job, Outcome::kCrash,
                        std::string("worker died of signal ") + strsignal(WTERMSIG(status)));
@@ -247,8 +259,8 @@ class Pool {
 
 SuiteSummary runSuite(const SuiteDef& def) {
   if (def.shard_count < 1 || def.shard_index < 1 || def.shard_index > def.shard_count)
-    throw Error("--shard " + std::to_string(def.shard_index) + "/" + std::to_string(def.shard_count) +
-                ": expected K/N with 1 <= K <= N");
+    throw Error("--shard " + std::to_string(def.shard_index) + "/" +
+                std::to_string(def.shard_count) + ": expected K/N with 1 <= K <= N");
   PluginRegistry registry;
   for (const auto& f : def.plugin_files) registry.loadFile(f);
   registry.loadDirectories(PluginRegistry::defaultSearchPath());
@@ -260,7 +272,8 @@ SuiteSummary runSuite(const SuiteDef& def) {
   SuiteSummary summary;
   std::vector<Job> todo;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(def.shard_count)) != def.shard_index - 1) continue;
+    if (static_cast<int>(i % static_cast<std::size_t>(def.shard_count)) != def.shard_index - 1)
+      continue;
     ++summary.total;
     if (done.count(all[i].key.text()) != 0) {
       ++summary.skipped;

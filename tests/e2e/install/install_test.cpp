@@ -96,15 +96,15 @@ class Installed : public ::testing::Test {
 
 TEST_F(Installed, ThePrefixHoldsTheProgramHeadersPackageScenariosAndScripts) {
   for (const fs::path& f : {fs::path(MRPB_INSTALL_BINDIR) / "mrpb",
-                           fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.h",
-                           fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.hpp",
-                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfig.cmake",
-                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfigVersion.cmake",
-                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbTargets.cmake",
-                           fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/MrpbPlannerPlugin.cmake",
-                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report.py",
-                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/office.yaml",
-                           fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/maps/office.pgm"})
+                            fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.h",
+                            fs::path(MRPB_INSTALL_INCLUDEDIR) / "mrpb/planner.hpp",
+                            fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfig.cmake",
+                            fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbConfigVersion.cmake",
+                            fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/mrpbTargets.cmake",
+                            fs::path(MRPB_INSTALL_LIBDIR) / "cmake/mrpb/MrpbPlannerPlugin.cmake",
+                            fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report.py",
+                            fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/office.yaml",
+                            fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/maps/office.pgm"})
     EXPECT_TRUE(fs::exists(prefix() / f)) << f;
   // The package's target points at the installed headers, not at the source tree.
   const std::string targets =

@@ -267,7 +267,8 @@ void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
     const std::string name = f.path().filename().string();
     if (!name.starts_with("sweep_")) found.insert(name);  // a planner with several configurations
   }
-  for (const std::string& name : expected) EXPECT_TRUE(found.count(name)) << "missing plot " << name;
+  for (const std::string& name : expected)
+    EXPECT_TRUE(found.count(name)) << "missing plot " << name;
   EXPECT_EQ(found, expected);
   const std::string index = readText(report / "index.html");
   for (const auto& name : found) {

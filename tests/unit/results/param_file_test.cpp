@@ -12,7 +12,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(ParamFile, AssignmentNeedsAKeyAndAnEqualsSign) {
-  EXPECT_EQ(mrpb::parseParamAssignment("sim_time=2.5"), std::make_pair(std::string("sim_time"), std::string("2.5")));
+  EXPECT_EQ(mrpb::parseParamAssignment("sim_time=2.5"),
+            std::make_pair(std::string("sim_time"), std::string("2.5")));
   EXPECT_EQ(mrpb::parseParamAssignment("mode=a=b").second, "a=b");
   EXPECT_THROW(mrpb::parseParamAssignment("sim_time"), mrpb::Error);
   EXPECT_THROW(mrpb::parseParamAssignment("=3"), mrpb::Error);
