@@ -1,4 +1,4 @@
-# Plugin: ompl — OMPL-guided local planners (ompl_geometric, ompl_control).
+# Plugin: ompl — OMPL-guided local planners (ompl_geometric, ompl_control, teb_ompl).
 find_package(ompl REQUIRED)
 
 # The testable planner code; the MODULE, the unit tests and the benchmark link it.
@@ -14,10 +14,11 @@ add_library(mrpb_ompl_local STATIC
   src/geometric_solver.cpp
   src/control_solver.cpp
   src/geometric_planner.cpp
-  src/control_planner.cpp)
+  src/control_planner.cpp
+  src/teb_ompl_planner.cpp)
 target_include_directories(mrpb_ompl_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mrpb_ompl_local SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api PRIVATE ${OMPL_LIBRARIES})
+target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api mrpb::teb_core PRIVATE ${OMPL_LIBRARIES})
 set_target_properties(mrpb_ompl_local PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 mrpb_warnings(mrpb_ompl_local)

@@ -42,6 +42,8 @@ const ParamSchema<ControlPlanner::Params>& ControlPlanner::schema() {
               "Extra wall-clock limit per solve (breaks repeatability); 0 = none."),
       S::real("goal_tolerance", &Params::goal_tolerance, 0.01, 2.0, "m",
               "Distance to the local goal that solves a query."),
+      S::flag("stop_at_first_solution", &Params::stop_at_first_solution,
+              "End a solve at its first exact solution instead of refining to the budget's end."),
       S::real("min_progress", &Params::min_progress, 0.0, 5.0, "m",
               "Gain toward the local goal an approximate solution needs to be used."),
       E::lookahead(),

@@ -50,7 +50,8 @@ UnicycleState unpack(const ob::State* state) {
 void pack(const UnicycleState& s, ob::State* state) {
   auto* c = state->as<ob::CompoundState>();
   c->as<ob::SE2StateSpace::StateType>(kPose)->setXY(s.x, s.y);
-  c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(s.theta);
+  // Any yaw comes in (MRPB's maze goal has 3.142 > pi); SE2's bounds are [-pi, pi].
+  c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(normalizeAngle(s.theta));
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[0] = s.v;
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[1] = s.omega;
 }
@@ -161,7 +162,11 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   planner->setup();
   SolveBudget budget(def.iterations > 0 ? def.iterations : defaultControlIterations(def.planner),
                      def.time_budget);
-  const ob::PlannerStatus status = planner->solve(budget.condition());
+  const ob::PlannerStatus status =
+      planner->solve(def.stop_at_first_solution
+                         ? ob::plannerOrTerminationCondition(
+                               budget.condition(), ob::exactSolnPlannerTerminationCondition(pdef))
+                         : budget.condition());
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
       status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     return std::nullopt;

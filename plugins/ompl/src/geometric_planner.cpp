@@ -15,8 +15,9 @@ enum StatIndex { kReplanned, kSolved, kIterations, kPathCost, kPathPoints, kGoal
 const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
   using S = ParamSchema<Params>;
   using E = SceneEntries<Params>;
+  using G = GeometricSolverEntries<Params>;
   static const S s{
-      S::choice("planner", &Params::planner, kGeometricPlanners, "OMPL geometric planner."),
+      G::planner(),
       S::choice("space", &Params::space, kStateSpaces,
                 "State space: SE2 (turns on the spot), Reeds-Shepp or Dubins curves."),
       S::real("turning_radius", &Params::turning_radius, 0.01, 5.0, "m",
@@ -27,25 +28,18 @@ const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
               "Clearance objective: weight of the clearance shortfall integral."),
       S::real("preferred_clearance", &Params::preferred_clearance, 0.01, 2.0, "m",
               "Clearance objective: free space beyond the radius that costs nothing."),
-      S::real("range", &Params::range, 0.0, 10.0, "m",
-              "Tree extension step of RRTConnect and RRT*; 0 lets OMPL choose."),
+      G::range(),
       S::real("goal_bias", &Params::goal_bias, 0.0, 1.0, "", "RRT* goal sampling probability."),
       S::real("rewire_factor", &Params::rewire_factor, 1.0, 10.0, "",
               "RRT* and BIT* rewiring radius factor."),
       S::integer("samples_per_batch", &Params::samples_per_batch, 1, 100000, "",
                  "BIT* samples per batch."),
-      S::integer("iterations", &Params::iterations, 0, 10000000, "",
-                 "Planning budget in termination checks (about one per planner iteration); 0 = the "
-                 "planner's default."),
-      S::real("time_budget", &Params::time_budget, 0.0, 10.0, "s",
-              "Extra wall-clock limit per solve (breaks repeatability); 0 = none."),
-      S::flag("simplify", &Params::simplify, "Shortcut and smooth the solution path."),
-      S::real("goal_tolerance", &Params::goal_tolerance, 0.01, 1.0, "m",
-              "Distance to the local goal that solves a query."),
-      S::real("check_step", &Params::check_step, 0.005, 0.5, "m",
-              "Spacing of motion validity checks."),
-      S::real("path_spacing", &Params::path_spacing, 0.005, 0.5, "m",
-              "Spacing of the poses of the tracked path."),
+      G::iterations(),
+      G::timeBudget(),
+      G::simplify(),
+      G::goalTolerance(),
+      G::checkStep(),
+      G::pathSpacing(),
       S::real("replan_period", &Params::replan_period, 0.0, 60.0, "s",
               "Time a still valid local path is kept before replanning; 0 = every call."),
       E::lookahead(),

@@ -16,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "mrpb/error.hpp"
+#include "mrpb/ompl_local/unicycle.hpp"
 #include "ompl_runtime.hpp"
 
 namespace mrpb::ompl_local {
@@ -181,9 +182,10 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
 
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   start->setXY(query.start.x, query.start.y);
-  start->setYaw(query.start.theta);
+  // Poses may carry any yaw (MRPB's maze goal has 3.142 > pi); SE2's bounds are [-pi, pi].
+  start->setYaw(normalizeAngle(query.start.theta));
   goal->setXY(query.goal.x, query.goal.y);
-  goal->setYaw(query.goal.theta);
+  goal->setYaw(normalizeAngle(query.goal.theta));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   auto goal_region = std::make_shared<PositionGoal>(si, -1);

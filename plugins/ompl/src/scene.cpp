@@ -7,9 +7,9 @@ namespace mrpb::ompl_local {
 
 Scene::Scene(const mrpb_observation& obs, const std::vector<mrpb_pose2>& stored_path,
              double robot_radius, const SceneDef& def) {
-  std::span<const mrpb_pose2> path(stored_path);
-  if (obs.global_path.count > 0) path = {obs.global_path.poses, obs.global_path.count};
-  if (path.empty()) throw NoCommand("no global path");
+  path_ = stored_path;
+  if (obs.global_path.count > 0) path_ = {obs.global_path.poses, obs.global_path.count};
+  if (path_.empty()) throw NoCommand("no global path");
   const mrpb_costmap_view& map = obs.local_costmap;
   if (map.width == 0 || map.height == 0 || map.data == nullptr || !(map.resolution > 0.0)) {
     throw NoCommand("no local costmap");
@@ -20,7 +20,7 @@ Scene::Scene(const mrpb_observation& obs, const std::vector<mrpb_pose2>& stored_
       std::min(robot_radius + def.clearance_margin, std::max(0.0, at_robot - 0.01));
   checker_ = ClearanceChecker(field_, required);
   free_clearance_ = at_robot - robot_radius;
-  std::optional<LocalGoal> goal = selectLocalGoal(path, checker_, def);
+  std::optional<LocalGoal> goal = selectLocalGoal(path_, checker_, def);
   if (!goal) throw NoCommand("no valid local goal on the global path");
   goal_ = *goal;
 }

@@ -29,6 +29,10 @@ struct ControlSolverDef {
   int iterations = 1500;          // termination checks (about one per planner iteration)
   double time_budget = 0.0;       // s of wall clock on top of the iterations; 0 = none
   double goal_tolerance = 0.2;    // m from the local goal's position
+  // End the solve at the first exact solution. SST otherwise refines to the end of the budget,
+  // and its nearest-neighbour queries in the 5-D state space cost about O(tree size) distance
+  // evaluations each, so a full budget costs O(iterations^2).
+  bool stop_at_first_solution = true;
 };
 
 // Budgets that keep one solve well under 20 ms on the MRPB local window (benchmarks/ompl_bench).

@@ -59,4 +59,40 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
                                                 const GeometricQuery& query,
                                                 const ClearanceChecker& checker, const Host& host);
 
+// The schema entries of the solver settings the planners share, for a Params type deriving from
+// GeometricSolverDef; `key` is a string literal (the schema keeps the pointer).
+template <class P>
+struct GeometricSolverEntries {
+  using S = ParamSchema<P>;
+  static typename S::Entry planner(const char* key = "planner") {
+    return S::choice(key, &P::planner, kGeometricPlanners, "OMPL geometric planner.");
+  }
+  static typename S::Entry range(const char* key = "range") {
+    return S::real(key, &P::range, 0.0, 10.0, "m",
+                   "Tree extension step of RRTConnect and RRT*; 0 lets OMPL choose.");
+  }
+  static typename S::Entry iterations(const char* key = "iterations") {
+    return S::integer(key, &P::iterations, 0, 10000000, "",
+                      "Planning budget in termination checks (about one per planner iteration); "
+                      "0 = the planner's default.");
+  }
+  static typename S::Entry timeBudget(const char* key = "time_budget") {
+    return S::real(key, &P::time_budget, 0.0, 10.0, "s",
+                   "Extra wall-clock limit per solve (breaks repeatability); 0 = none.");
+  }
+  static typename S::Entry simplify(const char* key = "simplify") {
+    return S::flag(key, &P::simplify, "Shortcut and smooth the solution path.");
+  }
+  static typename S::Entry goalTolerance(const char* key = "goal_tolerance") {
+    return S::real(key, &P::goal_tolerance, 0.01, 1.0, "m",
+                   "Distance to the local goal that solves a query.");
+  }
+  static typename S::Entry checkStep(const char* key = "check_step") {
+    return S::real(key, &P::check_step, 0.005, 0.5, "m", "Spacing of motion validity checks.");
+  }
+  static typename S::Entry pathSpacing(const char* key = "path_spacing") {
+    return S::real(key, &P::path_spacing, 0.005, 0.5, "m", "Spacing of the poses of the path.");
+  }
+};
+
 }  // namespace mrpb::ompl_local

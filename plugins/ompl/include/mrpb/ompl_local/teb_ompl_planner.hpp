@@ -1,0 +1,72 @@
+// teb_ompl: TEB whose band is initialised on an OMPL path through the local window instead of on
+// the global plan, so that the band can start in another homotopy class than the plan (the
+// free side of an obstacle the plan runs into). The band optimisation, the feasibility check and
+// the command are TEB's (mrpb_teb_core), unchanged.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mrpb/ompl_local/geometric_solver.hpp"
+#include "mrpb/ompl_local/local_path.hpp"
+#include "mrpb/ompl_local/scene.hpp"
+#include "mrpb/planner.hpp"
+#include "mrpb/teb/config.hpp"
+#include "mrpb/teb/ipopt_solver.hpp"
+#include "mrpb/teb/nlopt_solver.hpp"
+#include "mrpb/teb/teb_planner.hpp"
+
+namespace mrpb::ompl_local {
+
+class TebOmplPlanner {
+ public:
+  static constexpr const char* kId = "teb_ompl";
+  static constexpr const char* kName = "TEB on an OMPL initial band";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Timed elastic band initialised on an OMPL path to the local goal (free of the costmap's "
+      "obstacles) instead of on the global plan; NLopt or Ipopt optimises the band.";
+
+  struct Params : teb::TebConfig, SceneDef, GeometricSolverDef {
+    std::string band_solver = "nlopt";  // "nlopt" (L-BFGS) or "ipopt" (Gauss-Newton), defaults
+  };
+  static const ParamSchema<Params>& schema();
+
+  TebOmplPlanner(const mrpb_robot& robot, const Host& host);
+  void reset(std::uint64_t seed);
+  void setGlobalPath(const mrpb_path_view& path);
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
+  std::span<const Stat> stats() const { return stats_; }
+  const teb::Band& band() const { return teb_.band(); }
+  // The OMPL path the band was laid on (empty when TEB follows the global path).
+  const std::vector<PathPoint>& path() const { return path_; }
+
+  Params params;
+
+ private:
+  // Why the OMPL path must be planned again, if it must.
+  enum class Replan { kNo, kProgress, kInvalid };
+  Replan replanReason(const mrpb_observation& obs, const Scene& scene) const;
+  bool bandBlocked(const Scene& scene) const;
+  // Plans a new OMPL path; false (old path kept) when the solve found none.
+  bool replan(const mrpb_observation& obs, const Scene& scene);
+  // The plan TEB follows: the OMPL path from the robot on, then the global path beyond it.
+  std::vector<mrpb_pose2> bandSource(const mrpb_observation& obs, const Scene& scene) const;
+  teb::Solver& solver();
+
+  mrpb_robot robot_;
+  Host host_;
+  std::uint64_t seed_ = 0;
+  std::uint64_t solves_ = 0;
+  std::vector<mrpb_pose2> global_path_;
+  std::vector<PathPoint> path_;  // the current OMPL path
+  teb::TebPlanner teb_;
+  teb::NloptSolver nlopt_;
+  teb::IpoptSolver ipopt_;
+  std::array<Stat, 12> stats_{};
+};
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,155 @@
+#include "mrpb/ompl_local/teb_ompl_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mrpb/ompl_local/seed.hpp"
+#include "mrpb/teb/schema.hpp"
+
+namespace mrpb::ompl_local {
+
+namespace {
+
+enum StatIndex { kReplanned, kSolved, kIterations, kBandReset, kFallback, kTebStats };
+
+std::size_t nearestPose(std::span<const mrpb_pose2> path, double x, double y) {
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double d2 = (path[i].x - x) * (path[i].x - x) + (path[i].y - y) * (path[i].y - y);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+const ParamSchema<TebOmplPlanner::Params>& TebOmplPlanner::schema() {
+  using S = ParamSchema<Params>;
+  using E = SceneEntries<Params>;
+  using G = GeometricSolverEntries<Params>;
+  static const S s = teb::tebSchema<Params>(
+      S::choice("band_solver", &Params::band_solver, {"nlopt", "ipopt"},
+                "Band optimiser with its teb_nlopt / teb_ipopt defaults: L-BFGS or Ipopt."),
+      G::planner("ompl.planner"), G::range("ompl.range"), G::iterations("ompl.iterations"),
+      G::simplify("ompl.simplify"), G::goalTolerance("ompl.goal_tolerance"),
+      G::checkStep("ompl.check_step"), G::pathSpacing("ompl.path_spacing"),
+      E::lookahead("ompl.lookahead"), E::windowMargin("ompl.window_margin"),
+      E::clearanceMargin("ompl.clearance_margin"), E::unknownIsObstacle("ompl.unknown_is_obstacle"),
+      E::lethalThreshold("ompl.lethal_threshold"));
+  return s;
+}
+
+TebOmplPlanner::TebOmplPlanner(const mrpb_robot& robot, const Host& host)
+    : robot_(robot), host_(host), teb_(robot) {
+  // The host reads the names once, before the first call: TEB's are named here, in the order of
+  // TebPlanner::stats().
+  stats_ = {Stat{"ompl_replanned", 0}, Stat{"ompl_solved", 0},    Stat{"ompl_iterations", 0},
+            Stat{"band_reset", 0},     Stat{"fallback", 0},       Stat{"solver_status", 0},
+            Stat{"iterations", 0},     Stat{"objective", 0},      Stat{"band_size", 0},
+            Stat{"obstacles", 0},      Stat{"obstacle_edges", 0}, Stat{"goal_reached", 0}};
+  params.lookahead = params.max_global_plan_lookahead_dist;  // the path covers TEB's window
+}
+
+void TebOmplPlanner::reset(std::uint64_t seed) {
+  seed_ = seed;
+  solves_ = 0;
+  global_path_.clear();
+  path_.clear();
+  teb_.reset();
+}
+
+void TebOmplPlanner::setGlobalPath(const mrpb_path_view& path) {
+  global_path_.assign(path.poses, path.poses + path.count);
+}
+
+TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
+                                                    const Scene& scene) const {
+  if (!isPathValidAhead(path_, obs.pose.x, obs.pose.y, scene.checker(), params.check_step)) {
+    return Replan::kInvalid;
+  }
+  const PathPoint& end = path_.back();
+  const mrpb_pose2& goal = scene.goal().pose;
+  const bool moved_on =
+      std::hypot(end.x - goal.x, end.y - goal.y) > params.goal_tolerance + 0.5 * params.lookahead;
+  return moved_on ? Replan::kProgress : Replan::kNo;
+}
+
+bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
+  const GeometricQuery query{obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)};
+  std::optional<GeometricSolution> sol = solveGeometric(params, query, scene.checker(), host_);
+  stats_[kReplanned].value = 1;
+  stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
+  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : 0.0;
+  if (!sol) return false;
+  const PathPoint& end = sol->path.back();
+  const double start_gap = std::hypot(obs.pose.x - query.goal.x, obs.pose.y - query.goal.y);
+  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
+  if (!sol->exact && end_gap >= start_gap - params.goal_tolerance) return false;  // no progress
+  path_ = std::move(sol->path);
+  return true;
+}
+
+bool TebOmplPlanner::bandBlocked(const Scene& scene) const {
+  const teb::Band& band = teb_.band();
+  // The radius alone (TEB keeps its own distance); a robot already closer keeps its clearance.
+  const ClearanceChecker touch(scene.field(), std::min(robot_.radius, scene.checker().required()));
+  return std::any_of(band.poses.begin() + std::min(1, band.size()), band.poses.end(),
+                     [&](const Pose2& p) { return !touch.isValid(p.x, p.y); });
+}
+
+std::vector<mrpb_pose2> TebOmplPlanner::bandSource(const mrpb_observation& obs,
+                                                   const Scene& scene) const {
+  const std::span<const mrpb_pose2> global = scene.globalPath();
+  if (path_.empty()) return {global.begin(), global.end()};
+  std::vector<mrpb_pose2> source;
+  for (std::size_t i = nearestIndex(path_, obs.pose.x, obs.pose.y); i < path_.size(); ++i) {
+    source.push_back({path_[i].x, path_[i].y, path_[i].theta});
+  }
+  const std::size_t join = nearestPose(global, path_.back().x, path_.back().y);
+  source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join) + 1, global.end());
+  return source;
+}
+
+teb::Solver& TebOmplPlanner::solver() {
+  if (params.band_solver == "ipopt") return ipopt_;
+  return nlopt_;
+}
+
+mrpb_status TebOmplPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
+  for (Stat& s : stats_) s.value = 0;
+  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Replan why = replanReason(obs, scene);
+  const bool replanned = why != Replan::kNo && replan(obs, scene);
+  if (why == Replan::kInvalid && !replanned) path_.clear();  // TEB follows the global path
+  // A band laid on a path that became invalid, or through an obstacle, starts afresh on the path.
+  if ((replanned && why == Replan::kInvalid) || bandBlocked(scene)) {
+    teb_.reset();
+    stats_[kBandReset].value = 1;
+  }
+  stats_[kFallback].value = path_.empty() ? 1 : 0;
+  const std::vector<mrpb_pose2> source = bandSource(obs, scene);
+  mrpb_observation shown = obs;
+  shown.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(source.size()),
+                       source.data()};
+  auto copyTebStats = [&] {
+    const std::span<const Stat> t = teb_.stats();
+    for (std::size_t i = 0; i < t.size() && kTebStats + i < stats_.size(); ++i) {
+      stats_[kTebStats + i].value = t[i].value;
+    }
+  };
+  try {
+    teb_.plan(params, solver(), shown, cmd);
+  } catch (const NoCommand&) {
+    copyTebStats();
+    throw;
+  }
+  copyTebStats();
+  return MRPB_STATUS_OK;
+}
+
+}  // namespace mrpb::ompl_local

@@ -1,0 +1,2 @@
+mrpb_add_test(mrpb_e2e_ompl_tests SOURCES ompl_closed_loop_test.cpp)
+add_dependencies(mrpb_e2e_ompl_tests mrpb_ompl)

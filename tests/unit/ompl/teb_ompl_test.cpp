@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mrpb/ompl_local/teb_ompl_planner.hpp"
+#include "wall_scene.hpp"
+
+namespace mrpb::ompl_local {
+namespace {
+
+const mrpb_robot kRobot = mrpb_robot_default();
+
+double maxAbsY(const teb::Band& band) {
+  double m = 0.0;
+  for (const Pose2& p : band.poses) m = std::max(m, std::abs(p.y));
+  return m;
+}
+
+// The global path runs straight through the wall (x 1.0..1.1, |y| <= 1): plain TEB would lay
+// its band through it; teb_ompl lays it on the OMPL path around the wall.
+TEST(TebOmpl, TheFirstBandGoesAroundTheWallTheGlobalPathCrosses) {
+  const ompl_test::WallScene scene;
+  TebOmplPlanner planner(kRobot, Host(nullptr));
+  planner.reset(3);
+  mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
+  ASSERT_EQ(planner.plan(scene.obs, cmd), MRPB_STATUS_OK);
+  ASSERT_FALSE(planner.path().empty());
+  EXPECT_GT(maxAbsY(planner.band()), 1.0 + kRobot.radius);
+  for (const Pose2& p : planner.band().poses) {
+    EXPECT_FALSE(p.x > 1.0 - kRobot.radius && p.x < 1.1 + kRobot.radius &&
+                 std::abs(p.y) < 1.0 + kRobot.radius)
+        << p.x << ", " << p.y;
+  }
+  EXPECT_GE(cmd.velocity.vx, 0.0);
+}
+
+TEST(TebOmpl, WithoutObstaclesTheBandFollowsTheGlobalPathLine) {
+  const ompl_test::WallScene scene(false);
+  TebOmplPlanner planner(kRobot, Host(nullptr));
+  planner.reset(3);
+  mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
+  ASSERT_EQ(planner.plan(scene.obs, cmd), MRPB_STATUS_OK);
+  EXPECT_LT(maxAbsY(planner.band()), 0.3);
+  EXPECT_GT(cmd.velocity.vx, 0.0);
+}
+
+TEST(TebOmpl, SchemaHasTebAndOmplEntries) {
+  const auto& s = TebOmplPlanner::schema();
+  bool has_dt_ref = false, has_planner = false;
+  for (std::uint32_t i = 0; i < s.count(); ++i) {
+    has_dt_ref |= std::string(s.infos()[i].key) == "dt_ref";
+    has_planner |= std::string(s.infos()[i].key) == "ompl.planner";
+  }
+  EXPECT_TRUE(has_dt_ref);
+  EXPECT_TRUE(has_planner);
+}
+
+}  // namespace
+}  // namespace mrpb::ompl_local
