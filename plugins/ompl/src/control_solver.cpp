@@ -1,9 +1,11 @@
 #include "mrpb/ompl_local/control_solver.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
@@ -156,17 +158,21 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   goal_region->setState(goal);
   goal_region->setThreshold(def.goal_tolerance);
   pdef->setGoal(goal_region);
+  // SST publishes its solution only after its loop and leaves the loop early only once a
+  // solution satisfies the objective's cost threshold: an infinite threshold makes the first
+  // exact solution final (KPIECE1 stops there anyway).
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  if (def.stop_at_first_solution) {
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  pdef->setOptimizationObjective(objective);
 
   auto planner = makePlanner(def, si);
   planner->setProblemDefinition(pdef);
   planner->setup();
   SolveBudget budget(def.iterations > 0 ? def.iterations : defaultControlIterations(def.planner),
                      def.time_budget);
-  const ob::PlannerStatus status =
-      planner->solve(def.stop_at_first_solution
-                         ? ob::plannerOrTerminationCondition(
-                               budget.condition(), ob::exactSolnPlannerTerminationCondition(pdef))
-                         : budget.condition());
+  const ob::PlannerStatus status = planner->solve(budget.condition());
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
       status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     return std::nullopt;
