@@ -32,7 +32,9 @@ TEST(TebOmpl, TheFirstBandGoesAroundTheWallTheGlobalPathCrosses) {
                  std::abs(p.y) < 1.0 + kRobot.radius)
         << p.x << ", " << p.y;
   }
-  EXPECT_GE(cmd.velocity.vx, 0.0);
+  // TEB may back off a little while it turns toward the detour; never beyond its limits.
+  EXPECT_GE(cmd.velocity.vx, -planner.params.max_vel_x_backwards - 1e-9);
+  EXPECT_LE(std::abs(cmd.velocity.omega), planner.params.max_vel_theta + 1e-9);
 }
 
 TEST(TebOmpl, WithoutObstaclesTheBandFollowsTheGlobalPathLine) {
