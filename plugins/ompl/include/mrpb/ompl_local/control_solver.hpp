@@ -26,9 +26,10 @@ struct ControlSolverDef {
   int steps_per_period = 2;       // propagation steps per control period
   int max_control_periods = 4;    // longest duration of one control, in control periods
   int integration_substeps = 2;   // integration steps per propagation step
-  int iterations = 1500;          // termination checks (about one per planner iteration)
-  double time_budget = 0.0;       // s of wall clock on top of the iterations; 0 = none
-  double goal_tolerance = 0.2;    // m from the local goal's position
+  int iterations = 800;         // termination checks (about one per planner iteration); SST: a full
+                                // budget costs O(iterations^2), 800 keeps it under 20 ms
+  double time_budget = 0.0;     // s of wall clock on top of the iterations; 0 = none
+  double goal_tolerance = 0.2;  // m from the local goal's position
   // End the solve at the first exact solution. SST otherwise refines to the end of the budget,
   // and its nearest-neighbour queries in the 5-D state space cost about O(tree size) distance
   // evaluations each, so a full budget costs O(iterations^2).
