@@ -1,9 +1,11 @@
 #include "mrpb/ompl_local/control_solver.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
@@ -50,7 +52,8 @@ UnicycleState unpack(const ob::State* state) {
 void pack(const UnicycleState& s, ob::State* state) {
   auto* c = state->as<ob::CompoundState>();
   c->as<ob::SE2StateSpace::StateType>(kPose)->setXY(s.x, s.y);
-  c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(s.theta);
+  // Any yaw comes in (MRPB's maze goal has 3.142 > pi); SE2's bounds are [-pi, pi].
+  c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(normalizeAngle(s.theta));
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[0] = s.v;
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[1] = s.omega;
 }
@@ -155,6 +158,14 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   goal_region->setState(goal);
   goal_region->setThreshold(def.goal_tolerance);
   pdef->setGoal(goal_region);
+  // SST publishes its solution only after its loop and leaves the loop early only once a
+  // solution satisfies the objective's cost threshold: an infinite threshold makes the first
+  // exact solution final (KPIECE1 stops there anyway).
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  if (def.stop_at_first_solution) {
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  pdef->setOptimizationObjective(objective);
 
   auto planner = makePlanner(def, si);
   planner->setProblemDefinition(pdef);
