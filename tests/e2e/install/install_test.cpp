@@ -117,8 +117,8 @@ TEST_F(Installed, ItListsTheInstalledPlugins) {
   const ProcessResult r = installedMrpb({"plugins", "--brief"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  for (const char* id :
-       {"dwa", "teb_ipopt", "teb_nlopt", "ompl_geometric", "ompl_control", "pure_pursuit_c"})
+  for (const char* id : {"dwa", "teb_ipopt", "teb_nlopt", "ompl_geometric", "ompl_control",
+                         "teb_ompl", "pure_pursuit_c"})
     EXPECT_THAT(r.out, HasSubstr(std::string(id) + "  ")) << id;
   const fs::path plugins = prefix() / MRPB_INSTALL_LIBDIR / "mrpb/plugins";
   int from = 0;
@@ -127,7 +127,7 @@ TEST_F(Installed, ItListsTheInstalledPlugins) {
     EXPECT_THAT(line, ::testing::StartsWith("  from " + plugins.string() + "/")) << line;
     ++from;
   }
-  EXPECT_EQ(from, 6);
+  EXPECT_EQ(from, 7);
 }
 
 TEST_F(Installed, ItListsTheBuiltInScenariosFromShare) {
