@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs the main job: every shipped planner on every test of the built-in
 # scenarios (results/builtin.db, resumable), then the report; its index.html is printed last.
-# Extra arguments go to `mrpb suite` (e.g. --seeds 1,2,3 or --wall-limit 300).
+# Extra arguments go to `mrpb suite` (e.g. --seeds 1,2,3). An episode that takes more than 120 s
+# of wall time counts as a hang (ompl_geometric can wait forever on an invalid goal: issue 7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,5 +10,5 @@ bash scripts/build.sh
 mrpb=build/core/cli/mrpb
 planners=dwa,teb_nlopt,teb_ipopt,ompl_geometric,ompl_control,teb_ompl,pure_pursuit_c
 "$mrpb" suite --planners "$planners" --scenarios builtin --jobs "$(nproc)" \
-  --db results/builtin.db --name builtin "$@"
+  --db results/builtin.db --name builtin --wall-limit 120 "$@"
 "$mrpb" report results/builtin.db --out reports/builtin
