@@ -52,7 +52,7 @@ UnicycleState unpack(const ob::State* state) {
 void pack(const UnicycleState& s, ob::State* state) {
   auto* c = state->as<ob::CompoundState>();
   c->as<ob::SE2StateSpace::StateType>(kPose)->setXY(s.x, s.y);
-  // Any yaw comes in (MRPB's maze goal has 3.142 > pi); SE2's bounds are [-pi, pi].
+  // Any yaw comes in (MRPB's maze goal has 3.142 > pi); SE2's yaw range is [-pi, pi).
   c->as<ob::SE2StateSpace::StateType>(kPose)->setYaw(normalizeAngle(s.theta));
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[0] = s.v;
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[1] = s.omega;
@@ -152,6 +152,7 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   ob::ScopedState<> start(space), goal(space);
   pack(query.start, start.get());
   pack({query.goal.x, query.goal.y, query.goal.theta, 0.0, 0.0}, goal.get());
+  if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   auto goal_region = std::make_shared<PositionGoal>(si, kPose);

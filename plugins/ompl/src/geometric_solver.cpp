@@ -182,10 +182,11 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
 
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   start->setXY(query.start.x, query.start.y);
-  // Poses may carry any yaw (MRPB's maze goal has 3.142 > pi); SE2's bounds are [-pi, pi].
+  // Poses may carry any yaw (MRPB's maze goal has 3.142 > pi); SE2's yaw range is [-pi, pi).
   start->setYaw(normalizeAngle(query.start.theta));
   goal->setXY(query.goal.x, query.goal.y);
   goal->setYaw(normalizeAngle(query.goal.theta));
+  if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   auto goal_region = std::make_shared<PositionGoal>(si, -1);

@@ -68,6 +68,10 @@ SolveBudget::SolveBudget(int iterations, double seconds)
   }
 }
 
+bool validEndpoints(const ob::SpaceInformation& si, const ob::State* start, const ob::State* goal) {
+  return si.isValid(start) && si.isValid(goal);
+}
+
 const ob::SE2StateSpace::StateType* se2Of(const ob::State* state, int component) {
   if (component < 0) return state->as<ob::SE2StateSpace::StateType>();
   return state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(component);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -41,6 +42,12 @@ class SolveBudget {
   std::shared_ptr<long> count_;
   ompl::base::PlannerTerminationCondition condition_;
 };
+
+// Whether OMPL takes both ends of a query (bounds and clearance). Planners handed an invalid
+// goal wait for a valid goal sample (PlannerInputStates::nextGoal sleeps 10 ms per termination
+// check), so the solvers decide "no path" for such a query before solving.
+bool validEndpoints(const ompl::base::SpaceInformation& si, const ompl::base::State* start,
+                    const ompl::base::State* goal);
 
 // Where the SE2 part of a state is: the state itself, or one component of a compound state.
 const ompl::base::SE2StateSpace::StateType* se2Of(const ompl::base::State* state, int component);

@@ -10,7 +10,10 @@ VelocityLimits VelocityLimits::of(const mrpb_robot& robot) {
   return {robot.min_vx, robot.max_vx, robot.max_omega, robot.acc_vx, robot.acc_omega};
 }
 
-double normalizeAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+double normalizeAngle(double a) {
+  const double r = std::remainder(a, 2.0 * std::numbers::pi);
+  return r >= std::numbers::pi ? r - 2.0 * std::numbers::pi : r;
+}
 
 mrpb_pose2 advanceArc(const mrpb_pose2& p, double v, double omega, double dt) {
   const double dtheta = omega * dt;

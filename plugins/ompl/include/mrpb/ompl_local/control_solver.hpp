@@ -59,8 +59,8 @@ struct ControlSolution {
   long iterations = 0;
 };
 
-// Bounds are the checker's map window and the velocity limits. Throws mrpb::Error on an
-// unknown planner name.
+// Bounds are the checker's map window and the velocity limits. nullopt without a solution, or at
+// once when the start or the goal is invalid. Throws mrpb::Error on an unknown planner name.
 std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const ControlQuery& query,
                                             const VelocityLimits& limits,
                                             const ClearanceChecker& checker, const Host& host);

@@ -54,7 +54,9 @@ struct GeometricSolution {
   double cost = 0.0;    // objective cost of the returned path
 };
 
-// Bounds are the checker's map window. Throws mrpb::Error on an unknown name.
+// Bounds are the checker's map window. nullopt without a solution, or at once when the start
+// or the goal is invalid (off the window or too close to an obstacle). Throws mrpb::Error on an
+// unknown name.
 std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
                                                 const GeometricQuery& query,
                                                 const ClearanceChecker& checker, const Host& host);

@@ -34,6 +34,7 @@ double approach(double current, double target, double max_step);
 UnicycleState propagate(const UnicycleState& start, double v_cmd, double omega_cmd, double duration,
                         int substeps, const VelocityLimits& limits);
 
+// The angle in [-pi, pi), OMPL's SO2 range: OMPL rejects a yaw of exactly pi as out of bounds.
 double normalizeAngle(double a);
 
 }  // namespace mrpb::ompl_local
