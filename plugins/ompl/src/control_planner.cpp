@@ -40,6 +40,9 @@ const ParamSchema<ControlPlanner::Params>& ControlPlanner::schema() {
                  "planner's default."),
       S::real("time_budget", &Params::time_budget, 0.0, 10.0, "s",
               "Extra wall-clock limit per solve (breaks repeatability); 0 = none."),
+      S::real("wall_backstop", &Params::wall_backstop, 0.01, 60.0, "s",
+              "Wall-clock guard per solve; fires only on a pathological solve (which is then not "
+              "repeatable)."),
       S::real("goal_tolerance", &Params::goal_tolerance, 0.01, 2.0, "m",
               "Distance to the local goal that solves a query."),
       S::flag("stop_at_first_solution", &Params::stop_at_first_solution,

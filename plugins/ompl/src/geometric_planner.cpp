@@ -36,6 +36,7 @@ const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
                  "BIT* samples per batch."),
       G::iterations(),
       G::timeBudget(),
+      G::wallBackstop(),
       G::simplify(),
       G::goalTolerance(),
       G::checkStep(),

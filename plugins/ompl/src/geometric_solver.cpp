@@ -200,8 +200,9 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   planner->setProblemDefinition(pdef);
   planner->setup();
   SolveBudget budget(def.iterations > 0 ? def.iterations : defaultIterations(def.planner),
-                     def.time_budget);
+                     wallLimit(def.time_budget, def.wall_backstop));
   const ob::PlannerStatus status = planner->solve(budget.condition());
+  warnIfStoppedByClock(budget, def.time_budget, host);
   if (status != ob::PlannerStatus::EXACT_SOLUTION &&
       status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     return std::nullopt;

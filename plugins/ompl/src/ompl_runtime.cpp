@@ -1,5 +1,7 @@
 #include "ompl_runtime.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -60,16 +62,30 @@ OmplSolveLock::~OmplSolveLock() {
 }
 
 SolveBudget::SolveBudget(int iterations, double seconds)
-    : count_(std::make_shared<long>(0)),
-      condition_([count = count_, iterations] { return ++*count > iterations; }) {
-  if (seconds > 0.0) {
-    condition_ = ob::plannerOrTerminationCondition(condition_,
-                                                   ob::timedPlannerTerminationCondition(seconds));
-  }
+    : state_(std::make_shared<State>()),
+      condition_([state = state_, iterations,
+                  deadline = std::chrono::steady_clock::now() +
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(seconds))] {
+        // The count first, so that every check counts whether or not the clock is read.
+        if (++state->count > iterations) return true;
+        state->clock_fired = std::chrono::steady_clock::now() >= deadline;
+        return state->clock_fired;
+      }) {}
+
+double wallLimit(double time_budget, double backstop) {
+  return time_budget > 0.0 ? std::min(time_budget, backstop) : backstop;
 }
 
 bool validEndpoints(const ob::SpaceInformation& si, const ob::State* start, const ob::State* goal) {
   return si.isValid(start) && si.isValid(goal);
+}
+
+void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const Host& host) {
+  if (!budget.stoppedByClock() || time_budget > 0.0) return;
+  host.log(MRPB_LOG_WARNING, "OMPL solve stopped by the wall-clock backstop after " +
+                                 std::to_string(budget.used()) +
+                                 " checks: this call is not repeatable");
 }
 
 const ob::SE2StateSpace::StateType* se2Of(const ob::State* state, int component) {

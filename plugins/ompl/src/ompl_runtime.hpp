@@ -30,18 +30,31 @@ class OmplSolveLock {
 };
 
 // A deterministic budget: OMPL planners test their termination condition once per iteration,
-// so counting those tests bounds the work exactly. An optional wall-clock limit (seconds > 0)
-// also stops the solve, at the price of repeatability.
+// so counting those tests bounds the work exactly. A wall-clock limit of `seconds` (> 0) from
+// construction also ends the solve: the backstop against any wait inside OMPL, far beyond what
+// a budget costs, so that it fires only in pathological cases (repeatability is lost then).
 class SolveBudget {
  public:
   SolveBudget(int iterations, double seconds);
   const ompl::base::PlannerTerminationCondition& condition() const { return condition_; }
-  long used() const { return *count_; }
+  long used() const { return state_->count; }
+  // Whether the clock, not the count, ended the solve.
+  bool stoppedByClock() const { return state_->clock_fired; }
 
  private:
-  std::shared_ptr<long> count_;
+  struct State {
+    long count = 0;
+    bool clock_fired = false;
+  };
+  std::shared_ptr<State> state_;
   ompl::base::PlannerTerminationCondition condition_;
 };
+
+// Logs a warning when the backstop (not an explicit time budget) ended the solve.
+void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const Host& host);
+
+// The wall-clock limit of a solve: the backstop, or a shorter explicit time budget (> 0).
+double wallLimit(double time_budget, double backstop);
 
 // Whether OMPL takes both ends of a query (bounds and clearance). Planners handed an invalid
 // goal wait for a valid goal sample (PlannerInputStates::nextGoal sleeps 10 ms per termination

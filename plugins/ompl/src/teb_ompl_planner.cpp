@@ -36,10 +36,11 @@ const ParamSchema<TebOmplPlanner::Params>& TebOmplPlanner::schema() {
       S::choice("band_solver", &Params::band_solver, {"nlopt", "ipopt"},
                 "Band optimiser with its teb_nlopt / teb_ipopt defaults: L-BFGS or Ipopt."),
       G::planner("ompl.planner"), G::range("ompl.range"), G::iterations("ompl.iterations"),
-      G::simplify("ompl.simplify"), G::goalTolerance("ompl.goal_tolerance"),
-      G::checkStep("ompl.check_step"), G::pathSpacing("ompl.path_spacing"),
-      E::lookahead("ompl.lookahead"), E::windowMargin("ompl.window_margin"),
-      E::clearanceMargin("ompl.clearance_margin"), E::unknownIsObstacle("ompl.unknown_is_obstacle"),
+      G::wallBackstop("ompl.wall_backstop"), G::simplify("ompl.simplify"),
+      G::goalTolerance("ompl.goal_tolerance"), G::checkStep("ompl.check_step"),
+      G::pathSpacing("ompl.path_spacing"), E::lookahead("ompl.lookahead"),
+      E::windowMargin("ompl.window_margin"), E::clearanceMargin("ompl.clearance_margin"),
+      E::unknownIsObstacle("ompl.unknown_is_obstacle"),
       E::lethalThreshold("ompl.lethal_threshold"));
   return s;
 }

@@ -81,5 +81,31 @@ TEST(ControlSolver, AnInvalidGoalIsNoPath) {
   EXPECT_FALSE(solveControl({}, query, VelocityLimits::of(kRobot), w.checker, Host(nullptr)));
 }
 
+// A goal walled in on every side: RRTConnect never connects, so only the budget ends the solve;
+// a budget far beyond any sensible one is cut by the wall-clock backstop.
+TEST(GeometricSolver, TheWallClockBackstopEndsAnUnboundedSolve) {
+  ompl_test::WallScene scene(false);
+  for (int my = 0; my < scene.kCells; ++my) {
+    for (int mx = 0; mx < scene.kCells; ++mx) {
+      const double x = -2.75 + (mx + 0.5) * scene.kRes, y = -2.75 + (my + 0.5) * scene.kRes;
+      const double ring = std::max(std::abs(x - 1.5), std::abs(y));
+      if (ring >= 0.6 && ring <= 0.7) scene.costs[my * scene.kCells + mx] = MRPB_COST_LETHAL;
+    }
+  }
+  DistanceField field;
+  field.build(scene.obs.local_costmap, {});
+  const ClearanceChecker checker(field, kRobot.radius + 0.02);
+  ompl_test::LogCapture log;
+  GeometricSolverDef def;
+  def.iterations = 10000000;
+  def.wall_backstop = 0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto sol = solveGeometric(def, {{-1.5, 0.0, 0.0}, {1.5, 0.0, 0.0}, 7}, checker, log.host());
+  EXPECT_LT(secondsSince(t0), 1.0);
+  EXPECT_FALSE(sol && sol->exact);
+  ASSERT_FALSE(log.messages().empty());
+  EXPECT_NE(log.messages().back().find("backstop"), std::string::npos) << log.messages().back();
+}
+
 }  // namespace
 }  // namespace mrpb::ompl_local

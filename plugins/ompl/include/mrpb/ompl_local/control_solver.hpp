@@ -29,6 +29,7 @@ struct ControlSolverDef {
   int iterations = 800;         // termination checks (about one per planner iteration); SST: a full
                                 // budget costs O(iterations^2), 800 keeps it under 20 ms
   double time_budget = 0.0;     // s of wall clock on top of the iterations; 0 = none
+  double wall_backstop = 0.5;   // s: guard against waits inside OMPL (GeometricSolverDef's)
   double goal_tolerance = 0.2;  // m from the local goal's position
   // End the solve at the first exact solution. SST otherwise refines to the end of the budget,
   // and its nearest-neighbour queries in the 5-D state space cost about O(tree size) distance

@@ -29,9 +29,12 @@ struct GeometricSolverDef {
   double goal_bias = 0.05;             // RRTstar
   double rewire_factor = 1.1;          // RRTstar, BITstar, PRMstar's k-nearest factor
   int samples_per_batch = 100;         // BITstar
-  int iterations = 0;           // termination checks (about one per planner iteration); 0 = the
-                                // planner's default budget, defaultIterations()
-  double time_budget = 0.0;     // s of wall clock on top of the iterations; 0 = none
+  int iterations = 0;        // termination checks (about one per planner iteration); 0 = the
+                             // planner's default budget, defaultIterations()
+  double time_budget = 0.0;  // s of wall clock on top of the iterations; 0 = none
+  // s of wall clock after which a solve ends whatever its budget: a guard against waits inside
+  // OMPL, 25x what a default budget costs, so it never fires on a sane query.
+  double wall_backstop = 0.5;
   bool simplify = true;         // shortcut and smooth the solution
   double goal_tolerance = 0.1;  // m from the local goal's position
   double check_step = 0.05;     // m between motion validity checks
@@ -81,6 +84,11 @@ struct GeometricSolverEntries {
   static typename S::Entry timeBudget(const char* key = "time_budget") {
     return S::real(key, &P::time_budget, 0.0, 10.0, "s",
                    "Extra wall-clock limit per solve (breaks repeatability); 0 = none.");
+  }
+  static typename S::Entry wallBackstop(const char* key = "wall_backstop") {
+    return S::real(key, &P::wall_backstop, 0.01, 60.0, "s",
+                   "Wall-clock guard per solve; fires only on a pathological solve (which is then "
+                   "not repeatable).");
   }
   static typename S::Entry simplify(const char* key = "simplify") {
     return S::flag(key, &P::simplify, "Shortcut and smooth the solution path.");
