@@ -140,7 +140,7 @@ mrpb_status GeometricPlanner::plan(const mrpb_observation& obs, mrpb_command& cm
     tracker_.setPath({}, false, 0.0);
     throw NoCommand("no valid local path to the local goal");
   }
-  cmd.velocity = tracker_.command(obs.pose, obs.velocity, scene.freeClearance());
+  cmd.velocity = tracker_.command(obs.pose, obs.velocity, scene.freeClearance(), &scene.checker());
   return MRPB_STATUS_OK;
 }
 

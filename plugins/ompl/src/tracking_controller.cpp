@@ -14,6 +14,38 @@ double window(double desired, double measured, double lo, double hi, double step
   return std::clamp(desired, std::max(lo, m - step), std::min(hi, m + step));
 }
 
+// The lookahead point in the robot frame and the pure pursuit curvature toward it.
+struct Pursuit {
+  double xr = 0.0, yr = 0.0, curvature = 0.0;
+};
+
+Pursuit pursuitTo(const mrpb_pose2& pose, const PathPoint& target) {
+  const double dx = target.x - pose.x;
+  const double dy = target.y - pose.y;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  Pursuit p{c * dx + s * dy, -s * dx + c * dy, 0.0};
+  p.curvature = 2.0 * p.yr / std::max(p.xr * p.xr + p.yr * p.yr, 1e-12);
+  return p;
+}
+
+// Whether the circular arc pure pursuit drives from the pose to the target stays valid.
+bool isArcValid(const mrpb_pose2& pose, const Pursuit& p, bool reverse,
+                const ClearanceChecker& checker) {
+  const double chord = std::hypot(p.xr, p.yr);
+  // The arc subtends twice the angle between the driving direction and the chord.
+  const double half_angle = reverse ? std::atan2(-p.yr, -p.xr) : std::atan2(p.yr, p.xr);
+  const double length =
+      std::abs(p.curvature) < 1e-9 ? chord : std::abs(2.0 * half_angle / p.curvature);
+  const double step = 0.5 * checker.field().resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  const double v = reverse ? -1.0 : 1.0;
+  for (int i = 1; i <= n; ++i) {
+    const mrpb_pose2 q = advanceArc(pose, v, p.curvature * v, length * i / n);
+    if (!checker.isValid(q.x, q.y)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void TrackingController::setPath(std::vector<PathPoint> path, bool ends_at_goal, double goal_yaw) {
@@ -72,7 +104,7 @@ mrpb_twist2 TrackingController::alignHeading(const mrpb_pose2& pose, const mrpb_
 }
 
 mrpb_twist2 TrackingController::pursue(const mrpb_pose2& pose, const mrpb_twist2& measured,
-                                       double free_clearance) {
+                                       double free_clearance, const ClearanceChecker* checker) {
   const std::size_t end = segmentEnd();
   const bool reverse = path_[progress_].reverse;
   const double lookahead = std::clamp(std::abs(measured.vx) * def_.lookahead_time,
@@ -82,18 +114,16 @@ mrpb_twist2 TrackingController::pursue(const mrpb_pose2& pose, const mrpb_twist2
          std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
     ++target;
   }
-  const double dx = path_[target].x - pose.x;
-  const double dy = path_[target].y - pose.y;
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double xr = c * dx + s * dy;  // lookahead point in the robot frame
-  const double yr = -s * dx + c * dy;
-  const double dist2 = std::max(xr * xr + yr * yr, 1e-12);
+  Pursuit p = pursuitTo(pose, path_[target]);
+  while (checker != nullptr && target > progress_ && !isArcValid(pose, p, reverse, *checker)) {
+    p = pursuitTo(pose, path_[--target]);
+  }
   // Bearing from the driving direction (the back when reversing) to the lookahead point.
-  const double bearing = reverse ? std::atan2(-yr, -xr) : std::atan2(yr, xr);
+  const double bearing = reverse ? std::atan2(-p.yr, -p.xr) : std::atan2(p.yr, p.xr);
   if (std::abs(bearing) > def_.rotate_in_place_angle) {
     return alignHeading(pose, measured, pose.theta + bearing);
   }
-  const double curvature = 2.0 * yr / dist2;
+  const double curvature = p.curvature;
   double speed = reverse ? -limits_.min_v : limits_.max_v;
   if (std::abs(curvature) * def_.regulation_radius > 1.0) {
     speed /= std::abs(curvature) * def_.regulation_radius;
@@ -118,7 +148,7 @@ mrpb_twist2 TrackingController::pursue(const mrpb_pose2& pose, const mrpb_twist2
 }
 
 mrpb_twist2 TrackingController::command(const mrpb_pose2& pose, const mrpb_twist2& measured,
-                                        double free_clearance) {
+                                        double free_clearance, const ClearanceChecker* checker) {
   if (path_.empty()) return limit({0.0, 0.0, 0.0}, measured);
   advanceProgress(pose);
   const PathPoint& last = path_.back();
@@ -126,7 +156,7 @@ mrpb_twist2 TrackingController::command(const mrpb_pose2& pose, const mrpb_twist
     if (std::abs(measured.vx) > 1e-3) return limit({0.0, 0.0, 0.0}, measured);
     return alignHeading(pose, measured, goal_yaw_);
   }
-  return pursue(pose, measured, free_clearance);
+  return pursue(pose, measured, free_clearance, checker);
 }
 
 }  // namespace mrpb::ompl_local

@@ -81,6 +81,7 @@ TEST_P(OmplOnMrpb, ReachesTheGoalWithoutCollisionRepeatably) {
 INSTANTIATE_TEST_SUITE_P(StaticTests, OmplOnMrpb,
                          ::testing::Values(MrpbCase{"ompl_geometric", "office02", 0, false},
                                            MrpbCase{"ompl_geometric", "room02", 0, true},
+                                           MrpbCase{"ompl_geometric", "narrow_graph", 0, false},
                                            MrpbCase{"ompl_geometric", "maze", 0, false},
                                            MrpbCase{"ompl_control", "office02", 0, false},
                                            MrpbCase{"ompl_control", "room02", 0, true},

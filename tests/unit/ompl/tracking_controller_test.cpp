@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -65,6 +66,40 @@ TEST(TrackingController, ReachesTheGoalAndAlignsItsHeading) {
   EXPECT_NEAR(pose.y, 2.0, 0.1);
   EXPECT_NEAR(std::remainder(pose.theta - std::numbers::pi, 2 * std::numbers::pi), 0.0, 0.1);
   EXPECT_NEAR(measured.vx, 0.0, 1e-9);
+}
+
+// A block fills the inside of the L's corner, its own corner 0.22 m from both legs of the path
+// (so the path keeps the checker's 0.19 m). Pursuing a lookahead point beyond the corner cuts
+// it; the pursuit arc check keeps the robot on valid ground all the way.
+TEST(TrackingController, DoesNotCutACornerIntoAnObstacle) {
+  constexpr int kCells = 100;
+  std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
+  for (int my = 0; my < kCells; ++my) {
+    for (int mx = 0; mx < kCells; ++mx) {
+      const double x = -0.5 + (mx + 0.5) * 0.05, y = -2.0 + (my + 0.5) * 0.05;
+      if (x >= 1.0 && x <= 1.78 && y >= 0.22 && y <= 2.5) costs[my * kCells + mx] = 254;
+    }
+  }
+  DistanceField field;
+  field.build({sizeof(mrpb_costmap_view), kCells, kCells, 0.05, -0.5, -2.0, costs.data()}, {});
+  const ClearanceChecker checker(field, 0.19);
+  for (const PathPoint& p : lShape()) ASSERT_TRUE(checker.isValid(p.x, p.y)) << p.x << ", " << p.y;
+
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(lShape(), true, std::numbers::pi / 2);
+  mrpb_pose2 pose{0.0, 0.0, 0.0};
+  mrpb_twist2 measured{0.0, 0.0, 0.0};
+  for (int i = 0; i < 100; ++i) {
+    measured = c.command(pose, measured, 1.0, &checker);
+    for (int k = 1; k <= 4; ++k) {  // between the periods too
+      const mrpb_pose2 q = advanceArc(pose, measured.vx, measured.omega, kPeriod * k / 4);
+      ASSERT_TRUE(checker.isValid(q.x, q.y)) << "step " << i << " at (" << q.x << ", " << q.y
+                                             << "), clearance " << field.clearance(q.x, q.y);
+    }
+    pose = advanceArc(pose, measured.vx, measured.omega, kPeriod);
+  }
+  EXPECT_NEAR(pose.x, 2.0, 0.1);
+  EXPECT_NEAR(pose.y, 2.0, 0.1);
 }
 
 TEST(TrackingController, ReversesOnABackwardSegment) {

@@ -40,8 +40,12 @@ class TrackingController {
   const std::vector<PathPoint>& path() const { return path_; }
 
   // The command for this period. `free_clearance` is the clearance beyond the robot radius at
-  // the robot (m), for proximity slow-down.
-  mrpb_twist2 command(const mrpb_pose2& pose, const mrpb_twist2& measured, double free_clearance);
+  // the robot (m), for proximity slow-down. With a checker, the pursuit arc to the lookahead
+  // point must be valid: the lookahead point moves back along the path toward the robot until
+  // it is, since pure pursuit cuts a corner by up to the lookahead's sagitta and a path only
+  // keeps the checker's clearance.
+  mrpb_twist2 command(const mrpb_pose2& pose, const mrpb_twist2& measured, double free_clearance,
+                      const ClearanceChecker* checker = nullptr);
 
   // The acceleration window reachable from `measured` in one period, intersected with the
   // velocity limits, applied to a desired twist.
@@ -52,7 +56,8 @@ class TrackingController {
   void advanceProgress(const mrpb_pose2& pose);
   double remainingLength(std::size_t from, std::size_t to) const;
   mrpb_twist2 alignHeading(const mrpb_pose2& pose, const mrpb_twist2& measured, double yaw) const;
-  mrpb_twist2 pursue(const mrpb_pose2& pose, const mrpb_twist2& measured, double free_clearance);
+  mrpb_twist2 pursue(const mrpb_pose2& pose, const mrpb_twist2& measured, double free_clearance,
+                     const ClearanceChecker* checker);
 
   VelocityLimits limits_;
   double period_;
