@@ -62,6 +62,21 @@ TEST(ControlSolver, StartYawOfExactlyPiIsAValidStart) {
   EXPECT_TRUE(sol->exact) << "gap " << sol->goal_distance;
 }
 
+// SST warned "No optimization object set" when it had no objective; it has path length, and
+// still stops at its first exact solution (well inside the budget).
+TEST(ControlSolver, SstRunsWithoutWarningsAndStopsAtItsFirstSolution) {
+  const Wall w;
+  ompl_test::LogCapture log;
+  ControlSolverDef def;
+  def.iterations = 4000;
+  const ControlQuery query{{0.0, 0.0, 0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 0.2, 5};
+  const auto sol = solveControl(def, query, VelocityLimits::of(kRobot), w.checker, log.host());
+  ASSERT_TRUE(sol.has_value());
+  EXPECT_TRUE(sol->exact);
+  EXPECT_LT(sol->iterations, def.iterations);
+  EXPECT_TRUE(log.messages().empty()) << log.messages().front();
+}
+
 TEST(GeometricSolver, AnInvalidGoalOrStartIsNoPathWithoutWaiting) {
   const Wall w;
   GeometricSolverDef def;
