@@ -29,6 +29,7 @@ struct ControlSolverDef {
   int iterations = 800;         // termination checks (about one per planner iteration); SST: a full
                                 // budget costs O(iterations^2), 800 keeps it under 20 ms
   double time_budget = 0.0;     // s of wall clock on top of the iterations; 0 = none
+  double wall_backstop = 0.5;   // s: guard against waits inside OMPL (GeometricSolverDef's)
   double goal_tolerance = 0.2;  // m from the local goal's position
   // End the solve at the first exact solution. SST otherwise refines to the end of the budget,
   // and its nearest-neighbour queries in the 5-D state space cost about O(tree size) distance
@@ -59,8 +60,8 @@ struct ControlSolution {
   long iterations = 0;
 };
 
-// Bounds are the checker's map window and the velocity limits. Throws mrpb::Error on an
-// unknown planner name.
+// Bounds are the checker's map window and the velocity limits. nullopt without a solution, or at
+// once when the start or the goal is invalid. Throws mrpb::Error on an unknown planner name.
 std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const ControlQuery& query,
                                             const VelocityLimits& limits,
                                             const ClearanceChecker& checker, const Host& host);
