@@ -1,28 +1,36 @@
 // How plan() time grows with each planner's cost-driving parameters: DWA's samples and
-// simulation time, TEB's iteration counts and band length, OMPL's iteration budget. Every run
-// replays the same recorded observations (a DWA episode on MRPB's office02, test 1; recorded
-// once into the temp folder, or read from MRPB_PARAM_SCALING_OBS as `mrpb record` writes it),
-// and reports the mean time of one plan() call (manual time: plan() alone, no replay overhead).
+// simulation time, TEB's iteration counts and band (lookahead length, pose spacing), OMPL's
+// iteration budget. Every run replays the same recorded observations (DWA's episode on MRPB's
+// office02, test 1, as observation_recordings.hpp records it, or MRPB_PARAM_SCALING_OBS, a file
+// of `mrpb record`): a window of kWindow consecutive calls from a quarter into the episode.
+// One iteration replays the window once from reset(); a run is a fixed kReplays iterations, so
+// the slowest planners take seconds, not minutes. The time is the mean of one plan() call (manual
+// time: plan() alone); p50_ms and p95_ms are the run's calls' percentiles.
 // Names are param_scaling/<planner>/<param>=<value>; `mrpb report --bench-json` plots them.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
-#include "bench_data.hpp"
-#include "mrpb/episode_setup.hpp"
-#include "mrpb/observation_log.hpp"
+#include "bench_registration.hpp"
+#include "mrpb/error.hpp"
 #include "mrpb/param_file.hpp"
 #include "mrpb/planner_instance.hpp"
-#include "mrpb/scenario.hpp"
-#include "mrpb/scenario_import.hpp"
+#include "mrpb_scenes.hpp"
+#include "observation_recordings.hpp"
+#include "percentile.hpp"
 
 namespace {
 
-constexpr std::size_t kWindow = 40;  // consecutive plan() calls replayed per iteration
+constexpr std::size_t kWindow = 40;                // consecutive plan() calls per iteration
+constexpr benchmark::IterationCount kReplays = 3;  // iterations per run (repetition)
+constexpr const char* kPrefix = "param_scaling/";
 
 struct Axis {
   std::string planner;
@@ -31,69 +39,31 @@ struct Axis {
   std::vector<std::string> values;
 };
 
-const std::vector<Axis>& axes() {
-  static const std::vector<Axis> a = {
+std::vector<Axis> axes() {
+  std::vector<Axis> a = {
       {"dwa", {}, "vx_samples", {"3", "6", "12", "24"}},
       {"dwa", {}, "vth_samples", {"10", "20", "40", "80"}},
       {"dwa", {}, "sim_time", {"0.85", "1.7", "3.4"}},
-      {"teb_ipopt", {}, "no_inner_iterations", {"2", "5", "10"}},
-      {"teb_ipopt", {}, "no_outer_iterations", {"1", "2", "4"}},
-      {"teb_ipopt", {}, "max_global_plan_lookahead_dist", {"1", "2", "3", "4"}},
-      {"ompl_geometric", {{"planner", "RRTstar"}}, "iterations", {"250", "500", "1000", "2000"}},
   };
+  for (const char* teb : {"teb_nlopt", "teb_ipopt"}) {
+    a.push_back({teb, {}, "no_inner_iterations", {"2", "5", "10"}});
+    a.push_back({teb, {}, "no_outer_iterations", {"1", "2", "4"}});
+    a.push_back({teb, {}, "max_global_plan_lookahead_dist", {"1", "2", "3", "4"}});
+    a.push_back({teb, {}, "dt_ref", {"0.15", "0.3", "0.6"}});  // band poses ~ duration / dt_ref
+  }
+  a.push_back(
+      {"ompl_geometric", {{"planner", "RRTstar"}}, "iterations", {"250", "500", "1000", "2000"}});
   return a;
 }
 
-mrpb::PluginRegistry& registry() {
-  static mrpb::PluginRegistry r = [] {
-    mrpb::PluginRegistry reg;
-    reg.loadDirectories({MRPB_PLUGIN_BUILD_DIR});
-    return reg;
-  }();
-  return r;
+std::string benchName(const Axis& axis, const std::string& value) {
+  return kPrefix + axis.planner + "/" + axis.key + "=" + value;
 }
 
-mrpb::ObservationLog recordLog(const std::filesystem::path& data,
-                               const std::filesystem::path& file) {
-  const auto dir = std::filesystem::temp_directory_path() / "mrpb-param-scaling-scenarios";
-  mrpb::Scenario scenario;
-  for (const auto& f : mrpb::importMrpb(data, dir).scenario_files)
-    if (f.stem() == "office02") scenario = mrpb::loadScenario(f);
-  mrpb::EpisodeDef def = mrpb::episodeFromScenario(scenario, 0);
-  mrpb::PlannerInstance dwa(registry().get("dwa"),
-                            mrpb::toPluginRobot(def.robot, def.control_period));
-  mrpb::ObservationLog log(mrpb::toPluginRobot(def.robot, def.control_period));
-  mrpb::EpisodeHooks hooks;
-  hooks.on_call = [&](const mrpb::CallView& call) { log.add(call); };
-  mrpb::runEpisode(def, dwa, hooks);
-  log.save(file);
-  return log;
-}
-
-// The recorded observations, or nothing (with the reason) when the MRPB data is missing.
-const mrpb::ObservationLog* observations(std::string& why) {
-  static std::optional<mrpb::ObservationLog> log;
-  static std::string error;
-  if (!log && error.empty()) {
-    try {
-      const char* env = std::getenv("MRPB_PARAM_SCALING_OBS");
-      const auto cached =
-          std::filesystem::temp_directory_path() / "mrpb-param-scaling-office02.obs";
-      if (env != nullptr && *env != '\0') {
-        log = mrpb::ObservationLog::load(env);
-      } else if (std::filesystem::exists(cached)) {
-        log = mrpb::ObservationLog::load(cached);
-      } else if (auto data = mrpb::bench::mrpbDataDir()) {
-        log = recordLog(*data, cached);
-      } else {
-        error = "MRPB data not found (set MRPB_DATA or MRPB_PARAM_SCALING_OBS)";
-      }
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  why = error;
-  return log ? &*log : nullptr;
+mrpb::bench::Recording recording() {
+  if (const char* env = std::getenv("MRPB_PARAM_SCALING_OBS"); env != nullptr && *env != '\0')
+    return {"user", env, std::nullopt};
+  return mrpb::bench::sceneRecording({"office02", 0});
 }
 
 // The latest global path handed over at or before observation i.
@@ -103,47 +73,73 @@ std::span<const mrpb_pose2> pathBefore(const mrpb::ObservationLog& log, std::siz
   return {};
 }
 
-void replay(benchmark::State& state, const Axis& axis, const std::string& value) {
-  std::string why;
-  const mrpb::ObservationLog* log = observations(why);
-  if (log == nullptr) return state.SkipWithError(why.c_str());
-  std::unique_ptr<mrpb::PlannerInstance> planner;
-  try {
-    planner = std::make_unique<mrpb::PlannerInstance>(registry().get(axis.planner), log->robot());
-    for (const auto& [k, v] : axis.base) planner->setParam(k, v);
-    planner->setParam(axis.key, value);
-  } catch (const std::exception& e) {
-    return state.SkipWithError(e.what());
-  }
-  const std::size_t first = log->size() / 4, last = std::min(log->size(), first + kWindow);
-  double calls = 0.0, failures = 0.0;
+void replay(benchmark::State& state, mrpb::PlannerInstance& planner,
+            const mrpb::ObservationLog& log) {
+  const std::size_t first = log.size() / 4, last = std::min(log.size(), first + kWindow);
+  std::vector<double> seconds;
+  int not_ok = 0;
   for (auto _ : state) {
-    planner->reset(1);
-    planner->setGlobalPath(pathBefore(*log, first));
+    planner.reset(1);
+    planner.setGlobalPath(pathBefore(log, first));
     double total = 0.0;
     for (std::size_t i = first; i < last; ++i) {
-      if (i > first && !log->newGlobalPath(i).empty())
-        planner->setGlobalPath(log->newGlobalPath(i));
+      if (i > first && !log.newGlobalPath(i).empty()) planner.setGlobalPath(log.newGlobalPath(i));
       mrpb_command cmd{};
-      double seconds = 0.0;
-      if (planner->plan(log->observation(i), cmd, seconds) != MRPB_STATUS_OK) ++failures;
-      total += seconds;
+      double s = 0.0;
+      not_ok += planner.plan(log.observation(i), cmd, s) != MRPB_STATUS_OK;
+      benchmark::DoNotOptimize(cmd);
+      seconds.push_back(s);
+      total += s;
     }
-    calls += static_cast<double>(last - first);
     state.SetIterationTime(total / static_cast<double>(last - first));
   }
-  state.counters["not_ok_share"] = calls > 0.0 ? failures / calls : 0.0;
+  state.counters["calls"] = static_cast<double>(seconds.size());
+  state.counters["p50_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.50);
+  state.counters["p95_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.95);
+  state.counters["not_ok_share"] = not_ok / static_cast<double>(seconds.size());
 }
 
-const bool registered = [] {
-  for (const Axis& axis : axes())
-    for (const std::string& value : axis.values)
-      benchmark::RegisterBenchmark(
-          ("param_scaling/" + axis.planner + "/" + axis.key + "=" + value).c_str(),
-          [&axis, value](benchmark::State& s) { replay(s, axis, value); })
-          ->UseManualTime()
-          ->Unit(benchmark::kMillisecond);
-  return true;
-}();
+void registerPoint(const Axis& axis, const std::string& value,
+                   const std::shared_ptr<const mrpb::ObservationLog>& log) {
+  auto run = [axis, value, log](benchmark::State& state) {
+    std::unique_ptr<mrpb::PlannerInstance> planner;
+    try {
+      planner = std::make_unique<mrpb::PlannerInstance>(
+          mrpb::bench::buildPlugins().get(axis.planner), log->robot());
+      for (const auto& [k, v] : axis.base) planner->setParam(k, v);
+      planner->setParam(axis.key, value);
+    } catch (const std::exception& e) {
+      return state.SkipWithError(e.what());
+    }
+    replay(state, *planner, *log);
+  };
+  benchmark::RegisterBenchmark(benchName(axis, value).c_str(), run)
+      ->Iterations(kReplays)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
+// Loads (or records) the observations only when the filter selects one of these benchmarks.
+void registerParamScaling() {
+  const std::vector<Axis> all = axes();
+  const auto selected = [](const Axis& axis) {
+    return std::any_of(axis.values.begin(), axis.values.end(), [&](const std::string& v) {
+      return mrpb::bench::selectedByFilter(benchName(axis, v));
+    });
+  };
+  if (std::none_of(all.begin(), all.end(), selected)) return;
+  std::shared_ptr<const mrpb::ObservationLog> log;
+  try {
+    log = std::make_shared<const mrpb::ObservationLog>(mrpb::bench::loadRecording(recording()));
+    if (log->size() == 0) throw mrpb::Error("param_scaling: the recording has no observations");
+  } catch (const std::exception& e) {
+    mrpb::bench::registerSkipped("param_scaling", e.what());
+    return;
+  }
+  for (const Axis& axis : all)
+    for (const std::string& value : axis.values) registerPoint(axis, value, log);
+}
+
+[[maybe_unused]] const bool kRegistered = mrpb::bench::registerAtStartup(registerParamScaling);
 
 }  // namespace

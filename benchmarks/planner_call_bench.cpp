@@ -7,7 +7,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cmath>
 #include <exception>
 #include <memory>
 #include <string>
@@ -18,19 +17,11 @@
 #include "mrpb/planner_instance.hpp"
 #include "mrpb_scenes.hpp"
 #include "observation_recordings.hpp"
+#include "percentile.hpp"
 
 namespace {
 
 constexpr std::uint64_t kSeed = 1;
-
-// Linear interpolation between order statistics (as the episode metrics' compute_p95).
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 void replayCalls(benchmark::State& state, const std::shared_ptr<mrpb::PlannerType>& type,
                  const mrpb::ObservationLog& log) {
@@ -58,8 +49,8 @@ void replayCalls(benchmark::State& state, const std::shared_ptr<mrpb::PlannerTyp
     seconds.push_back(s);
   }
   state.counters["calls"] = static_cast<double>(seconds.size());
-  state.counters["p50_ms"] = 1e3 * percentile(seconds, 0.50);
-  state.counters["p95_ms"] = 1e3 * percentile(seconds, 0.95);
+  state.counters["p50_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.50);
+  state.counters["p95_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.95);
   state.counters["max_ms"] = 1e3 * *std::max_element(seconds.begin(), seconds.end());
   state.counters["no_command"] = no_command;
   state.counters["errors"] = errors;

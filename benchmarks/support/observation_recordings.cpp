@@ -50,12 +50,13 @@ std::vector<Recording> recordings() {
       if (!entry.empty()) addUserFiles(entry, out);
     return out;
   }
-  for (const SceneRef& scene : defaultScenes()) {
-    const std::string name = sceneName(scene);
-    out.push_back(
-        {name, cacheDir() / "observations" / (name + "_" + kRecordingPlanner + ".obs"), scene});
-  }
+  for (const SceneRef& scene : defaultScenes()) out.push_back(sceneRecording(scene));
   return out;
+}
+
+Recording sceneRecording(const SceneRef& scene) {
+  const std::string name = sceneName(scene);
+  return {name, cacheDir() / "observations" / (name + "_" + kRecordingPlanner + ".obs"), scene};
 }
 
 ObservationLog loadRecording(const Recording& recording) {

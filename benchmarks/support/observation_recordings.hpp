@@ -23,6 +23,9 @@ struct Recording {
 // defaultScenes(), cached under cacheDir()/observations.
 std::vector<Recording> recordings();
 
+// The DWA recording of one MRPB scene, cached under cacheDir()/observations.
+Recording sceneRecording(const SceneRef& scene);
+
 // Loads the recording, running and saving its DWA episode first when the file is missing.
 // Throws mrpb::Error when it cannot (no file and no scene, no MRPB data, no dwa plugin).
 ObservationLog loadRecording(const Recording& recording);
