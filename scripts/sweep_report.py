@@ -9,7 +9,8 @@ Pareto front, best configuration per objective), csv/sweep_<planner>.csv, one pa
 configuration in params/<planner>@<config_id>.yaml (what `mrpb run/suite --params FILE` reads),
 plots/sweep_<planner>_<param>.png (each metric against each swept parameter) and
 plots/sweep_<planner>_front.png. With --bench-json (Google Benchmark JSON of mrpb_bench's
-param_scaling benchmarks) it also plots plan() time against each cost-driving parameter.
+param_scaling benchmarks) it also writes tables/param_scaling.md, csv/param_scaling.csv and
+plots/param_scaling.png: plan() time per call (median and p95) against each cost-driving parameter.
 
 `report.py` calls write() when the database holds a sweep; this file can also run on its own.
 """
@@ -189,7 +190,9 @@ def sweep_tables(out, planner, configs, keys, metrics, objectives, front):
 
 
 def bench_points(bench_json):
-    """{(planner, param): [(value, ms)]} from the param_scaling benchmarks, medians if given."""
+    """{(planner, param): [(value, mean ms, p50 ms, p95 ms)]} from the param_scaling benchmarks:
+    the median aggregates where the run had repetitions, else every run; errored runs left out.
+    The mean per call is the benchmark's time; p50 and p95 (None if absent) are its counters."""
     data = json.load(open(bench_json))
     to_ms = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
     runs = data.get("benchmarks", [])
@@ -201,27 +204,54 @@ def bench_points(bench_json):
         m = re.match(r"param_scaling/([^/]+)/([^/=]+)=([^/_]+)", b.get("run_name", b["name"]))
         if m and b.get("error_occurred") is not True:
             ms = b["real_time"] * to_ms[b.get("time_unit", "ns")]
-            points.setdefault((m.group(1), m.group(2)), []).append((float(m.group(3)), ms))
+            point = (float(m.group(3)), ms, b.get("p50_ms"), b.get("p95_ms"))
+            points.setdefault((m.group(1), m.group(2)), []).append(point)
     return {k: sorted(v) for k, v in sorted(points.items())}
 
 
 def scaling_section(plt, out, bench_json):
+    """A table of every point, and one plot per parameter: plan() time against its value, per
+    planner that has it the median call (solid), the mean (dotted) and the p95 (dashed). The
+    median and p95 show the common and the costly calls of planners that replan now and then
+    (OMPL); the mean is what the benchmark times, and on a loaded machine a few preempted calls
+    can lift it above the p95."""
     points = bench_points(bench_json)
-    header = ["planner", "parameter", "value", "plan() ms"]
-    body = [[p, k, f"{v:g}", fmt(ms)] for (p, k), pts in points.items() for v, ms in pts]
-    sections = [("Compute-time scaling: plan() time per cost-driving parameter", header, body)]
+    header = ["planner", "parameter", "value", "plan() mean ms", "plan() p50 ms", "plan() p95 ms"]
+    body = [[p, k, f"{v:g}", fmt(ms), fmt(p50), fmt(p95)] for (p, k), pts in points.items() for v, ms, p50, p95 in pts]
+    caption = "Compute-time scaling: plan() time per cost-driving parameter"
+    sections = [(caption, header, body)]
+    write_csv(os.path.join(out, "csv", "param_scaling.csv"), header, body)
+    with open(os.path.join(out, "tables", "param_scaling.md"), "w") as f:
+        f.write(f"## {caption}\n\n" + markdown(header, body))
     if plt is None or not points:
         return sections, []
-    cols = min(3, len(points))
-    rows = math.ceil(len(points) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols, 2.8 * rows), squeeze=False)
-    for ax, ((p, k), pts) in zip(axes.flat, points.items()):
-        ax.plot([v for v, _ in pts], [ms for _, ms in pts], "-o", ms=3)
-        ax.set_xlabel(k)
-        ax.set_ylabel("plan() ms")
-        ax.set_title(p, fontsize=9)
-    for ax in list(axes.flat)[len(points):]:
+    planners = list(dict.fromkeys(p for p, _ in points))  # as the benchmark file lists them
+    order = {p: i for i, p in enumerate(planners)}
+    params = sorted({k for _, k in points}, key=lambda k: (min(order[p] for p, q in points if q == k), k))
+    cols = min(3, len(params))
+    rows = math.ceil(len(params) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    colors = {p: plt.cm.tab10(i % 10) for i, p in enumerate(planners)}
+    for ax, key in zip(axes.flat, params):
+        having = [p for p in planners if (p, key) in points]
+        for p in having:
+            pts = points[p, key]
+            xs = [pt[0] for pt in pts]
+            if all(pt[2] is not None for pt in pts):
+                ax.plot(xs, [pt[2] for pt in pts], "-o", ms=4, color=colors[p], label=f"{p} median")
+            ax.plot(xs, [pt[1] for pt in pts], ":x", ms=4, color=colors[p], label=f"{p} mean")
+            if all(pt[3] is not None for pt in pts):
+                ax.plot(xs, [pt[3] for pt in pts], "--", lw=1, color=colors[p], label=f"{p} p95")
+        ax.set_xlabel(key, fontsize=9)
+        ax.set_ylabel("plan() time per call (ms)", fontsize=8)
+        ax.set_ylim(bottom=0)
+        ax.set_title(f"{', '.join(having)}: {key}", fontsize=9)
+        ax.tick_params(labelsize=8)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(params):]:
         ax.axis("off")
+    fig.suptitle("Compute-time scaling: plan() time against each cost-driving parameter", fontsize=11)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plots", "param_scaling.png"), dpi=100)
     plt.close(fig)
