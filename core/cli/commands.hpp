@@ -4,10 +4,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <string>
-#include <utility>
-#include <vector>
-
 namespace mrpb::cli {
 
 void addPluginsCommand(CLI::App& app);
@@ -21,9 +17,5 @@ void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addExportOmplCommand(CLI::App& app);
-
-// Shared by suite and sweep: "a,b,c" without empty items, and --shard K/N.
-std::vector<std::string> splitList(const std::string& text);
-std::pair<int, int> parseShard(const std::string& text);
 
 }  // namespace mrpb::cli

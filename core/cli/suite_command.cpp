@@ -2,7 +2,6 @@
 // into the results database; reruns resume.
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -11,6 +10,7 @@
 #include "mrpb/results_db.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/suite.hpp"
+#include "runner_options.hpp"
 
 namespace mrpb::cli {
 
@@ -18,18 +18,9 @@ namespace {
 
 struct SuiteOptions {
   std::string planners;
-  std::string scenarios = "builtin";
   std::vector<std::string> params;
   std::vector<std::string> params_files;
-  std::vector<std::string> plugin_files;
-  std::vector<std::uint64_t> seeds = {1};
-  std::string db = "mrpb-results.db";
-  std::string name = "suite";
-  std::string shard = "1/1";
-  int jobs = 1;
-  double wall_limit = 600.0;
-  bool track_pedestrians = false;
-  bool quiet = false;
+  RunnerOptions runner{.db = "mrpb-results.db", .name = "suite"};
 };
 
 // "[planner:]rest": the planner prefix is optional when the suite has one planner.
@@ -54,7 +45,6 @@ PlannerConfig& configOf(SuiteDef& def, const std::string& planner, const std::st
 
 SuiteDef suiteDef(const SuiteOptions& o) {
   SuiteDef def;
-  def.name = o.name;
   for (const auto& id : splitList(o.planners)) def.planners.push_back({id, {}});
   if (def.planners.empty())
     throw Error("--planners: expected a comma-separated list of planner ids");
@@ -69,68 +59,20 @@ SuiteDef suiteDef(const SuiteOptions& o) {
     auto [planner, kv] = splitPlannerPrefix(p, def, "--param");
     configOf(def, planner, p).params.push_back(parseParamAssignment(kv));
   }
-  const auto builtin = builtinScenarioDir();
-  for (const auto& spec : splitList(o.scenarios))
-    for (const auto& file : resolveScenarios(spec, builtin)) def.scenarios.push_back(file);
-  if (def.scenarios.empty())
-    throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
-  def.seeds = o.seeds;
-  def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
-  def.db = o.db;
-  def.jobs = o.jobs;
-  std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
-  def.episode_wall_limit = o.wall_limit;
-  def.track_pedestrians = o.track_pedestrians;
-  def.progress = !o.quiet;
+  applyRunnerOptions(o.runner, def);
   return def;
 }
 
 }  // namespace
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-std::pair<int, int> parseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char slash = 0;
-  std::istringstream in(text);
-  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof())
-    throw Error("--shard '" + text + "': expected K/N, e.g. 2/8");
-  return {k, n};
-}
 
 void addSuiteCommand(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
   auto* cmd = app.add_subcommand(
       "suite", "Run every planner on every test of the scenarios, into a results database");
   cmd->add_option("--planners", o->planners, "Comma-separated planner ids")->required();
-  cmd->add_option("--scenarios", o->scenarios, "Comma list of builtin | NAME | FILE | DIR")
-      ->capture_default_str();
   cmd->add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
   cmd->add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
-  cmd->add_option("--plugin", o->plugin_files, "Also load this plugin file")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--seeds", o->seeds, "Comma-separated episode seeds")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--db", o->db, "Results database (SQLite)")->capture_default_str();
-  cmd->add_option("--name", o->name, "Suite name stored with each episode")->capture_default_str();
-  cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--shard", o->shard, "Run only the K-th of N deterministic shards (K/N)")
-      ->capture_default_str();
-  cmd->add_option("--wall-limit", o->wall_limit,
-                  "Wall-clock seconds per episode before it counts as a hang")
-      ->capture_default_str();
-  cmd->add_flag("--track-pedestrians", o->track_pedestrians,
-                "Give planners the pedestrians as moving obstacles");
-  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  addRunnerOptions(*cmd, o->runner);
   cmd->callback([o] {
     const SuiteDef def = suiteDef(*o);
     const SuiteSummary s = runSuite(def);

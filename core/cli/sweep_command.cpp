@@ -13,6 +13,7 @@
 #include "mrpb/scenario.hpp"
 #include "mrpb/suite.hpp"
 #include "mrpb/sweep_design.hpp"
+#include "runner_options.hpp"
 
 namespace mrpb::cli {
 
@@ -20,45 +21,23 @@ namespace {
 
 struct SweepOptions {
   std::string planner;
-  std::string scenarios = "builtin";
   SweepDesignDef design;
   std::vector<std::string> params;
   std::string params_file;
-  std::vector<std::string> plugin_files;
-  std::vector<std::uint64_t> seeds = {1};
-  std::string db = "mrpb-sweep.db";
-  std::string name = "sweep";
-  std::string shard = "1/1";
-  int jobs = 1;
-  double wall_limit = 600.0;
-  bool track_pedestrians = false;
+  RunnerOptions runner{.db = "mrpb-sweep.db", .name = "sweep"};
   bool dry_run = false;
-  bool quiet = false;
 };
 
 std::shared_ptr<PlannerType> plannerType(const SweepOptions& o, PluginRegistry& registry) {
-  for (const auto& f : o.plugin_files) registry.loadFile(f);
+  for (const auto& f : o.runner.plugin_files) registry.loadFile(f);
   registry.loadDirectories(PluginRegistry::defaultSearchPath());
   return registry.get(o.planner);
 }
 
 SuiteDef suiteDef(const SweepOptions& o, const SweepDesign& design) {
   SuiteDef def;
-  def.name = o.name;
   for (const auto& c : design.configs) def.planners.push_back({o.planner, c});
-  for (const auto& spec : splitList(o.scenarios))
-    for (const auto& file : resolveScenarios(spec, builtinScenarioDir()))
-      def.scenarios.push_back(file);
-  if (def.scenarios.empty())
-    throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
-  def.seeds = o.seeds;
-  def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
-  def.db = o.db;
-  def.jobs = o.jobs;
-  std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
-  def.episode_wall_limit = o.wall_limit;
-  def.track_pedestrians = o.track_pedestrians;
-  def.progress = !o.quiet;
+  applyRunnerOptions(o.runner, def);
   return def;
 }
 
@@ -84,8 +63,6 @@ void addSweepCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sweep", "Run a grid, random or Latin-hypercube design of one planner's parameters");
   cmd->add_option("--planner", o->planner, "Planner id (see `mrpb plugins`)")->required();
-  cmd->add_option("--scenarios", o->scenarios, "Comma list of builtin | NAME | FILE | DIR")
-      ->capture_default_str();
   cmd->add_option("--grid", o->design.grid,
                   "key=v1,v2,...: an axis of values (repeatable; axes multiply)");
   cmd->add_option("--range", o->design.ranges,
@@ -99,25 +76,8 @@ void addSweepCommand(CLI::App& app) {
   cmd->add_option("--param", o->params, "key=value set in every configuration (repeatable)");
   cmd->add_option("--params", o->params_file, "YAML file of parameters set in every configuration")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--plugin", o->plugin_files, "Also load this plugin file")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--seeds", o->seeds, "Comma-separated episode seeds")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--db", o->db, "Results database (SQLite)")->capture_default_str();
-  cmd->add_option("--name", o->name, "Suite name stored with each episode")->capture_default_str();
-  cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--shard", o->shard, "Run only the K-th of N deterministic shards (K/N)")
-      ->capture_default_str();
-  cmd->add_option("--wall-limit", o->wall_limit,
-                  "Wall-clock seconds per episode before it counts as a hang")
-      ->capture_default_str();
-  cmd->add_flag("--track-pedestrians", o->track_pedestrians,
-                "Give planners the pedestrians as moving obstacles");
+  addRunnerOptions(*cmd, o->runner);
   cmd->add_flag("--dry-run", o->dry_run, "Print the configurations and their ids; run nothing");
-  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([o] {
     PluginRegistry registry;
     auto type = plannerType(*o, registry);

@@ -1,0 +1,67 @@
+#include "runner_options.hpp"
+
+#include <sstream>
+
+#include "mrpb/error.hpp"
+#include "mrpb/scenario.hpp"
+
+namespace mrpb::cli {
+
+void addRunnerOptions(CLI::App& cmd, RunnerOptions& o) {
+  cmd.add_option("--scenarios", o.scenarios, "Comma list of builtin | NAME | FILE | DIR")
+      ->capture_default_str();
+  cmd.add_option("--plugin", o.plugin_files, "Also load this plugin file")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--seeds", o.seeds, "Comma-separated episode seeds")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd.add_option("--db", o.db, "Results database (SQLite)")->capture_default_str();
+  cmd.add_option("--name", o.name, "Suite name stored with each episode")->capture_default_str();
+  cmd.add_option("--jobs,-j", o.jobs, "Episodes run in parallel")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--shard", o.shard, "Run only the K-th of N deterministic shards (K/N)")
+      ->capture_default_str();
+  cmd.add_option("--wall-limit", o.wall_limit,
+                 "Wall-clock seconds per episode before it counts as a hang")
+      ->capture_default_str();
+  cmd.add_flag("--track-pedestrians", o.track_pedestrians,
+               "Give planners the pedestrians as moving obstacles");
+  cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
+}
+
+void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def) {
+  def.name = o.name;
+  const auto builtin = builtinScenarioDir();
+  for (const auto& spec : splitList(o.scenarios))
+    for (const auto& file : resolveScenarios(spec, builtin)) def.scenarios.push_back(file);
+  if (def.scenarios.empty())
+    throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
+  def.seeds = o.seeds;
+  def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
+  def.db = o.db;
+  def.jobs = o.jobs;
+  std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
+  def.episode_wall_limit = o.wall_limit;
+  def.track_pedestrians = o.track_pedestrians;
+  def.progress = !o.quiet;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::pair<int, int> parseShard(const std::string& text) {
+  int k = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof())
+    throw Error("--shard '" + text + "': expected K/N, e.g. 2/8");
+  return {k, n};
+}
+
+}  // namespace mrpb::cli

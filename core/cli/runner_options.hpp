@@ -1,0 +1,41 @@
+// The options that say which tests a suite runs and how (scenarios, seeds, plugins, database,
+// workers, shard, limits, output), shared by `mrpb suite` and `mrpb sweep`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrpb/suite.hpp"
+
+namespace mrpb::cli {
+
+struct RunnerOptions {
+  std::string db;    // the default differs: mrpb-results.db for suites, mrpb-sweep.db for sweeps
+  std::string name;  // stored with each episode
+  std::string scenarios = "builtin";
+  std::vector<std::string> plugin_files;
+  std::vector<std::uint64_t> seeds = {1};
+  std::string shard = "1/1";
+  int jobs = 1;
+  double wall_limit = 600.0;  // s of wall clock per episode
+  bool track_pedestrians = false;
+  bool quiet = false;
+};
+
+void addRunnerOptions(CLI::App& cmd, RunnerOptions& o);
+
+// Sets everything of `def` but its planners: name, scenarios, seeds, plugins, database, jobs,
+// shard, wall limit, pedestrian tracking and progress. Throws mrpb::Error on a bad --scenarios
+// or --shard.
+void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def);
+
+// "a,b,c" without empty items.
+std::vector<std::string> splitList(const std::string& text);
+// --shard K/N.
+std::pair<int, int> parseShard(const std::string& text);
+
+}  // namespace mrpb::cli
