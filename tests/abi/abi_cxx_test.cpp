@@ -9,25 +9,15 @@ extern "C" size_t mrpb_abi_c_sizeof(int which);
 extern "C" size_t mrpb_abi_cxx17_sizeof(int which);
 
 TEST(Abi, StructLayoutsAgreeBetweenCAndCxx) {
-  EXPECT_EQ(mrpb_abi_c_sizeof(0), sizeof(mrpb_planner_descriptor));
-  EXPECT_EQ(mrpb_abi_c_sizeof(1), sizeof(mrpb_observation));
-  EXPECT_EQ(mrpb_abi_c_sizeof(2), sizeof(mrpb_param_info));
-  EXPECT_EQ(mrpb_abi_c_sizeof(3), sizeof(mrpb_param_value));
-  EXPECT_EQ(mrpb_abi_c_sizeof(4), sizeof(mrpb_robot));
-  EXPECT_EQ(mrpb_abi_c_sizeof(5), sizeof(mrpb_command));
-  EXPECT_EQ(mrpb_abi_c_sizeof(6), sizeof(mrpb_costmap_view));
-  EXPECT_EQ(mrpb_abi_c_sizeof(7), sizeof(mrpb_scan_view));
+#define MRPB_ABI_STRUCT(index, type) EXPECT_EQ(mrpb_abi_c_sizeof(index), sizeof(type)) << #type;
+#include "abi_structs.inc"
+#undef MRPB_ABI_STRUCT
 }
 
 TEST(Abi, StructLayoutsAgreeBetweenCxx17AndCxx20) {
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(0), sizeof(mrpb_planner_descriptor));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(1), sizeof(mrpb_observation));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(2), sizeof(mrpb_param_info));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(3), sizeof(mrpb_param_value));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(4), sizeof(mrpb_robot));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(5), sizeof(mrpb_command));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(6), sizeof(mrpb_costmap_view));
-  EXPECT_EQ(mrpb_abi_cxx17_sizeof(7), sizeof(mrpb_scan_view));
+#define MRPB_ABI_STRUCT(index, type) EXPECT_EQ(mrpb_abi_cxx17_sizeof(index), sizeof(type)) << #type;
+#include "abi_structs.inc"
+#undef MRPB_ABI_STRUCT
   EXPECT_EQ(mrpb_abi_cxx17_sizeof(99), sizeof(mrpb_robot));  // mrpb_robot_default() as C++17
 }
 
