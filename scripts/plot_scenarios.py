@@ -14,28 +14,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from pgm import read_pgm  # noqa: E402
 
 
 def read_map(path):
     with open(path) as f:
         meta = yaml.safe_load(f)
     image = os.path.join(os.path.dirname(path), meta["image"])
-    with open(image, "rb") as f:
-        data = f.read()
-    fields, pos = [], 0
-    while len(fields) < 4:  # P5 width height maxval, with comments
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    w, h = int(fields[1]), int(fields[2])
-    pixels = np.frombuffer(data[pos + 1:pos + 1 + w * h], dtype=np.uint8).reshape(h, w)
+    pixels = read_pgm(image)
+    h, w = pixels.shape
     res = meta["resolution"]
     x0, y0 = meta["origin"][0], meta["origin"][1]
     return pixels, (x0, x0 + w * res, y0, y0 + h * res)

@@ -199,27 +199,13 @@ def calls_of(con, episode_id):
 
 
 def read_map(maps, scenario):
-    import numpy as np
+    from pgm import read_pgm  # needs numpy, as the plots do
     meta_file = os.path.join(maps, scenario + ".json")
     if not maps or not os.path.exists(meta_file):
         return None
     meta = json.load(open(meta_file))
-    with open(os.path.join(maps, scenario + ".pgm"), "rb") as f:
-        data = f.read()
-    tokens, pos = [], 0
-    while len(tokens) < 4:  # P5 width height maxval, skipping comments
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        tokens.append(data[pos:end])
-        pos = end
-    w, h = int(tokens[1]), int(tokens[2])
-    img = np.frombuffer(data[pos + 1:pos + 1 + w * h], dtype=np.uint8).reshape(h, w)
+    img = read_pgm(os.path.join(maps, scenario + ".pgm"))
+    h, w = img.shape
     extent = [meta["origin_x"], meta["origin_x"] + w * meta["resolution"],
               meta["origin_y"], meta["origin_y"] + h * meta["resolution"]]
     return img, extent
