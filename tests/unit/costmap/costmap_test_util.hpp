@@ -10,21 +10,11 @@
 #include "mrpb/costmap.hpp"
 #include "mrpb/grid.hpp"
 #include "mrpb/laser_scan.hpp"
+#include "synthetic_grids.hpp"
 
 namespace mrpb::testing {
 
 inline constexpr float kNoReturn = std::numeric_limits<float>::infinity();
-
-inline OccupancyGrid makeMap(int width, int height, double resolution, std::int8_t fill,
-                             double origin_x = 0.0, double origin_y = 0.0) {
-  GridInfo info;
-  info.width = width;
-  info.height = height;
-  info.resolution = resolution;
-  info.origin_x = origin_x;
-  info.origin_y = origin_y;
-  return OccupancyGrid(info, fill);
-}
 
 // Beams at the given angles (rad, relative to the sensor heading) with the given ranges.
 // angle_increment 0 repeats one angle, which lets two beams share a ray.

@@ -15,17 +15,12 @@
 
 #include "mrpb/geometry.hpp"
 #include "mrpb/grid.hpp"
+#include "synthetic_grids.hpp"
 
 namespace mrpb::testing {
 
 inline CostGrid freeGrid(int w, int h, double res, double ox = 0.0, double oy = 0.0) {
-  GridInfo info;
-  info.width = w;
-  info.height = h;
-  info.resolution = res;
-  info.origin_x = ox;
-  info.origin_y = oy;
-  return CostGrid(info, kCostFree);
+  return CostGrid(gridInfo(w, h, res, ox, oy), kCostFree);
 }
 
 // Cells [x0, x1) x [y0, y1), clipped to the grid.

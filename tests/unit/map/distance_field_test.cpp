@@ -9,6 +9,7 @@
 
 #include "mrpb/map_io.hpp"
 #include "mrpb_test_data.hpp"
+#include "synthetic_grids.hpp"
 
 namespace mrpb {
 namespace {
@@ -71,13 +72,7 @@ TEST(SquaredDistanceTransform, SingleObstacleGivesSquaredOffsets) {
 }
 
 OccupancyGrid wallMap(int width, int height, double res) {
-  GridInfo info;
-  info.width = width;
-  info.height = height;
-  info.resolution = res;
-  info.origin_x = -1.25;
-  info.origin_y = 2.0;
-  OccupancyGrid map(info, kOccupancyFree);
+  OccupancyGrid map = testing::makeMap(width, height, res, kOccupancyFree, -1.25, 2.0);
   for (int my = 0; my < height; ++my) map.at(0, my) = kOccupancyOccupied;
   return map;
 }

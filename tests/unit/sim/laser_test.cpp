@@ -131,7 +131,7 @@ TEST(Laser, NothingWithinRangeMaxIsPlusInfinity) {
 
 TEST(Laser, LongRaysAcrossMoreThan255FreeCells) {
   // 32 x 1.2 m corridor of 4 cm cells, a wall at x = 28 m; the free squares saturate at 255.
-  OccupancyGrid g = testing::freeGrid(800, 30, 0.04, 0.0, 0.0);
+  OccupancyGrid g = testing::makeMap(800, 30, 0.04, kOccupancyFree);
   for (int y = 0; y < 30; ++y) g.at(700, y) = kOccupancyOccupied;
   const LaserScan s = scanOf(Laser({}, g), {0.5, 0.6, 0.0});
   EXPECT_NEAR(s.ranges[kAhead], 27.5, kRangeTol);

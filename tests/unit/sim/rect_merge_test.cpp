@@ -32,7 +32,7 @@ void expectExactPartition(const OccupancyGrid& grid, const std::vector<CellRect>
 }
 
 TEST(MergeObstacleCells, LShapeIsTwoRectangles) {
-  OccupancyGrid g = testing::freeGrid(5, 4, 0.1, 0.0, 0.0);
+  OccupancyGrid g = testing::makeMap(5, 4, 0.1, kOccupancyFree);
   for (int x = 1; x <= 3; ++x) g.at(x, 1) = kOccupancyOccupied;
   for (int y = 2; y <= 3; ++y) g.at(1, y) = kOccupancyOccupied;
   const auto rects = mergeObstacleCells(g);
@@ -48,7 +48,7 @@ TEST(MergeObstacleCells, LShapeIsTwoRectangles) {
 }
 
 TEST(MergeObstacleCells, SolidBlockIsOneRectangle) {
-  OccupancyGrid g = testing::freeGrid(6, 6, 0.1, 0.0, 0.0);
+  OccupancyGrid g = testing::makeMap(6, 6, 0.1, kOccupancyFree);
   for (int y = 2; y < 5; ++y) {
     for (int x = 1; x < 5; ++x) g.at(x, y) = kOccupancyOccupied;
   }

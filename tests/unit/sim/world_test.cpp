@@ -16,7 +16,7 @@ constexpr double kFloatTol = 2e-5;
 // 10 x 10 m of free floor centred on the origin, 5 cm cells.
 WorldDef openFloor() {
   WorldDef d;
-  d.truth = testing::freeGrid(200, 200, 0.05, -5.0, -5.0);
+  d.truth = testing::makeMap(200, 200, 0.05, kOccupancyFree, -5.0, -5.0);
   return d;
 }
 
