@@ -57,6 +57,9 @@ struct EpisodeDef {
   double sim_step = 0.01;             // s, world step
   double control_period = 0.2;        // s between plan() calls
   double replan_period = 1.0;         // s between global plans
+  // s between global costmap updates; MRPB's global costmap runs at update_frequency 1 Hz, so
+  // it integrates one scan in five of the local costmap's.
+  double global_costmap_period = 1.0;
   double time_limit = 0.0;            // s; 0 = 4 x shortest path / max speed + 30 s
   double no_progress_timeout = 15.0;  // s
   double goal_xy_tolerance = 0.2;     // m

@@ -160,7 +160,10 @@ class EpisodeRunner {
     if (t >= result_.time_limit) return finish(Outcome::kTimeout, "time limit reached");
     laser_.scan(pose, world_.pedestrianStates(), scan_);
     local_.update(pose, &scan_);
-    global_.update(pose, &scan_);
+    if (t >= next_global_update_) {
+      next_global_update_ = t + def_.global_costmap_period - 1e-9;
+      global_.update(pose, &scan_);
+    }
     bool new_path = false;
     if (t >= next_replan_) {
       next_replan_ = t + def_.replan_period - 1e-9;
@@ -328,6 +331,7 @@ class EpisodeRunner {
   std::vector<mrpb_moving_obstacle> moving_;
   std::vector<double> stat_values_;
   double next_replan_ = 0.0;
+  double next_global_update_ = 0.0;
   double best_remaining_ = kInf;
   double last_progress_time_ = 0.0;
   bool done_ = false;
