@@ -13,6 +13,7 @@
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb_test_data.hpp"
+#include "synthetic_grids.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -123,6 +124,32 @@ TEST_F(ClosedLoop, StandingStillEndsAsNoProgress) {
   const mrpb::EpisodeResult r = run(corridor(), "forward_cxx", {{"speed", "0.0"}});
   EXPECT_EQ(r.outcome, mrpb::Outcome::kNoProgress);
   EXPECT_NEAR(r.log.back().t, 15.0, 0.21);
+}
+
+// A 16 x 10 m room whose middle band is unknown in the prior; the truth has a wall across it
+// with a gap at the bottom. The straight plan runs into the wall; the plan that goes round it is
+// 8 m longer and takes longer than the 15 s progress window to get back below the first one.
+mrpb::EpisodeDef hiddenWallEpisode() {
+  mrpb::EpisodeDef def;
+  def.truth = mrpb::testing::makeMap(160, 100, 0.1, mrpb::kOccupancyFree);
+  def.prior = def.truth;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 160; ++x) {
+      const bool border = x == 0 || y == 0 || x == 159 || y == 99;
+      if (border) def.truth.at(x, y) = def.prior.at(x, y) = mrpb::kOccupancyOccupied;
+      if (y >= 15 && (x == 80 || x == 81)) def.truth.at(x, y) = mrpb::kOccupancyOccupied;
+      if (!border && x >= 50 && x < 110) def.prior.at(x, y) = mrpb::kOccupancyUnknown;
+    }
+  }
+  def.start = {1.0, 8.0, 0.0};
+  def.goal = {15.0, 8.0, 0.0};
+  return def;
+}
+
+TEST_F(ClosedLoop, ARouteThatGrowsWhenAWallIsSeenIsNotALackOfProgress) {
+  const mrpb::EpisodeResult r = run(hiddenWallEpisode(), "pure_pursuit_c");
+  EXPECT_EQ(r.outcome, mrpb::Outcome::kSuccess) << r.detail;
+  EXPECT_GT(r.metrics.S, 20.0);  // it went round the wall
 }
 
 TEST_F(ClosedLoop, TheTimeLimitEndsAnEpisode) {

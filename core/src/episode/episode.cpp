@@ -183,15 +183,26 @@ class EpisodeRunner {
     std::vector<Pose2> path;
     if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty())
       return false;
+    const double before = remainingLength();
     plan_ = std::move(path);
     nearest_ = 0;
     prunePath(pose);
+    forgiveLongerRoute(before, remainingLength());
     fillPrunedView();
     if (planner_.setGlobalPath(pruned_c_) == MRPB_STATUS_ERROR) {
       finish(Outcome::kPlannerError, "set_global_path() failed: " + planner_.lastError());
       return false;
     }
     return true;
+  }
+
+  // A new plan that makes the route longer (a wall seen in unknown space, a pedestrian in the
+  // way) raises the best length so far by as much: what the stack learns does not cost the robot
+  // progress. A robot backing up on the same route gains nothing from it, and a shorter route
+  // counts as progress, so a robot wavering between two routes is given time to choose one.
+  void forgiveLongerRoute(double before, double after) {
+    if (std::isfinite(before) && std::isfinite(best_remaining_) && after > before)
+      best_remaining_ += after - before;
   }
 
   // Moves `nearest_` to the plan pose closest to the robot, searching a bounded stretch ahead so
@@ -212,10 +223,15 @@ class EpisodeRunner {
     for (std::size_t i = nearest_; i < plan_.size(); ++i) pruned_c_.push_back(toC(plan_[i]));
   }
 
-  void trackProgress(double t) {
-    if (plan_.empty()) return;
+  // The length left on the plan from the robot (infinite without a plan).
+  double remainingLength() const {
+    if (plan_.empty()) return kInf;
     std::span<const Pose2> rest(plan_.begin() + static_cast<std::ptrdiff_t>(nearest_), plan_.end());
-    double remaining = pathLength(rest) + distance(world_.robotPose(), rest.front());
+    return pathLength(rest) + distance(world_.robotPose(), rest.front());
+  }
+
+  void trackProgress(double t) {
+    const double remaining = remainingLength();
     if (remaining < best_remaining_ - kProgressMargin) {
       best_remaining_ = remaining;
       last_progress_time_ = t;
