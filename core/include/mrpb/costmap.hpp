@@ -6,7 +6,9 @@
 // transform, so costs equal costmap_2d's, which may sit slightly below C(exact distance).
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "mrpb/geometry.hpp"
 #include "mrpb/grid.hpp"
@@ -33,6 +35,15 @@ struct CostmapDef {
 
   double obstacle_range = 3.0;     // m, returns closer than this are marked lethal
   double raytrace_range = 4.0;     // m, rays clear free space up to this length
+  // How rays clear the cells the obstacle layer marked. kEveryCell is costmap_2d's: a ray clears
+  // every cell it crosses, so rays grazing a wall erase its cells. kThroughHit keeps that where
+  // the static map is known (the static layer holds those walls), but where it is unknown a
+  // marked cell clears only when a ray passes within a quarter cell of the return that marked
+  // it and goes on for at least through_hit_beyond: evidence that the point itself is free.
+  // Walls learnt in unknown space then stay (docs/architecture.md). Fixed costmaps only.
+  enum class Clearing { kEveryCell, kThroughHit };
+  Clearing clearing = Clearing::kEveryCell;
+  double through_hit_beyond = 0.5;  // m
   bool footprint_clearing = true;  // the robot's own footprint is cleared in the obstacle layer
 
   // Circular robot, approximated as costmap_2d does: a 16-gon of robot_radius, each vertex
@@ -46,7 +57,8 @@ struct CostmapDef {
 
   // MRPB's local costmap: rolling 5.5 x 5.5 m at 0.05 m, static + obstacle, no inflation.
   static CostmapDef local();
-  // MRPB's global costmap: static + obstacle + inflation over the whole prior map.
+  // MRPB's global costmap: static + obstacle + inflation over the whole prior map, cleared
+  // through hits so that walls learnt in unknown space stay (docs/architecture.md).
   static CostmapDef global();
 };
 
@@ -81,6 +93,7 @@ class LayeredCostmap {
 
  private:
   struct Layers;
+  std::vector<std::uint8_t> cellsUnknownInPrior() const;
 
   CostmapDef def_;
   CostGrid master_;

@@ -1,5 +1,6 @@
 // The master grid and the update cycle of costmap_2d's LayeredCostmap: recentre a rolling
 // window, collect the layers' bounds, reset that box, then static, obstacle and inflation.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -35,6 +36,7 @@ CostmapDef CostmapDef::local() {
 CostmapDef CostmapDef::global() {
   CostmapDef def;
   def.rolling_window = false;
+  def.clearing = Clearing::kThroughHit;
   return def;
 }
 
@@ -58,6 +60,9 @@ void validate(const CostmapDef& def, const OccupancyGrid* map) {
           def.lethal_threshold);
   require(def.obstacle_range >= 0.0, "obstacle_range", ">= 0", def.obstacle_range);
   require(def.raytrace_range >= 0.0, "raytrace_range", ">= 0", def.raytrace_range);
+  require(def.through_hit_beyond >= 0.0, "through_hit_beyond", ">= 0", def.through_hit_beyond);
+  if (def.rolling_window && def.clearing == CostmapDef::Clearing::kThroughHit)
+    throw Error("CostmapDef.clearing: kThroughHit needs a fixed costmap, not a rolling window");
   require(def.robot_radius > 0.0, "robot_radius", "> 0", def.robot_radius);
   require(def.footprint_padding >= 0.0, "footprint_padding", ">= 0", def.footprint_padding);
   require(def.inflation_radius >= 0.0, "inflation_radius", ">= 0", def.inflation_radius);
@@ -107,8 +112,24 @@ LayeredCostmap::LayeredCostmap(const CostmapDef& def, const OccupancyGrid* stati
       costmap::paddedCircleFootprint(def.robot_radius, def.footprint_padding);
   inscribed_radius_ = costmap::inscribedRadius(footprint);
   if (def.static_layer) layers_->static_layer.emplace(def, *static_map);
-  if (def.obstacle_layer) layers_->obstacle_layer.emplace(def, master_.info, footprint);
+  if (def.obstacle_layer) {
+    layers_->obstacle_layer.emplace(def, master_.info, footprint);
+    if (def.clearing == CostmapDef::Clearing::kThroughHit)
+      layers_->obstacle_layer->rememberHitsIn(cellsUnknownInPrior());
+  }
   if (def.inflation_layer) layers_->inflation_layer.emplace(def, inscribed_radius_);
+}
+
+// Where the static layer leaves the master grid unknown (all of it without a static layer):
+// there only the obstacle layer can hold a wall.
+std::vector<std::uint8_t> LayeredCostmap::cellsUnknownInPrior() const {
+  CostGrid prior(master_.info, kCostUnknown);
+  if (layers_->static_layer)
+    layers_->static_layer->updateCosts(prior, {0, 0, prior.info.width, prior.info.height});
+  std::vector<std::uint8_t> unknown(prior.data.size());
+  std::transform(prior.data.begin(), prior.data.end(), unknown.begin(),
+                 [](std::uint8_t c) { return c == kCostUnknown ? 1 : 0; });
+  return unknown;
 }
 
 LayeredCostmap::~LayeredCostmap() = default;

@@ -43,6 +43,11 @@ ObstacleLayer::ObstacleLayer(const CostmapDef& def, const GridInfo& master_info,
   grid_ = CostGrid(master_info, default_value_);
 }
 
+void ObstacleLayer::rememberHitsIn(std::vector<std::uint8_t> cells) {
+  remembers_ = std::move(cells);
+  hits_.assign(remembers_.size(), Vec2{});
+}
+
 void ObstacleLayer::updateBounds(const Pose2& robot, const LaserScan* scan, WorldBounds& bounds) {
   if (def_.rolling_window) {
     scrollTo(grid_, robot.x - rollingSizeX(grid_.info) / 2, robot.y - rollingSizeY(grid_.info) / 2,
@@ -96,12 +101,20 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
   const int max_cells = cellDistance(def_.raytrace_range, info.resolution);
   const double range_sq = def_.raytrace_range * def_.raytrace_range;
   std::uint8_t* cells = grid_.data.data();
-  auto clear = [cells](int index) { cells[index] = kCostFree; };
+  const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
+  Vec2 end;
+  auto clear = [&](int index) {
+    if (remembers != nullptr && remembers[index] && cells[index] == kCostLethal &&
+        !seesThroughHit(index, origin, end))
+      return;
+    cells[index] = kCostFree;
+  };
   for (const Vec2& p : points_) {
     const Vec2 w = clipToMap(origin, p, info);
     int x1 = 0;
     int y1 = 0;
     if (!worldToMap(info, w.x, w.y, x1, y1)) continue;
+    end = w;
     raytraceLine(clear, x0, y0, x1, y1, info.width, max_cells);
     // The bounds grow by the ray end, truncated to the raytrace range.
     const double dx = w.x - origin.x;
@@ -116,6 +129,22 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
   }
 }
 
+bool ObstacleLayer::seesThroughHit(int index, const Vec2& origin, const Vec2& end) const {
+  const Vec2 hit = hits_[static_cast<std::size_t>(index)];
+  const double ux = end.x - origin.x;
+  const double uy = end.y - origin.y;
+  const double hx = hit.x - origin.x;
+  const double hy = hit.y - origin.y;
+  const double length_sq = ux * ux + uy * uy;
+  const double along = hx * ux + hy * uy;  // |u| times the hit's distance along the ray
+  if (along < 0.0 || length_sq <= 0.0) return false;
+  const double length = std::sqrt(length_sq);
+  if (length - along / length < def_.through_hit_beyond) return false;
+  const double across = (hx * uy - hy * ux) / length;
+  const double tolerance = 0.25 * grid_.info.resolution;
+  return across * across <= tolerance * tolerance;
+}
+
 void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
   const double range_sq = def_.obstacle_range * def_.obstacle_range;
   for (const Vec2& p : points_) {
@@ -126,6 +155,7 @@ void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
     int my = 0;
     if (!worldToMap(grid_.info, p.x, p.y, mx, my)) continue;
     grid_.at(mx, my) = kCostLethal;
+    if (!hits_.empty()) hits_[grid_.info.index(mx, my)] = p;  // harmless where not remembered
     bounds.touch(p.x, p.y);
   }
 }

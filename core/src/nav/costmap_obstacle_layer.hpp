@@ -1,5 +1,6 @@
 // costmap_2d's obstacle layer for one laser: a persistent grid that scans clear by raytracing
-// and mark at their returns, merged into the master grid with max (updateWithMax).
+// and mark at their returns, merged into the master grid with max (updateWithMax). Cells given
+// to rememberHitsIn keep the return that marked them and clear only through it (kThroughHit).
 #pragma once
 
 #include <vector>
@@ -16,6 +17,9 @@ class ObstacleLayer {
   // The layer grid takes the master grid's geometry; unknown cells hold the default value.
   ObstacleLayer(const CostmapDef& def, const GridInfo& master_info, Polygon footprint);
 
+  // The cells (1 per master cell) whose marks clear only through their return.
+  void rememberHitsIn(std::vector<std::uint8_t> cells);
+
   void updateBounds(const Pose2& robot, const LaserScan* scan, WorldBounds& bounds);
   void updateCosts(CostGrid& master, const CellBox& box);
 
@@ -24,6 +28,8 @@ class ObstacleLayer {
   // becomes a point just inside range_max so that it only clears (inf_is_valid).
   void projectScan(const LaserScan& scan);
   void raytraceFreespace(const Vec2& origin, WorldBounds& bounds);
+  // Whether the ray origin -> end shows the marked cell's return point to be free.
+  bool seesThroughHit(int index, const Vec2& origin, const Vec2& end) const;
   void markReturns(const Vec2& origin, WorldBounds& bounds);
 
   CostmapDef def_;
@@ -32,6 +38,8 @@ class ObstacleLayer {
   Polygon footprint_;
   Polygon placed_footprint_;
   std::vector<Vec2> points_;
+  std::vector<std::uint8_t> remembers_;  // cells cleared only through their hit
+  std::vector<Vec2> hits_;                // the return that last marked each such cell
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   double beam_angle_min_ = 0.0;

@@ -98,13 +98,15 @@ INSTANTIATE_TEST_SUITE_P(IpoptStatic, TebOnMrpb,
                                            Case{"teb_ipopt", "room02", 3}),
                          caseName);
 
-// Disabled: both planners end as no_progress on all six tests because the global plan keeps
-// switching between routes through walls the global costmap has lost (see docs/planners/teb.md).
-// Run with --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_PartiallyUnknown, TebOnMrpb,
-                         ::testing::ValuesIn(everyTest("teb_nlopt",
-                                                       {{"office02_partially_unknown", 3},
-                                                        {"shopping_mall_partially_unknown", 3}})),
+// Partially unknown: every test with teb_nlopt, two with teb_ipopt. They pass since the global
+// costmap keeps walls it learns in unknown space and progress is measured on the current route.
+const std::vector<ScenarioTests> kPartiallyUnknown = {{"office02_partially_unknown", 3},
+                                                      {"shopping_mall_partially_unknown", 3}};
+INSTANTIATE_TEST_SUITE_P(NloptPartiallyUnknown, TebOnMrpb,
+                         ::testing::ValuesIn(everyTest("teb_nlopt", kPartiallyUnknown)), caseName);
+INSTANTIATE_TEST_SUITE_P(IpoptPartiallyUnknown, TebOnMrpb,
+                         ::testing::Values(Case{"teb_ipopt", "office02_partially_unknown", 1},
+                                           Case{"teb_ipopt", "shopping_mall_partially_unknown", 3}),
                          caseName);
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "costmap_test_util.hpp"
 #include "mrpb/costmap.hpp"
+#include "mrpb/error.hpp"
 
 namespace mrpb {
 namespace {
@@ -18,11 +19,25 @@ using testing::oneBeam;
 
 class CostmapObstacle : public ::testing::Test {
  protected:
-  LayeredCostmap make(bool footprint_clearing = true) {
+  // costmap_2d's clearing unless asked otherwise.
+  LayeredCostmap make(bool footprint_clearing = true,
+                      CostmapDef::Clearing clearing = CostmapDef::Clearing::kEveryCell) {
     CostmapDef def = CostmapDef::global();
     def.inflation_layer = false;
     def.footprint_clearing = footprint_clearing;
+    def.clearing = clearing;
     return LayeredCostmap(def, &map_);
+  }
+  LayeredCostmap makeThroughHit() { return make(true, CostmapDef::Clearing::kThroughHit); }
+
+  // A return 0.5 m ahead (cell 30), then a beam 0.03 rad off it to 2 m: its Bresenham line
+  // still crosses cell 30, but 1.5 cm from the first return (more than a quarter cell).
+  void markThenGraze(LayeredCostmap& c) const {
+    const LaserScan hit = oneBeam(robot_, 0.0, 0.5f);
+    c.update(robot_, &hit);
+    ASSERT_EQ(row20(c, 30), kCostLethal);
+    const LaserScan graze = oneBeam(robot_, 0.03, 2.0f);
+    c.update(robot_, &graze);
   }
   std::uint8_t row20(const LayeredCostmap& c, int x) const { return c.grid().at(x, 20); }
 
@@ -151,6 +166,45 @@ TEST_F(CostmapObstacle, ObstaclesAddToStaticCostsAndClearingKeepsStaticWalls) {
   EXPECT_EQ(row20(c, 40), kCostFree);
   EXPECT_EQ(row20(c, 50), kCostLethal);
   EXPECT_EQ(row20(c, 60), kCostLethal);
+}
+
+TEST_F(CostmapObstacle, EveryCellClearingErasesAMarkAGrazingRayCrosses) {
+  LayeredCostmap c = make();
+  markThenGraze(c);
+  EXPECT_EQ(row20(c, 30), kCostFree);
+}
+
+TEST_F(CostmapObstacle, ThroughHitKeepsAMarkAGrazingRayCrosses) {
+  LayeredCostmap c = makeThroughHit();
+  markThenGraze(c);
+  EXPECT_EQ(row20(c, 30), kCostLethal);
+  EXPECT_EQ(row20(c, 25), kCostFree);  // unmarked cells on the ray still clear
+}
+
+TEST_F(CostmapObstacle, ThroughHitClearsAMarkARayPassesThroughAndBeyond) {
+  LayeredCostmap c = makeThroughHit();
+  const LaserScan near = oneBeam(robot_, 0.0, 1.0f);
+  c.update(robot_, &near);
+  const LaserScan just_past = oneBeam(robot_, 0.0, 1.3f);  // 0.3 m beyond: not enough
+  c.update(robot_, &just_past);
+  EXPECT_EQ(row20(c, 40), kCostLethal);
+  const LaserScan far = oneBeam(robot_, 0.0, 2.0f);  // 1 m beyond: the point is free
+  c.update(robot_, &far);
+  EXPECT_EQ(row20(c, 40), kCostFree);
+  EXPECT_EQ(row20(c, 60), kCostLethal);
+}
+
+TEST_F(CostmapObstacle, ThroughHitClearsEveryCellWhereThePriorIsKnown) {
+  map_ = makeMap(100, 100, 0.05, kOccupancyFree);
+  LayeredCostmap c = makeThroughHit();
+  markThenGraze(c);
+  EXPECT_EQ(row20(c, 30), kCostFree);
+}
+
+TEST_F(CostmapObstacle, ThroughHitNeedsAFixedCostmap) {
+  CostmapDef def = CostmapDef::local();
+  def.clearing = CostmapDef::Clearing::kThroughHit;
+  EXPECT_THROW(LayeredCostmap(def, &map_), Error);
 }
 
 }  // namespace
