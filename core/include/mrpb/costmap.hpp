@@ -35,6 +35,7 @@ struct CostmapDef {
 
   double obstacle_range = 3.0;     // m, returns closer than this are marked lethal
   double raytrace_range = 4.0;     // m, rays clear free space up to this length
+  bool footprint_clearing = true;  // the robot's own footprint is cleared in the obstacle layer
   // How rays clear the cells the obstacle layer marked. kEveryCell is costmap_2d's: a ray clears
   // every cell it crosses, so rays grazing a wall erase its cells. kThroughHit keeps that where
   // the static map is known (the static layer holds those walls), but where it is unknown a
@@ -44,7 +45,6 @@ struct CostmapDef {
   enum class Clearing { kEveryCell, kThroughHit };
   Clearing clearing = Clearing::kEveryCell;
   double through_hit_beyond = 0.5;  // m
-  bool footprint_clearing = true;  // the robot's own footprint is cleared in the obstacle layer
 
   // Circular robot, approximated as costmap_2d does: a 16-gon of robot_radius, each vertex
   // pushed out by footprint_padding per axis. The inscribed radius is that polygon's.

@@ -54,16 +54,14 @@ struct EpisodeDef {
   GlobalPlannerDef global_planner;
   MetricsDef metrics;
 
-  double sim_step = 0.01;             // s, world step
-  double control_period = 0.2;        // s between plan() calls
-  double replan_period = 1.0;         // s between global plans
-  // s between global costmap updates; MRPB's global costmap runs at update_frequency 1 Hz, so
-  // it integrates one scan in five of the local costmap's.
-  double global_costmap_period = 1.0;
-  double time_limit = 0.0;            // s; 0 = 4 x shortest path / max speed + 30 s
-  double no_progress_timeout = 15.0;  // s
-  double goal_xy_tolerance = 0.2;     // m
-  double goal_yaw_tolerance = 0.1;    // rad
+  double sim_step = 0.01;              // s, world step
+  double control_period = 0.2;         // s between plan() calls
+  double replan_period = 1.0;          // s between global plans
+  double global_costmap_period = 1.0;  // s between global costmap updates (MRPB: 1 Hz)
+  double time_limit = 0.0;             // s; 0 = 4 x shortest path / max speed + 30 s
+  double no_progress_timeout = 15.0;   // s
+  double goal_xy_tolerance = 0.2;      // m
+  double goal_yaw_tolerance = 0.1;     // rad
   // Hand the planner the pedestrians' true discs and velocities as moving obstacles. Off by
   // default, as in MRPB, where planners saw pedestrians only through the laser.
   bool track_pedestrians = false;

@@ -39,7 +39,7 @@ class ObstacleLayer {
   Polygon placed_footprint_;
   std::vector<Vec2> points_;
   std::vector<std::uint8_t> remembers_;  // cells cleared only through their hit
-  std::vector<Vec2> hits_;                // the return that last marked each such cell
+  std::vector<Vec2> hits_;               // the return that last marked each such cell
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   double beam_angle_min_ = 0.0;
