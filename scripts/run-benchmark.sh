@@ -2,7 +2,7 @@
 # Sets up, builds and runs the main job: every shipped planner on every test of the built-in
 # scenarios (results/builtin.db, resumable), then the report; its index.html is printed last.
 # Extra arguments go to `mrpb suite` (e.g. --seeds 1,2,3). An episode that takes more than 120 s
-# of wall time counts as a hang (ompl_geometric can wait forever on an invalid goal: issue 7).
+# of wall time counts as a hang, so a plugin that never returns costs two minutes, not the suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
