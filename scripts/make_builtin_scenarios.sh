@@ -18,10 +18,10 @@ gen house --seed 12 --width 11 --height 9 --name house_b --out $out/house_b.yaml
 gen uturn --seed 2 --name uturn --out $out/uturn.yaml --map $out/maps/uturn.yaml
 gen acute --seed 4 --name acute_turn --out $out/acute_turn.yaml --map $out/maps/acute_turn.yaml
 # 13.0 x 7.7 m unknown in the middle of the prior, as MRPB's partially unknown office.
-gen office --seed 7 --resolution 0.1 --name office_partially_unknown --unknown=-6.5,-3.85,6.5,3.85 \
+gen office --seed 7 --resolution 0.1 --name office_partially_unknown --unknown=-6.5,-3.85,6.5,3.85 --detour 1.4 \
   --out $out/office_partially_unknown.yaml --map $out/maps/office.yaml
 gen mall --seed 3 --resolution 0.1 --width 30 --height 30 --name mall_partially_unknown \
-  --unknown=-6.5,-3.85,6.5,3.85 --out $out/mall_partially_unknown.yaml --map $out/maps/mall.yaml
+  --unknown=-6.5,-3.85,6.5,3.85 --detour 1.4 --out $out/mall_partially_unknown.yaml --map $out/maps/mall.yaml
 gen office --seed 7 --resolution 0.1 --name office_dynamic --people 2 --out $out/office_dynamic.yaml --map $out/maps/office.yaml
 gen mall --seed 3 --resolution 0.1 --width 30 --height 30 --name mall_dynamic --people 2 \
   --out $out/mall_dynamic.yaml --map $out/maps/mall.yaml

@@ -47,6 +47,10 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_option("--tests", opt->def.tests, "Number of start/goal tests")->capture_default_str();
   cmd->add_option("--people", opt->def.people, "People walking along the corridors (dynamic)");
   cmd->add_option("--unknown", opt->unknown, "x0,y0,x1,y1: unknown in the prior (repeatable)");
+  cmd->add_option("--detour", opt->def.min_detour,
+                  "With --unknown: each random test's true route is at least this many times its "
+                  "route through the unknown area taken as free")
+      ->capture_default_str();
   cmd->add_option("--robot-radius", opt->def.robot_radius,
                   "Robot radius the tests are made for (m)")
       ->capture_default_str();

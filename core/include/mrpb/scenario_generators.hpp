@@ -15,13 +15,16 @@ namespace mrpb {
 
 struct GenerateDef {
   std::uint64_t seed = 1;
-  std::string name;            // scenario name; empty: the kind
-  double resolution = 0.05;    // m per cell of the generated map
-  double width = 0.0;          // m; 0: the kind's default size
-  double height = 0.0;         // m
-  int tests = 3;               // start/goal pairs, each connected for the robot below
-  int people = 0;              // people walking along the corridors (makes the scenario dynamic)
-  std::vector<Rect> unknown;   // rectangles unknown in the prior (makes it partially unknown)
+  std::string name;           // scenario name; empty: the kind
+  double resolution = 0.05;   // m per cell of the generated map
+  double width = 0.0;         // m; 0: the kind's default size
+  double height = 0.0;        // m
+  int tests = 3;              // start/goal pairs, each connected for the robot below
+  int people = 0;             // people walking along the corridors (makes the scenario dynamic)
+  std::vector<Rect> unknown;  // rectangles unknown in the prior (makes it partially unknown)
+  // With unknown rectangles: each random test's route in the truth is at least this many times
+  // its route with the rectangles free (the first, optimistic plan), so hidden walls matter.
+  double min_detour = 1.0;
   double robot_radius = 0.17;  // m; starts and goals keep this plus 0.1 m from obstacles
 };
 

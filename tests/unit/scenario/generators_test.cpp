@@ -47,6 +47,27 @@ bool connected(const OccupancyGrid& map, double radius, const Pose2& a, const Po
   return false;
 }
 
+// MRPB's actors: out along one leg and back at a walking speed, standing 5-10 s at each end.
+void expectPacing(const Pedestrian& p, double min_speed, double max_speed, double min_leg,
+                  double max_leg) {
+  ASSERT_EQ(p.waypoints.size(), 5u) << p.name;
+  const auto& w = p.waypoints;
+  const double leg =
+      std::hypot(w[1].position.x - w[0].position.x, w[1].position.y - w[0].position.y);
+  EXPECT_GE(leg, min_leg - 0.15) << p.name;
+  EXPECT_LE(leg, max_leg + 0.15) << p.name;
+  const double speed = leg / w[1].time;
+  EXPECT_GE(speed, min_speed - 0.01) << p.name;
+  EXPECT_LE(speed, max_speed + 0.01) << p.name;
+  EXPECT_EQ(w[1].position.x, w[2].position.x);  // standing
+  EXPECT_EQ(w[1].position.y, w[2].position.y);
+  EXPECT_GE(w[2].time - w[1].time, 5.0 - 1e-9);
+  EXPECT_LE(w[2].time - w[1].time, 10.0 + 1e-9);
+  EXPECT_NEAR(w[3].time - w[2].time, w[1].time, 1e-9);  // back at the same speed
+  EXPECT_EQ(w[3].position.x, w[0].position.x);
+  EXPECT_NEAR(w[4].time - w[3].time, w[2].time - w[1].time, 1e-9);
+}
+
 GenerateDef defFor(std::uint64_t seed) {
   GenerateDef def;
   def.seed = seed;
@@ -123,18 +144,87 @@ TEST(Generators, PeopleAndUnknownAreasSetTheFamily) {
   const GeneratedScenario dynamic = generateScenario("office", def);
   EXPECT_EQ(dynamic.scenario.family, ScenarioFamily::kDynamic);
   ASSERT_EQ(dynamic.scenario.pedestrians.size(), 2u);
-  for (const Pedestrian& p : dynamic.scenario.pedestrians) {
-    ASSERT_EQ(p.waypoints.size(), 3u);  // there and back
-    const double len = std::hypot(p.waypoints[1].position.x - p.waypoints[0].position.x,
-                                  p.waypoints[1].position.y - p.waypoints[0].position.y);
-    const double speed = len / p.waypoints[1].time;
-    EXPECT_GE(speed, 0.29);
-    EXPECT_LE(speed, 0.41);
-  }
+  for (const Pedestrian& p : dynamic.scenario.pedestrians) expectPacing(p, 0.2, 0.4, 5.0, 8.0);
   def.people = 0;
   def.unknown = {{-6.5, -3.85, 6.5, 3.85}};
   EXPECT_EQ(generateScenario("office", def).scenario.family, ScenarioFamily::kPartiallyUnknown);
   EXPECT_THROW(generateScenario("volcano", def), Error);
+}
+
+TEST(Generators, CrowdPacesLikeSixPeople) {
+  const GeneratedScenario g = generateScenario("crowd", defFor(6));
+  ASSERT_EQ(g.scenario.pedestrians.size(), 6u);
+  for (const Pedestrian& p : g.scenario.pedestrians) {
+    expectPacing(p, 0.15, 0.28, 4.0, 6.0);
+    for (const PedestrianWaypoint& w : p.waypoints) {
+      EXPECT_LE(std::abs(w.position.x), 4.0 + 1e-9);
+      EXPECT_GE(w.position.y, -1.0 - 1e-9);
+      EXPECT_LE(w.position.y, 8.0 + 1e-9);
+    }
+  }
+}
+
+// Shortest 8-connected route of a disc of `radius` (brute force, as `connected`), with the
+// cells inside `free_rects` taken as free.
+double routeLength(const OccupancyGrid& map, double radius, const std::vector<Rect>& free_rects,
+                   const Pose2& a, const Pose2& b) {
+  const GridInfo& g = map.info;
+  const int r = static_cast<int>(std::ceil(radius / g.resolution));
+  auto freeCell = [&](int x, int y) {
+    if (!g.contains(x, y)) return false;
+    const double wx = g.mapToWorldX(x), wy = g.mapToWorldY(y);
+    for (const Rect& f : free_rects) {
+      if (wx >= f.x0 && wx <= f.x1 && wy >= f.y0 && wy <= f.y1) return true;
+    }
+    return map.at(x, y) == kOccupancyFree;
+  };
+  std::vector<char> passable(g.size(), 0);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      bool ok = true;
+      for (int dy = -r; dy <= r && ok; ++dy) {
+        for (int dx = -r; dx <= r && ok; ++dx) {
+          if (std::hypot(dx, dy) * g.resolution <= radius && !freeCell(x + dx, y + dy)) ok = false;
+        }
+      }
+      passable[g.index(x, y)] = ok;
+    }
+  }
+  // Bellman-Ford style relaxation until nothing changes: slow, but independent of Dijkstra.
+  std::vector<double> d(g.size(), 1e18);
+  d[g.index(g.worldToMapX(a.x), g.worldToMapY(a.y))] = 0.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < g.height; ++y) {
+      for (int x = 0; x < g.width; ++x) {
+        if (!passable[g.index(x, y)]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!g.contains(x + dx, y + dy) || !passable[g.index(x + dx, y + dy)]) continue;
+            const double via = d[g.index(x + dx, y + dy)] + std::hypot(dx, dy) * g.resolution;
+            if (via < d[g.index(x, y)] - 1e-12) d[g.index(x, y)] = via, changed = true;
+          }
+        }
+      }
+    }
+  }
+  return d[g.index(g.worldToMapX(b.x), g.worldToMapY(b.y))];
+}
+
+TEST(Generators, HiddenWallsLengthenTheRouteWhenAsked) {
+  GenerateDef def = defFor(7);
+  def.width = 16.0;
+  def.height = 12.0;
+  def.unknown = {{-4.0, -3.0, 4.0, 3.0}};
+  def.min_detour = 1.4;
+  const GeneratedScenario g = generateScenario("office", def);
+  const double radius = def.robot_radius + 0.1;
+  for (const ScenarioTest& t : g.scenario.tests) {
+    const double first_plan = routeLength(g.map, radius, def.unknown, t.start, t.goal);
+    const double truth = routeLength(g.map, radius, {}, t.start, t.goal);
+    EXPECT_LT(first_plan, 1e17) << t.name;
+    EXPECT_GE(truth, 1.4 * first_plan - 0.3) << t.name;  // cell rounding of the poses
+  }
 }
 
 TEST(Generators, WrittenScenarioLoadsBackWithItsUnknownArea) {

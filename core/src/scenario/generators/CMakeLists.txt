@@ -5,5 +5,6 @@ target_sources(mrpb_core PRIVATE
   floor_plan.cpp
   generate.cpp
   maze.cpp
+  pacing.cpp
   passage.cpp
   reachability.cpp)

@@ -83,6 +83,23 @@ void Canvas::thickSegment(Vec2 a, Vec2 b, double width, std::int8_t value) {
        });
 }
 
+void Canvas::convexPolygon(const std::vector<Vec2>& corners, std::int8_t value) {
+  double x0 = corners[0].x, y0 = corners[0].y, x1 = x0, y1 = y0;
+  for (const Vec2& c : corners)
+    x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+  fill(x0, y0, x1, y1, value, [&](double x, double y) {
+    bool left = false, right = false;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const Vec2 a = corners[i];
+      const Vec2 b = corners[(i + 1) % corners.size()];
+      const double side = (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
+      left |= side > 0.0;
+      right |= side < 0.0;
+    }
+    return !(left && right);
+  });
+}
+
 void Canvas::box(Pose2 c, double size_x, double size_y, std::int8_t value) {
   const double co = std::cos(c.theta);
   const double si = std::sin(c.theta);

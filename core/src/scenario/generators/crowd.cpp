@@ -1,4 +1,4 @@
-// An open space (no walls, as MRPB's six_people) crossed by people on looping scripts; the
+// An open space (no walls, as MRPB's six_people) crossed by people pacing as its actors do; the
 // robot has to pass through them to the far side.
 #include <cmath>
 #include <numbers>
@@ -8,8 +8,13 @@
 namespace mrpb::generators {
 namespace {
 
-constexpr double kMinSpeed = 0.15;  // m/s, MRPB's walking speeds
-constexpr double kMaxSpeed = 0.4;
+// six_people's actors: legs of 4-6 m at 0.15-0.28 m/s, standing 5-10 s where they turn.
+constexpr double kMinSpeed = 0.15;  // m/s
+constexpr double kMaxSpeed = 0.28;
+constexpr double kMinLeg = 4.0;  // m
+constexpr double kMaxLeg = 6.0;
+constexpr double kMinPause = 5.0;  // s
+constexpr double kMaxPause = 10.0;
 
 double round1(double v) { return std::round(v * 10.0) / 10.0; }
 
@@ -22,20 +27,19 @@ Layout makeCrowd(const GenerateDef& def, Rng& rng) {
   Layout layout;
   layout.map = std::move(canvas.grid());
   const int people = def.people > 0 ? def.people : 6;
+  auto inside = [&](Vec2 p) { return std::abs(p.x) <= hw && p.y >= -1.0 && p.y <= h - 1.0; };
   for (int i = 0; i < people; ++i) {
-    // Out and back along a random line through the area, or round a triangle.
-    std::vector<Vec2> pts;
-    const int corners = rng.chance(0.5) ? 2 : 3;
-    for (int k = 0; k < corners; ++k)
-      pts.push_back({round1(rng.uniform(-hw, hw)), round1(rng.uniform(-1.0, h - 1.0))});
-    pts.push_back(pts[0]);
-    const double speed = rng.uniform(kMinSpeed, kMaxSpeed);
-    Pedestrian p{"person" + std::to_string(i + 1), 0.25, true, {{0.0, pts[0]}}};
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-      const double len = std::hypot(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
-      p.waypoints.push_back({p.waypoints.back().time + std::max(0.1, round1(len / speed)), pts[k]});
-    }
-    layout.pedestrians.push_back(std::move(p));
+    // A leg in a random direction from a random point, both ends inside the area.
+    Vec2 a, b;
+    do {
+      a = {round1(rng.uniform(-hw, hw)), round1(rng.uniform(-1.0, h - 1.0))};
+      const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const double leg = rng.uniform(kMinLeg, kMaxLeg);
+      b = {round1(a.x + leg * std::cos(heading)), round1(a.y + leg * std::sin(heading))};
+    } while (!inside(b));
+    layout.pedestrians.push_back(pacingPerson("person" + std::to_string(i + 1), a, b,
+                                              rng.uniform(kMinSpeed, kMaxSpeed),
+                                              rng.uniform(kMinPause, kMaxPause)));
   }
   const double up = std::numbers::pi / 2;
   layout.test_hints = {{{0.0, -4.0, up}, {0.0, h + 0.5, up}},

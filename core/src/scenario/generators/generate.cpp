@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "layout.hpp"
 #include "mrpb/error.hpp"
@@ -18,9 +19,14 @@ using generators::Rng;
 
 // Starts and goals keep this much more than the robot's radius from obstacles.
 constexpr double kPoseClearance = 0.1;
-constexpr double kMinWalkerSpeed = 0.3;  // m/s; MRPB's people walk at 0.15-0.4 m/s
+// MRPB's office02_dynamic and shopping_mall_dynamic actors walk legs of 3-8 m at 0.2-0.4 m/s
+// and stand 5 s where they turn.
+constexpr double kMinWalkerSpeed = 0.2;  // m/s
 constexpr double kMaxWalkerSpeed = 0.4;
-constexpr double kMinLaneLength = 5.0;  // m
+constexpr double kMinLeg = 5.0;  // m
+constexpr double kMaxLeg = 8.0;
+constexpr double kMinPause = 5.0;  // s
+constexpr double kMaxPause = 10.0;
 
 struct Kind {
   std::string_view name;
@@ -58,11 +64,31 @@ bool crossesAny(Vec2 a, Vec2 b, const std::vector<Rect>& rects) {
   return false;
 }
 
+// The map with the rectangles free: where the first, optimistic plan may go.
+OccupancyGrid withFreeRects(OccupancyGrid map, const std::vector<Rect>& rects) {
+  for (std::size_t i = 0; i < map.data.size(); ++i) {
+    const Vec2 c = cellCentre(map.info, i);
+    for (const Rect& r : rects) {
+      if (c.x >= r.x0 && c.x <= r.x1 && c.y >= r.y0 && c.y <= r.y1) map.data[i] = kOccupancyFree;
+    }
+  }
+  return map;
+}
+
+// Where the tests may lead: the truth's clear space, and with unknown rectangles the prior's
+// optimistic one and how much longer the truth's route must be.
+struct TestSpace {
+  const Clearance& truth;
+  const std::vector<Rect>& unknown;
+  const Clearance* optimistic;  // null: no detour asked for
+  double min_detour;
+};
+
 // A random start in the largest clear area and a goal far from it along the free space (at
 // least 60% of the farthest reachable cell's path length), crossing an unknown rectangle if
-// there are any.
-std::pair<Pose2, Pose2> randomPair(const Clearance& clear, const std::vector<Rect>& unknown,
-                                   Rng& rng) {
+// there are any, and whose route the hidden walls lengthen by min_detour if asked.
+std::pair<Pose2, Pose2> randomPair(const TestSpace& space, Rng& rng) {
+  const Clearance& clear = space.truth;
   std::vector<std::size_t> cells;
   for (std::size_t i = 0; i < clear.mask().size(); ++i) {
     if (clear.mask()[i]) cells.push_back(i);
@@ -74,19 +100,28 @@ std::pair<Pose2, Pose2> randomPair(const Clearance& clear, const std::vector<Rec
     const std::vector<int> steps = clear.stepsFrom(s);
     const int far = *std::max_element(steps.begin(), steps.end());
     if (far * clear.info().resolution < 3.0) continue;
+    std::vector<double> route, first_plan;
+    if (space.optimistic) {
+      route = clear.routeLengthsFrom(s);
+      first_plan = space.optimistic->routeLengthsFrom(s);
+    }
     std::vector<std::size_t> goals;
     for (std::size_t i = 0; i < steps.size(); ++i) {
-      if (steps[i] >= 0.6 * far) goals.push_back(i);
+      const bool detours = !space.optimistic || route[i] >= space.min_detour * first_plan[i];
+      if (steps[i] >= 0.6 * far && detours) goals.push_back(i);
     }
+    if (goals.empty()) continue;
     const Vec2 g = cellCentre(
         clear.info(), goals[static_cast<std::size_t>(rng.below(static_cast<int>(goals.size())))]);
-    if (!unknown.empty() && !crossesAny(s, g, unknown)) continue;
+    if (!space.unknown.empty() && !crossesAny(s, g, space.unknown)) continue;
     const double yaw = std::atan2(g.y - s.y, g.x - s.x);
     const double quarter = std::numbers::pi / 2.0;
     return {{roundPos(s.x), roundPos(s.y), roundYaw(std::round(yaw / quarter) * quarter)},
             {roundPos(g.x), roundPos(g.y), roundYaw(std::round(yaw / quarter) * quarter)}};
   }
-  throw Error("generator: found no start with a distant reachable goal");
+  throw Error(
+      "generator: found no start with a distant reachable goal" +
+      std::string(space.optimistic ? " that the unknown area's walls lengthen enough" : ""));
 }
 
 std::vector<ScenarioTest> pickTests(const Layout& layout, const GenerateDef& def, Rng& rng) {
@@ -106,15 +141,19 @@ std::vector<ScenarioTest> pickTests(const Layout& layout, const GenerateDef& def
                      {roundPos(goal.x), roundPos(goal.y), roundYaw(goal.theta)},
                      std::nullopt});
   }
+  std::optional<Clearance> optimistic;
+  if (!def.unknown.empty() && def.min_detour > 1.0)
+    optimistic.emplace(withFreeRects(layout.map, def.unknown), def.robot_radius + kPoseClearance);
+  const TestSpace space{clear, def.unknown, optimistic ? &*optimistic : nullptr, def.min_detour};
   while (static_cast<int>(tests.size()) < def.tests) {
-    const auto [start, goal] = randomPair(clear, def.unknown, rng);
+    const auto [start, goal] = randomPair(space, rng);
     tests.push_back({"", start, goal, std::nullopt});
   }
   for (std::size_t i = 0; i < tests.size(); ++i) tests[i].name = "test" + std::to_string(i + 1);
   return tests;
 }
 
-// People walk back and forth along a stretch of a lane, one person per lane in turn.
+// People pace back and forth along a stretch of a lane, one person per lane in turn.
 std::vector<Pedestrian> lanePeople(const Layout& layout, const GenerateDef& def, Rng& rng) {
   if (def.people > 0 && layout.lanes.empty()) {
     throw Error("generator: this kind has no corridors for walking people (--people)");
@@ -124,19 +163,16 @@ std::vector<Pedestrian> lanePeople(const Layout& layout, const GenerateDef& def,
     const generators::Segment& lane =
         layout.lanes[static_cast<std::size_t>(i) % layout.lanes.size()];
     const double len = std::hypot(lane.b.x - lane.a.x, lane.b.y - lane.a.y);
-    const double walk = std::max(std::min(len, kMinLaneLength), rng.uniform(0.6, 1.0) * len);
+    const double walk = std::min(len, rng.uniform(kMinLeg, kMaxLeg));
     const double from = rng.uniform(0.0, (len - walk) / len);
     auto at = [&](double f) {
       return Vec2{roundPos(lane.a.x + f * (lane.b.x - lane.a.x)),
                   roundPos(lane.a.y + f * (lane.b.y - lane.a.y))};
     };
-    const Vec2 a = at(from);
-    const Vec2 b = at(from + walk / len);
-    const double t = std::round(std::hypot(b.x - a.x, b.y - a.y) /
-                                rng.uniform(kMinWalkerSpeed, kMaxWalkerSpeed) * 10.0) /
-                     10.0;
-    people.push_back(
-        {"person" + std::to_string(i + 1), 0.25, true, {{0.0, a}, {t, b}, {2.0 * t, a}}});
+    const double speed = rng.uniform(kMinWalkerSpeed, kMaxWalkerSpeed);
+    people.push_back(generators::pacingPerson("person" + std::to_string(i + 1), at(from),
+                                              at(from + walk / len), speed,
+                                              rng.uniform(kMinPause, kMaxPause)));
   }
   return people;
 }

@@ -52,6 +52,8 @@ class Canvas {
   void rect(double x0, double y0, double x1, double y1, std::int8_t value);
   void disc(Vec2 c, double r, std::int8_t value);
   void thickSegment(Vec2 a, Vec2 b, double width, std::int8_t value);
+  // A convex polygon, its corners in either winding order.
+  void convexPolygon(const std::vector<Vec2>& corners, std::int8_t value);
   // A rectangle rotated by yaw around its centre.
   void box(Pose2 centre, double size_x, double size_y, std::int8_t value);
   OccupancyGrid& grid() { return grid_; }
@@ -61,6 +63,10 @@ class Canvas {
   void fill(double x0, double y0, double x1, double y1, std::int8_t value, Inside inside);
   OccupancyGrid grid_;
 };
+
+// A looping script from a to b and back at `speed` (m/s), standing `pause` s at each end (MRPB's
+// actors walk legs of 4-8 m at 0.15-0.4 m/s and hold 5-10 s where they turn). Times in 0.1 s.
+Pedestrian pacingPerson(std::string name, Vec2 a, Vec2 b, double speed, double pause);
 
 // Kinds (each in its own file).
 Layout makeMaze(const GenerateDef& def, Rng& rng);

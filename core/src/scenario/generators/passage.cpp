@@ -1,5 +1,5 @@
 // Narrow passages carved out of solid ground: a serpentine of continuous U-turns, and a track
-// with acute (~135 degree heading change) turns.
+// with acute (~135 degree heading change) turns; square (mitred) outer corners.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -30,6 +30,31 @@ Pose2 along(const std::vector<Vec2>& pts, double fraction) {
   return {pts.front().x, pts.front().y, 0.0};
 }
 
+// Fills the outer corner of the bend at pts[i] up to where the passage's two outer edges meet,
+// as MRPB's narrow_graph and track are drawn: square corners, and a long wedge at an acute turn.
+void mitre(Canvas& canvas, const std::vector<Vec2>& pts, std::size_t i, double width) {
+  const Vec2 p = pts[i];
+  auto unit = [](Vec2 a, Vec2 b) {
+    const double l = std::hypot(b.x - a.x, b.y - a.y);
+    return Vec2{(b.x - a.x) / l, (b.y - a.y) / l};
+  };
+  const Vec2 d1 = unit(pts[i - 1], p);
+  const Vec2 d2 = unit(p, pts[i + 1]);
+  const double turn = d1.x * d2.y - d1.y * d2.x;
+  if (std::abs(turn) < 1e-9) return;
+  const double s = turn > 0.0 ? 1.0 : -1.0;  // outer normals point away from the turn
+  const Vec2 n1{s * d1.y, -s * d1.x};
+  const Vec2 n2{s * d2.y, -s * d2.x};
+  const double h = width / 2;
+  const Vec2 m{n1.x + n2.x, n1.y + n2.y};
+  const double reach = h / (0.5 * (m.x * m.x + m.y * m.y));  // along m, to the edges' meeting
+  canvas.convexPolygon({p,
+                        {p.x + h * n1.x, p.y + h * n1.y},
+                        {p.x + reach * m.x, p.y + reach * m.y},
+                        {p.x + h * n2.x, p.y + h * n2.y}},
+                       kOccupancyFree);
+}
+
 // Carves the polyline (centred on the origin) and adds start/goal hints between the given
 // fractions of its length, travelling along it.
 Layout carve(std::vector<Vec2> pts, double width, double resolution,
@@ -45,6 +70,7 @@ Layout carve(std::vector<Vec2> pts, double width, double resolution,
                 kOccupancyOccupied);
   for (std::size_t i = 1; i < pts.size(); ++i)
     canvas.thickSegment(pts[i - 1], pts[i], width, kOccupancyFree);
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) mitre(canvas, pts, i, width);
   Layout layout;
   layout.map = std::move(canvas.grid());
   for (const auto& [from, to] : trips) {
@@ -64,8 +90,10 @@ Layout carve(std::vector<Vec2> pts, double width, double resolution,
 Layout makeUTurn(const GenerateDef& def, Rng& rng) {
   const int legs = 4 + rng.below(2);
   const double length = def.height > 0 ? def.height - 2 * kMargin - 1.0 : rng.uniform(5.5, 6.5);
-  const double spacing = 1.7;
-  const double width = rng.uniform(0.85, 1.0);
+  // As wide as narrow_graph's passages. Its walls are thinner, but walls under 0.6 m between the
+  // legs turn the centre line on a radius under 0.7 m, where DWA stalled at every wall tip.
+  const double width = rng.uniform(0.95, 1.2);
+  const double spacing = width + rng.uniform(0.6, 0.8);
   std::vector<Vec2> pts;
   for (int i = 0; i < legs; ++i) {
     const double x = i * spacing;

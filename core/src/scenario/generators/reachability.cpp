@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
+#include <queue>
 
 namespace mrpb::generators {
 namespace {
@@ -69,6 +71,35 @@ std::vector<int> Clearance::stepsFrom(Vec2 p) const {
     bfs(info_, mask_, info_.index(info_.worldToMapX(p.x), info_.worldToMapY(p.y)), steps,
         [](std::size_t) {});
   return steps;
+}
+
+std::vector<double> Clearance::routeLengthsFrom(Vec2 p) const {
+  std::vector<double> length(info_.size(), -1.0);
+  if (!clearAt(p)) return length;
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::size_t start = info_.index(info_.worldToMapX(p.x), info_.worldToMapY(p.y));
+  length[start] = 0.0;
+  open.push({0.0, start});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > length[i]) continue;
+    const int x = static_cast<int>(i % static_cast<std::size_t>(info_.width));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(info_.width));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !clearAt(x + dx, y + dy)) continue;
+        const std::size_t j = info_.index(x + dx, y + dy);
+        const double next = d + std::hypot(dx, dy) * info_.resolution;
+        if (length[j] < 0.0 || next < length[j]) {
+          length[j] = next;
+          open.push({next, j});
+        }
+      }
+    }
+  }
+  return length;
 }
 
 std::pair<long, long> Clearance::largestComponent() const {

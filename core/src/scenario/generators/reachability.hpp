@@ -21,6 +21,8 @@ class Clearance {
   }
   // BFS step counts from p; -1 where unreachable.
   std::vector<int> stepsFrom(Vec2 p) const;
+  // Shortest 8-connected route lengths (m) from p over the clear cells; -1 where unreachable.
+  std::vector<double> routeLengthsFrom(Vec2 p) const;
   // Sizes: cells in the largest 8-connected clear component, and clear cells in total.
   std::pair<long, long> largestComponent() const;
   // Marks the cells near a newly occupied cell as not clear.
