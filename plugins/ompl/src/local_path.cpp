@@ -25,6 +25,21 @@ std::size_t lookaheadIndex(std::span<const mrpb_pose2> path, const DistanceField
   return path.size() - 1;
 }
 
+// Local paths and global plans alike: any points with x and y.
+template <class Point>
+std::size_t nearestOf(std::span<const Point> path, double x, double y) {
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double d2 = (path[i].x - x) * (path[i].x - x) + (path[i].y - y) * (path[i].y - y);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::optional<LocalGoal> selectLocalGoal(std::span<const mrpb_pose2> path,
@@ -43,16 +58,11 @@ std::optional<LocalGoal> selectLocalGoal(std::span<const mrpb_pose2> path,
 }
 
 std::size_t nearestIndex(std::span<const PathPoint> path, double x, double y) {
-  std::size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const double d2 = (path[i].x - x) * (path[i].x - x) + (path[i].y - y) * (path[i].y - y);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = i;
-    }
-  }
-  return best;
+  return nearestOf(path, x, y);
+}
+
+std::size_t nearestIndex(std::span<const mrpb_pose2> path, double x, double y) {
+  return nearestOf(path, x, y);
 }
 
 bool isPathValidAhead(std::span<const PathPoint> path, double x, double y,

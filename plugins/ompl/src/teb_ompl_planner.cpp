@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "mrpb/ompl_local/seed.hpp"
 #include "mrpb/teb/schema.hpp"
@@ -12,19 +11,6 @@ namespace mrpb::ompl_local {
 namespace {
 
 enum StatIndex { kReplanned, kSolved, kIterations, kBandReset, kFallback, kTebStats };
-
-std::size_t nearestPose(std::span<const mrpb_pose2> path, double x, double y) {
-  std::size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const double d2 = (path[i].x - x) * (path[i].x - x) + (path[i].y - y) * (path[i].y - y);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = i;
-    }
-  }
-  return best;
-}
 
 }  // namespace
 
@@ -111,7 +97,7 @@ std::vector<mrpb_pose2> TebOmplPlanner::bandSource(const mrpb_observation& obs,
   for (std::size_t i = nearestIndex(path_, obs.pose.x, obs.pose.y); i < path_.size(); ++i) {
     source.push_back({path_[i].x, path_[i].y, path_[i].theta});
   }
-  const std::size_t join = nearestPose(global, path_.back().x, path_.back().y);
+  const std::size_t join = nearestIndex(global, path_.back().x, path_.back().y);
   source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join) + 1, global.end());
   return source;
 }

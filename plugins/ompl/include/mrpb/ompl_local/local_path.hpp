@@ -36,7 +36,8 @@ std::optional<LocalGoal> selectLocalGoal(std::span<const mrpb_pose2> path,
 bool isPathValidAhead(std::span<const PathPoint> path, double x, double y,
                       const ClearanceChecker& checker, double step);
 
-// Index of the path point nearest (x, y).
+// Index of the path point (or pose) nearest (x, y); 0 for an empty path.
 std::size_t nearestIndex(std::span<const PathPoint> path, double x, double y);
+std::size_t nearestIndex(std::span<const mrpb_pose2> path, double x, double y);
 
 }  // namespace mrpb::ompl_local
