@@ -58,22 +58,22 @@ void pack(const UnicycleState& s, ob::State* state) {
   c->as<ob::RealVectorStateSpace::StateType>(kVelocity)->values[1] = s.omega;
 }
 
+// The (v, omega) range of the limits: the velocity part of a state and a control alike.
+ob::RealVectorBounds velocityBounds(const VelocityLimits& limits) {
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, limits.min_v);
+  bounds.setHigh(0, limits.max_v);
+  bounds.setLow(1, -limits.max_omega);
+  bounds.setHigh(1, limits.max_omega);
+  return bounds;
+}
+
 ob::StateSpacePtr makeSpace(const ControlSolverDef& def, const VelocityLimits& limits,
                             const DistanceField& field) {
   auto pose = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds pb(2);
-  pb.setLow(0, field.originX());
-  pb.setLow(1, field.originY());
-  pb.setHigh(0, field.originX() + field.width() * field.resolution());
-  pb.setHigh(1, field.originY() + field.height() * field.resolution());
-  pose->setBounds(pb);
+  pose->setBounds(windowBounds(field));
   auto velocity = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds vb(2);
-  vb.setLow(0, limits.min_v);
-  vb.setHigh(0, limits.max_v);
-  vb.setLow(1, -limits.max_omega);
-  vb.setHigh(1, limits.max_omega);
-  velocity->setBounds(vb);
+  velocity->setBounds(velocityBounds(limits));
   auto space = std::make_shared<ob::CompoundStateSpace>();
   space->addSubspace(pose, 1.0);
   space->addSubspace(velocity, def.velocity_weight);
@@ -84,12 +84,7 @@ ob::StateSpacePtr makeSpace(const ControlSolverDef& def, const VelocityLimits& l
 
 oc::ControlSpacePtr makeControls(const ob::StateSpacePtr& space, const VelocityLimits& limits) {
   auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 2);
-  ob::RealVectorBounds cb(2);
-  cb.setLow(0, limits.min_v);
-  cb.setHigh(0, limits.max_v);
-  cb.setLow(1, -limits.max_omega);
-  cb.setHigh(1, limits.max_omega);
-  controls->setBounds(cb);
+  controls->setBounds(velocityBounds(limits));
   return controls;
 }
 

@@ -88,12 +88,7 @@ ob::StateSpacePtr makeSpace(const GeometricSolverDef& def, const DistanceField& 
   } else {
     throw Error("ompl_geometric: parameter 'space': unknown space '" + def.space + "'");
   }
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, field.originX());
-  bounds.setLow(1, field.originY());
-  bounds.setHigh(0, field.originX() + field.width() * field.resolution());
-  bounds.setHigh(1, field.originY() + field.height() * field.resolution());
-  space->setBounds(bounds);
+  space->setBounds(windowBounds(field));
   return space;
 }
 

@@ -88,6 +88,15 @@ void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const H
                                  " checks: this call is not repeatable");
 }
 
+ob::RealVectorBounds windowBounds(const DistanceField& field) {
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, field.originX());
+  bounds.setLow(1, field.originY());
+  bounds.setHigh(0, field.originX() + field.width() * field.resolution());
+  bounds.setHigh(1, field.originY() + field.height() * field.resolution());
+  return bounds;
+}
+
 const ob::SE2StateSpace::StateType* se2Of(const ob::State* state, int component) {
   if (component < 0) return state->as<ob::SE2StateSpace::StateType>();
   return state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(component);

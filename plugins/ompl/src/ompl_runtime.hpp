@@ -10,6 +10,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "mrpb/ompl_local/clearance_checker.hpp"
@@ -61,6 +62,9 @@ double wallLimit(double time_budget, double backstop);
 // check), so the solvers decide "no path" for such a query before solving.
 bool validEndpoints(const ompl::base::SpaceInformation& si, const ompl::base::State* start,
                     const ompl::base::State* goal);
+
+// The (x, y) extent of the field's window, m: the position bounds of both solvers' spaces.
+ompl::base::RealVectorBounds windowBounds(const DistanceField& field);
 
 // Where the SE2 part of a state is: the state itself, or one component of a compound state.
 const ompl::base::SE2StateSpace::StateType* se2Of(const ompl::base::State* state, int component);
