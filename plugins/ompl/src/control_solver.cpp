@@ -148,12 +148,6 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   pack(query.start, start.get());
   pack({query.goal.x, query.goal.y, query.goal.theta, 0.0, 0.0}, goal.get());
   if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
-  auto goal_region = std::make_shared<PositionGoal>(si, kPose);
-  goal_region->setState(goal);
-  goal_region->setThreshold(def.goal_tolerance);
-  pdef->setGoal(goal_region);
   // SST publishes its solution only after its loop and leaves the loop early only once a
   // solution satisfies the objective's cost threshold: an infinite threshold makes the first
   // exact solution final (KPIECE1 stops there anyway).
@@ -161,23 +155,16 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   if (def.stop_at_first_solution) {
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   }
-  pdef->setOptimizationObjective(objective);
+  auto pdef = positionQuery(si, start.get(), goal.get(), kPose, def.goal_tolerance, objective);
 
   auto planner = makePlanner(def, si);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  SolveBudget budget(def.iterations > 0 ? def.iterations : defaultControlIterations(def.planner),
-                     wallLimit(def.time_budget, def.wall_backstop));
-  const ob::PlannerStatus status = planner->solve(budget.condition());
-  warnIfStoppedByClock(budget, def.time_budget, host);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
-      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    return std::nullopt;
-  }
+  const std::optional<long> used =
+      solveWithin(*planner, pdef, limitsOf(def, defaultControlIterations(def.planner)), host);
+  if (!used) return std::nullopt;
   auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
   if (path == nullptr || path->getControlCount() == 0) return std::nullopt;
   ControlSolution out = toSolution(*path, *pdef);
-  out.iterations = budget.used();
+  out.iterations = *used;
   return out;
 }
 

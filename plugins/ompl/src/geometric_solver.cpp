@@ -182,34 +182,21 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   goal->setXY(query.goal.x, query.goal.y);
   goal->setYaw(normalizeAngle(query.goal.theta));
   if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
-  auto goal_region = std::make_shared<PositionGoal>(si, -1);
-  goal_region->setState(goal);
-  goal_region->setThreshold(def.goal_tolerance);
-  pdef->setGoal(goal_region);
   auto objective = makeObjective(def, si, checker);
-  pdef->setOptimizationObjective(objective);
+  auto pdef = positionQuery(si, start.get(), goal.get(), -1, def.goal_tolerance, objective);
 
   auto planner = makePlanner(def, si);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  SolveBudget budget(def.iterations > 0 ? def.iterations : defaultIterations(def.planner),
-                     wallLimit(def.time_budget, def.wall_backstop));
-  const ob::PlannerStatus status = planner->solve(budget.condition());
-  warnIfStoppedByClock(budget, def.time_budget, host);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
-      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    return std::nullopt;
-  }
+  const std::optional<long> used =
+      solveWithin(*planner, pdef, limitsOf(def, defaultIterations(def.planner)), host);
+  if (!used) return std::nullopt;
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   if (path == nullptr || path->getStateCount() < 2) return std::nullopt;
   og::PathGeometric solved(*path);
-  if (def.simplify) og::PathSimplifier(si, goal_region, objective).simplifyMax(solved);
+  if (def.simplify) og::PathSimplifier(si, pdef->getGoal(), objective).simplifyMax(solved);
 
   GeometricSolution out;
   out.exact = pdef->hasExactSolution();
-  out.iterations = budget.used();
+  out.iterations = *used;
   out.cost = solved.cost(objective).value();
   out.path = toPathPoints(solved, def);
   return out;

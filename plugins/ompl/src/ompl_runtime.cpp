@@ -77,6 +77,33 @@ double wallLimit(double time_budget, double backstop) {
   return time_budget > 0.0 ? std::min(time_budget, backstop) : backstop;
 }
 
+std::optional<long> solveWithin(ob::Planner& planner, const ob::ProblemDefinitionPtr& pdef,
+                                const SolveLimits& limits, const Host& host) {
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  SolveBudget budget(limits.iterations, wallLimit(limits.time_budget, limits.wall_backstop));
+  const ob::PlannerStatus status = planner.solve(budget.condition());
+  warnIfStoppedByClock(budget, limits.time_budget, host);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    return std::nullopt;
+  }
+  return budget.used();
+}
+
+ob::ProblemDefinitionPtr positionQuery(const ob::SpaceInformationPtr& si, const ob::State* start,
+                                       const ob::State* goal, int se2_component, double tolerance,
+                                       const ob::OptimizationObjectivePtr& objective) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  auto goal_region = std::make_shared<PositionGoal>(si, se2_component);
+  goal_region->setState(goal);
+  goal_region->setThreshold(tolerance);
+  pdef->setGoal(goal_region);
+  pdef->setOptimizationObjective(objective);
+  return pdef;
+}
+
 bool validEndpoints(const ob::SpaceInformation& si, const ob::State* start, const ob::State* goal) {
   return si.isValid(start) && si.isValid(goal);
 }

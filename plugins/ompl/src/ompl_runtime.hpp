@@ -5,8 +5,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalState.h>
@@ -56,6 +60,36 @@ void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const H
 
 // The wall-clock limit of a solve: the backstop, or a shorter explicit time budget (> 0).
 double wallLimit(double time_budget, double backstop);
+
+// The limits of one solve: its iteration budget, the wall-clock backstop and an optional
+// shorter explicit time budget (wallLimit).
+struct SolveLimits {
+  int iterations = 0;          // termination checks
+  double time_budget = 0.0;    // s, 0 = none
+  double wall_backstop = 0.5;  // s
+};
+
+// The limits a solver Def (GeometricSolverDef, ControlSolverDef) asks for; `default_iterations`
+// stands in for iterations = 0.
+template <class Def>
+SolveLimits limitsOf(const Def& def, int default_iterations) {
+  return {def.iterations > 0 ? def.iterations : default_iterations, def.time_budget,
+          def.wall_backstop};
+}
+
+// Sets `planner` up on `pdef` and solves within `limits`, warning the host when the backstop ended
+// the solve. The termination checks used; nullopt when OMPL found no solution, exact or
+// approximate.
+std::optional<long> solveWithin(ompl::base::Planner& planner,
+                                const ompl::base::ProblemDefinitionPtr& pdef,
+                                const SolveLimits& limits, const Host& host);
+
+// The query from `start` to within `tolerance` of `goal`'s position (a PositionGoal), optimising
+// `objective`.
+ompl::base::ProblemDefinitionPtr positionQuery(
+    const ompl::base::SpaceInformationPtr& si, const ompl::base::State* start,
+    const ompl::base::State* goal, int se2_component, double tolerance,
+    const ompl::base::OptimizationObjectivePtr& objective);
 
 // Whether OMPL takes both ends of a query (bounds and clearance). Planners handed an invalid
 // goal wait for a valid goal sample (PlannerInputStates::nextGoal sleeps 10 ms per termination
