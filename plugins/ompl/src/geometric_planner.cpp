@@ -111,19 +111,16 @@ bool GeometricPlanner::needsReplan(const mrpb_observation& obs, const Scene& sce
 }
 
 bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
-  const GeometricQuery query{obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)};
-  std::optional<GeometricSolution> sol = solveGeometric(params, query, scene.checker(), host_);
+  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)},
+                                 scene.checker(), host_);
   stats_[kReplanned].value = 1;
-  stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
-  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : 0.0;
-  if (!sol) return false;
-  const PathPoint& end = sol->path.back();
-  const double start_gap = std::hypot(obs.pose.x - query.goal.x, obs.pose.y - query.goal.y);
-  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
-  if (!sol->exact && end_gap >= start_gap - params.goal_tolerance) return false;  // no progress
-  stats_[kPathCost].value = sol->cost;
-  stats_[kPathPoints].value = static_cast<double>(sol->path.size());
-  tracker_.setPath(std::move(sol->path), sol->exact && scene.goal().is_final, obs.goal.theta);
+  stats_[kSolved].value = r.solved;
+  stats_[kIterations].value = r.iterations;
+  if (!r.solution) return false;
+  GeometricSolution& sol = *r.solution;
+  stats_[kPathCost].value = sol.cost;
+  stats_[kPathPoints].value = static_cast<double>(sol.path.size());
+  tracker_.setPath(std::move(sol.path), sol.exact && scene.goal().is_final, obs.goal.theta);
   planned_at_ = obs.time;
   return true;
 }

@@ -202,4 +202,18 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   return out;
 }
 
+Replanning replanGeometric(const GeometricSolverDef& def, const GeometricQuery& query,
+                           const ClearanceChecker& checker, const Host& host) {
+  Replanning out;
+  out.solution = solveGeometric(def, query, checker, host);
+  if (!out.solution) return out;
+  out.solved = out.solution->exact ? 2.0 : 1.0;
+  out.iterations = static_cast<double>(out.solution->iterations);
+  const PathPoint& end = out.solution->path.back();
+  const double start_gap = std::hypot(query.start.x - query.goal.x, query.start.y - query.goal.y);
+  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
+  if (!out.solution->exact && end_gap >= start_gap - def.goal_tolerance) out.solution.reset();
+  return out;
+}
+
 }  // namespace mrpb::ompl_local

@@ -54,6 +54,29 @@ TEST_P(GeometricSolverTest, FindsAPathAroundTheWall) {
 INSTANTIATE_TEST_SUITE_P(Planners, GeometricSolverTest,
                          ::testing::Values("RRTConnect", "RRTstar", "BITstar", "PRMstar"));
 
+TEST(GeometricSolver, ReplanningKeepsExactPathsAndDropsApproximateOnesWithoutProgress) {
+  const ompl_test::WallScene scene;
+  const Field f(scene);
+  const ClearanceChecker checker(f.field, kRobot.radius + 0.02);
+  GeometricSolverDef def;
+  const GeometricQuery query{{0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 7};
+  const Replanning exact = replanGeometric(def, query, checker, Host(nullptr));
+  ASSERT_TRUE(exact.solution.has_value());
+  EXPECT_EQ(exact.solved, 2.0);
+  EXPECT_EQ(exact.iterations, static_cast<double>(exact.solution->iterations));
+  // One termination check cannot reach the goal: RRT* keeps its closest approach, which gains
+  // less than goal_tolerance on the 2 m start gap, so it is reported but not followed.
+  def.planner = "RRTstar";
+  def.iterations = 1;
+  def.goal_tolerance = 1.0;
+  const auto raw = solveGeometric(def, query, checker, Host(nullptr));
+  const Replanning approximate = replanGeometric(def, query, checker, Host(nullptr));
+  ASSERT_TRUE(raw.has_value());
+  ASSERT_FALSE(raw->exact);
+  EXPECT_EQ(approximate.solved, 1.0);
+  EXPECT_FALSE(approximate.solution.has_value());
+}
+
 TEST(GeometricSolver, ReedsSheppAndDubinsSpaces) {
   const ompl_test::WallScene scene;
   const Field f(scene);

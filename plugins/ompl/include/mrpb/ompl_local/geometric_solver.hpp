@@ -64,6 +64,17 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
                                                 const GeometricQuery& query,
                                                 const ClearanceChecker& checker, const Host& host);
 
+// A solve that replaces the path a planner follows: the outcome, for the statistics, and the
+// path when it is worth following, exact or approximate but ending more than goal_tolerance
+// closer to the goal than the start.
+struct Replanning {
+  double solved = 0.0;                        // 0 no solution, 1 approximate, 2 exact
+  double iterations = 0.0;                    // termination checks used
+  std::optional<GeometricSolution> solution;  // nullopt: none, or no progress
+};
+Replanning replanGeometric(const GeometricSolverDef& def, const GeometricQuery& query,
+                           const ClearanceChecker& checker, const Host& host);
+
 // The schema entries of the solver settings the planners share, for a Params type deriving from
 // GeometricSolverDef; `key` is a string literal (the schema keeps the pointer).
 template <class P>
