@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mrpb/ompl_local/seed.hpp"
-
 namespace mrpb::ompl_local {
 
 namespace {
@@ -70,15 +68,7 @@ ControlPlanner::ControlPlanner(const mrpb_robot& robot, const Host& host)
             Stat{"goal_distance", 0}};
 }
 
-void ControlPlanner::reset(std::uint64_t seed) {
-  seed_ = seed;
-  solves_ = 0;
-  global_path_.clear();
-}
-
-void ControlPlanner::setGlobalPath(const mrpb_path_view& path) {
-  global_path_.assign(path.poses, path.poses + path.count);
-}
+void ControlPlanner::reset(std::uint64_t seed) { episode_.reset(seed); }
 
 mrpb_twist2 ControlPlanner::alignAtGoal(const mrpb_observation& obs) const {
   TrackingDef def;
@@ -92,7 +82,7 @@ mrpb_twist2 ControlPlanner::alignAtGoal(const mrpb_observation& obs) const {
 
 mrpb_status ControlPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   for (Stat& s : stats_) s.value = 0;
-  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   const mrpb_pose2& goal = scene.goal().pose;
   const double gap = std::hypot(goal.x - obs.pose.x, goal.y - obs.pose.y);
   stats_[kGoalDistance].value = gap;
@@ -103,7 +93,7 @@ mrpb_status ControlPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd)
   const UnicycleState start{obs.pose.x, obs.pose.y, obs.pose.theta,
                             std::clamp(obs.velocity.vx, limits_.min_v, limits_.max_v),
                             std::clamp(obs.velocity.omega, -limits_.max_omega, limits_.max_omega)};
-  const ControlQuery query{start, goal, robot_.control_period, mixSeed(seed_, solves_++)};
+  const ControlQuery query{start, goal, robot_.control_period, episode_.nextQuerySeed()};
   std::optional<ControlSolution> sol = solveControl(params, query, limits_, scene.checker(), host_);
   stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
   if (!sol) throw NoCommand("no control solution");

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "mrpb/ompl_local/seed.hpp"
-
 namespace mrpb::ompl_local {
 
 namespace {
@@ -87,15 +85,9 @@ GeometricPlanner::GeometricPlanner(const mrpb_robot& robot, const Host& host)
 }
 
 void GeometricPlanner::reset(std::uint64_t seed) {
-  seed_ = seed;
-  solves_ = 0;
-  global_path_.clear();
+  episode_.reset(seed);
   tracker_ = TrackingController(VelocityLimits::of(robot_), robot_.control_period, params);
   planned_at_ = 0.0;
-}
-
-void GeometricPlanner::setGlobalPath(const mrpb_path_view& path) {
-  global_path_.assign(path.poses, path.poses + path.count);
 }
 
 bool GeometricPlanner::needsReplan(const mrpb_observation& obs, const Scene& scene) const {
@@ -111,7 +103,7 @@ bool GeometricPlanner::needsReplan(const mrpb_observation& obs, const Scene& sce
 }
 
 bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
-  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)},
+  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, episode_.nextQuerySeed()},
                                  scene.checker(), host_);
   stats_[kReplanned].value = 1;
   stats_[kSolved].value = r.solved;
@@ -127,7 +119,7 @@ bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
 
 mrpb_status GeometricPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   for (Stat& s : stats_) s.value = 0;
-  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   stats_[kGoalDistance].value =
       std::hypot(scene.goal().pose.x - obs.pose.x, scene.goal().pose.y - obs.pose.y);
   tracker_.setDef(params);

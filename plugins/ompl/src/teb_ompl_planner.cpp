@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mrpb/ompl_local/seed.hpp"
 #include "mrpb/teb/schema.hpp"
 
 namespace mrpb::ompl_local {
@@ -43,15 +42,9 @@ TebOmplPlanner::TebOmplPlanner(const mrpb_robot& robot, const Host& host)
 }
 
 void TebOmplPlanner::reset(std::uint64_t seed) {
-  seed_ = seed;
-  solves_ = 0;
-  global_path_.clear();
+  episode_.reset(seed);
   path_.clear();
   teb_.reset();
-}
-
-void TebOmplPlanner::setGlobalPath(const mrpb_path_view& path) {
-  global_path_.assign(path.poses, path.poses + path.count);
 }
 
 TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
@@ -67,7 +60,7 @@ TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
 }
 
 bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
-  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)},
+  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, episode_.nextQuerySeed()},
                                  scene.checker(), host_);
   stats_[kReplanned].value = 1;
   stats_[kSolved].value = r.solved;
@@ -105,7 +98,7 @@ teb::Solver& TebOmplPlanner::solver() {
 
 mrpb_status TebOmplPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   for (Stat& s : stats_) s.value = 0;
-  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   const Replan why = replanReason(obs, scene);
   const bool replanned = why != Replan::kNo && replan(obs, scene);
   if (why == Replan::kInvalid && !replanned) path_.clear();  // TEB follows the global path

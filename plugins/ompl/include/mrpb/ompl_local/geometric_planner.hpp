@@ -5,9 +5,9 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "mrpb/ompl_local/geometric_solver.hpp"
+#include "mrpb/ompl_local/planner_episode.hpp"
 #include "mrpb/ompl_local/scene.hpp"
 #include "mrpb/ompl_local/tracking_controller.hpp"
 #include "mrpb/planner.hpp"
@@ -32,7 +32,7 @@ class GeometricPlanner {
 
   GeometricPlanner(const mrpb_robot& robot, const Host& host);
   void reset(std::uint64_t seed);
-  void setGlobalPath(const mrpb_path_view& path);
+  void setGlobalPath(const mrpb_path_view& path) { episode_.setGlobalPath(path); }
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
   std::span<const Stat> stats() const { return stats_; }
 
@@ -45,9 +45,7 @@ class GeometricPlanner {
 
   mrpb_robot robot_;
   Host host_;
-  std::uint64_t seed_ = 0;
-  std::uint64_t solves_ = 0;
-  std::vector<mrpb_pose2> global_path_;
+  PlannerEpisode episode_;
   TrackingController tracker_;
   double planned_at_ = 0.0;
   std::array<Stat, 6> stats_{};

@@ -12,6 +12,7 @@
 
 #include "mrpb/ompl_local/geometric_solver.hpp"
 #include "mrpb/ompl_local/local_path.hpp"
+#include "mrpb/ompl_local/planner_episode.hpp"
 #include "mrpb/ompl_local/scene.hpp"
 #include "mrpb/planner.hpp"
 #include "mrpb/teb/config.hpp"
@@ -37,7 +38,7 @@ class TebOmplPlanner {
 
   TebOmplPlanner(const mrpb_robot& robot, const Host& host);
   void reset(std::uint64_t seed);
-  void setGlobalPath(const mrpb_path_view& path);
+  void setGlobalPath(const mrpb_path_view& path) { episode_.setGlobalPath(path); }
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
   std::span<const Stat> stats() const { return stats_; }
   const teb::Band& band() const { return teb_.band(); }
@@ -59,9 +60,7 @@ class TebOmplPlanner {
 
   mrpb_robot robot_;
   Host host_;
-  std::uint64_t seed_ = 0;
-  std::uint64_t solves_ = 0;
-  std::vector<mrpb_pose2> global_path_;
+  PlannerEpisode episode_;
   std::vector<PathPoint> path_;  // the current OMPL path
   teb::TebPlanner teb_;
   teb::NloptSolver nlopt_;
