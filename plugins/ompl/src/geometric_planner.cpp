@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "mrpb/ompl_local/seed.hpp"
-
 namespace mrpb::ompl_local {
 
 namespace {
@@ -87,15 +85,9 @@ GeometricPlanner::GeometricPlanner(const mrpb_robot& robot, const Host& host)
 }
 
 void GeometricPlanner::reset(std::uint64_t seed) {
-  seed_ = seed;
-  solves_ = 0;
-  global_path_.clear();
+  episode_.reset(seed);
   tracker_ = TrackingController(VelocityLimits::of(robot_), robot_.control_period, params);
   planned_at_ = 0.0;
-}
-
-void GeometricPlanner::setGlobalPath(const mrpb_path_view& path) {
-  global_path_.assign(path.poses, path.poses + path.count);
 }
 
 bool GeometricPlanner::needsReplan(const mrpb_observation& obs, const Scene& scene) const {
@@ -111,26 +103,23 @@ bool GeometricPlanner::needsReplan(const mrpb_observation& obs, const Scene& sce
 }
 
 bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
-  const GeometricQuery query{obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)};
-  std::optional<GeometricSolution> sol = solveGeometric(params, query, scene.checker(), host_);
+  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, episode_.nextQuerySeed()},
+                                 scene.checker(), host_);
   stats_[kReplanned].value = 1;
-  stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
-  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : 0.0;
-  if (!sol) return false;
-  const PathPoint& end = sol->path.back();
-  const double start_gap = std::hypot(obs.pose.x - query.goal.x, obs.pose.y - query.goal.y);
-  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
-  if (!sol->exact && end_gap >= start_gap - params.goal_tolerance) return false;  // no progress
-  stats_[kPathCost].value = sol->cost;
-  stats_[kPathPoints].value = static_cast<double>(sol->path.size());
-  tracker_.setPath(std::move(sol->path), sol->exact && scene.goal().is_final, obs.goal.theta);
+  stats_[kSolved].value = r.solved;
+  stats_[kIterations].value = r.iterations;
+  if (!r.solution) return false;
+  GeometricSolution& sol = *r.solution;
+  stats_[kPathCost].value = sol.cost;
+  stats_[kPathPoints].value = static_cast<double>(sol.path.size());
+  tracker_.setPath(std::move(sol.path), sol.exact && scene.goal().is_final, obs.goal.theta);
   planned_at_ = obs.time;
   return true;
 }
 
 mrpb_status GeometricPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   for (Stat& s : stats_) s.value = 0;
-  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   stats_[kGoalDistance].value =
       std::hypot(scene.goal().pose.x - obs.pose.x, scene.goal().pose.y - obs.pose.y);
   tracker_.setDef(params);

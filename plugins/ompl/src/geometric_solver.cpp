@@ -88,12 +88,7 @@ ob::StateSpacePtr makeSpace(const GeometricSolverDef& def, const DistanceField& 
   } else {
     throw Error("ompl_geometric: parameter 'space': unknown space '" + def.space + "'");
   }
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, field.originX());
-  bounds.setLow(1, field.originY());
-  bounds.setHigh(0, field.originX() + field.width() * field.resolution());
-  bounds.setHigh(1, field.originY() + field.height() * field.resolution());
-  space->setBounds(bounds);
+  space->setBounds(windowBounds(field));
   return space;
 }
 
@@ -187,36 +182,37 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   goal->setXY(query.goal.x, query.goal.y);
   goal->setYaw(normalizeAngle(query.goal.theta));
   if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
-  auto goal_region = std::make_shared<PositionGoal>(si, -1);
-  goal_region->setState(goal);
-  goal_region->setThreshold(def.goal_tolerance);
-  pdef->setGoal(goal_region);
   auto objective = makeObjective(def, si, checker);
-  pdef->setOptimizationObjective(objective);
+  auto pdef = positionQuery(si, start.get(), goal.get(), -1, def.goal_tolerance, objective);
 
   auto planner = makePlanner(def, si);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  SolveBudget budget(def.iterations > 0 ? def.iterations : defaultIterations(def.planner),
-                     wallLimit(def.time_budget, def.wall_backstop));
-  const ob::PlannerStatus status = planner->solve(budget.condition());
-  warnIfStoppedByClock(budget, def.time_budget, host);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
-      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    return std::nullopt;
-  }
+  const std::optional<long> used =
+      solveWithin(*planner, pdef, limitsOf(def, defaultIterations(def.planner)), host);
+  if (!used) return std::nullopt;
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   if (path == nullptr || path->getStateCount() < 2) return std::nullopt;
   og::PathGeometric solved(*path);
-  if (def.simplify) og::PathSimplifier(si, goal_region, objective).simplifyMax(solved);
+  if (def.simplify) og::PathSimplifier(si, pdef->getGoal(), objective).simplifyMax(solved);
 
   GeometricSolution out;
   out.exact = pdef->hasExactSolution();
-  out.iterations = budget.used();
+  out.iterations = *used;
   out.cost = solved.cost(objective).value();
   out.path = toPathPoints(solved, def);
+  return out;
+}
+
+Replanning replanGeometric(const GeometricSolverDef& def, const GeometricQuery& query,
+                           const ClearanceChecker& checker, const Host& host) {
+  Replanning out;
+  out.solution = solveGeometric(def, query, checker, host);
+  if (!out.solution) return out;
+  out.solved = out.solution->exact ? 2.0 : 1.0;
+  out.iterations = static_cast<double>(out.solution->iterations);
+  const PathPoint& end = out.solution->path.back();
+  const double start_gap = std::hypot(query.start.x - query.goal.x, query.start.y - query.goal.y);
+  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
+  if (!out.solution->exact && end_gap >= start_gap - def.goal_tolerance) out.solution.reset();
   return out;
 }
 

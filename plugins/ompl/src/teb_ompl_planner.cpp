@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
-#include "mrpb/ompl_local/seed.hpp"
 #include "mrpb/teb/schema.hpp"
 
 namespace mrpb::ompl_local {
@@ -12,19 +10,6 @@ namespace mrpb::ompl_local {
 namespace {
 
 enum StatIndex { kReplanned, kSolved, kIterations, kBandReset, kFallback, kTebStats };
-
-std::size_t nearestPose(std::span<const mrpb_pose2> path, double x, double y) {
-  std::size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const double d2 = (path[i].x - x) * (path[i].x - x) + (path[i].y - y) * (path[i].y - y);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = i;
-    }
-  }
-  return best;
-}
 
 }  // namespace
 
@@ -57,15 +42,9 @@ TebOmplPlanner::TebOmplPlanner(const mrpb_robot& robot, const Host& host)
 }
 
 void TebOmplPlanner::reset(std::uint64_t seed) {
-  seed_ = seed;
-  solves_ = 0;
-  global_path_.clear();
+  episode_.reset(seed);
   path_.clear();
   teb_.reset();
-}
-
-void TebOmplPlanner::setGlobalPath(const mrpb_path_view& path) {
-  global_path_.assign(path.poses, path.poses + path.count);
 }
 
 TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
@@ -81,17 +60,13 @@ TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
 }
 
 bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
-  const GeometricQuery query{obs.pose, scene.goal().pose, mixSeed(seed_, solves_++)};
-  std::optional<GeometricSolution> sol = solveGeometric(params, query, scene.checker(), host_);
+  Replanning r = replanGeometric(params, {obs.pose, scene.goal().pose, episode_.nextQuerySeed()},
+                                 scene.checker(), host_);
   stats_[kReplanned].value = 1;
-  stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
-  stats_[kIterations].value = sol ? static_cast<double>(sol->iterations) : 0.0;
-  if (!sol) return false;
-  const PathPoint& end = sol->path.back();
-  const double start_gap = std::hypot(obs.pose.x - query.goal.x, obs.pose.y - query.goal.y);
-  const double end_gap = std::hypot(end.x - query.goal.x, end.y - query.goal.y);
-  if (!sol->exact && end_gap >= start_gap - params.goal_tolerance) return false;  // no progress
-  path_ = std::move(sol->path);
+  stats_[kSolved].value = r.solved;
+  stats_[kIterations].value = r.iterations;
+  if (!r.solution) return false;
+  path_ = std::move(r.solution->path);
   return true;
 }
 
@@ -111,7 +86,7 @@ std::vector<mrpb_pose2> TebOmplPlanner::bandSource(const mrpb_observation& obs,
   for (std::size_t i = nearestIndex(path_, obs.pose.x, obs.pose.y); i < path_.size(); ++i) {
     source.push_back({path_[i].x, path_[i].y, path_[i].theta});
   }
-  const std::size_t join = nearestPose(global, path_.back().x, path_.back().y);
+  const std::size_t join = nearestIndex(global, path_.back().x, path_.back().y);
   source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join) + 1, global.end());
   return source;
 }
@@ -123,7 +98,7 @@ teb::Solver& TebOmplPlanner::solver() {
 
 mrpb_status TebOmplPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   for (Stat& s : stats_) s.value = 0;
-  const Scene scene(obs, global_path_, robot_.radius, params);
+  const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   const Replan why = replanReason(obs, scene);
   const bool replanned = why != Replan::kNo && replan(obs, scene);
   if (why == Replan::kInvalid && !replanned) path_.clear();  // TEB follows the global path
