@@ -1,6 +1,7 @@
 #include "mrpb/teb/problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "mrpb/error.hpp"
@@ -131,7 +132,6 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
                            double* hessian_band) const {
   constexpr int N = E::kVars;
   constexpr int kStride = kBandwidth + 1;
-  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
   double f = 0.0;
   double x[N];
   int index[N];
@@ -144,23 +144,52 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
     f += fe;
     // The gradient 2 w e J vanishes with e; only the Gauss-Newton term needs J of a zero error.
     if (grad == nullptr || (fe == 0.0 && hessian_band == nullptr)) continue;
-    Ad xa[N];
-    for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
-    const auto e = edge.template error<Ad>(xa, ctx_);
+    const typename E::Jacobian jac = edgeJacobian(edge, x, ctx_);
     for (int d = 0; d < E::kDim; ++d) {
-      const double ed = e[d].value();
-      if (ed == 0.0 && e[d].derivatives().isZero(0.0)) continue;
-      const auto& jac = e[d].derivatives();
+      const double ed = ev[d];
+      const auto& jd = jac[d];
+      if (ed == 0.0 && std::all_of(jd.begin(), jd.end(), [](double j) { return j == 0.0; })) {
+        continue;
+      }
       for (int k = 0; k < N; ++k) {
         if (index[k] < 0) continue;
-        grad[index[k]] += 2.0 * w[d] * ed * jac[k];
+        grad[index[k]] += 2.0 * w[d] * ed * jd[k];
         if (hessian_band == nullptr) continue;
         for (int l = 0; l < N; ++l) {
           if (index[l] < 0 || index[l] > index[k]) continue;
-          hessian_band[index[k] * kStride + index[k] - index[l]] += 2.0 * w[d] * jac[k] * jac[l];
+          hessian_band[index[k] * kStride + index[k] - index[l]] += 2.0 * w[d] * jd[k] * jd[l];
         }
       }
     }
+  }
+  return f;
+}
+
+// The obstacle edges' share of evaluate() without the generic gather and AutoDiff (they are most
+// edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach.
+double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
+  constexpr int kStride = kBandwidth + 1;
+  const double reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
+  const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
+  double f = 0.0;
+  for (const ObstacleEdge& edge : obstacle_) {
+    const int v = poseVariable(edge.i);
+    const double dx = z[v] - edge.obstacle.x, dy = z[v + 1] - edge.obstacle.y;
+    const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
+    if (s >= reach_sq) continue;
+    const double d = std::sqrt(s);
+    const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg_);
+    f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
+    if (grad == nullptr) continue;
+    const double ux = dx / d, uy = dy / d;  // dd/dx, dd/dy
+    const double g = 2.0 * (w[0] * t.e0 * t.de0 + w[1] * t.e1 * t.de1);
+    grad[v] += g * ux;
+    grad[v + 1] += g * uy;
+    if (hessian_band == nullptr) continue;
+    const double h = 2.0 * (w[0] * t.de0 * t.de0 + w[1] * t.de1 * t.de1);
+    hessian_band[v * kStride] += h * ux * ux;
+    hessian_band[(v + 1) * kStride] += h * uy * uy;
+    hessian_band[(v + 1) * kStride + 1] += h * uy * ux;
   }
   return f;
 }
@@ -176,7 +205,7 @@ double Problem::evaluate(const double* z, double* grad, double* hessian_band) co
   f += accumulate(kinematics_, z, grad, hessian_band);
   f += accumulate(time_optimal_, z, grad, hessian_band);
   f += accumulate(shortest_path_, z, grad, hessian_band);
-  f += accumulate(obstacle_, z, grad, hessian_band);
+  f += accumulateObstacles(z, grad, hessian_band);
   f += accumulate(dynamic_obstacle_, z, grad, hessian_band);
   f += accumulate(via_point_, z, grad, hessian_band);
   return f;

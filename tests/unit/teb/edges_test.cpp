@@ -21,10 +21,7 @@ template <class E>
 void expectJacobianMatches(const E& edge, const std::array<double, E::kVars>& x,
                            const EdgeContext& c) {
   constexpr int N = E::kVars;
-  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-  std::array<Ad, N> xa;
-  for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
-  const auto e = edge.template error<Ad>(xa.data(), c);
+  const typename E::Jacobian jac = edgeJacobian(edge, x.data(), c);
   constexpr double h = 1e-6;
   for (int k = 0; k < N; ++k) {
     auto xp = x, xm = x;
@@ -33,11 +30,29 @@ void expectJacobianMatches(const E& edge, const std::array<double, E::kVars>& x,
     const auto ep = errorOf(edge, xp, c), em = errorOf(edge, xm, c);
     for (int d = 0; d < E::kDim; ++d) {
       const double fd = (ep[d] - em[d]) / (2 * h);
-      EXPECT_NEAR(e[d].derivatives()[k], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+      EXPECT_NEAR(jac[d][k], fd, 1e-5 * std::max(1.0, std::abs(fd)))
           << "component " << d << ", variable " << k;
-      EXPECT_DOUBLE_EQ(e[d].value(), errorOf(edge, x, c)[d]);
     }
   }
+}
+
+// ObstacleEdge::terms (the problem's hot path) against error() and its AutoDiff Jacobian.
+void expectObstacleTermsMatch(const ObstacleEdge& edge, const std::array<double, 3>& x,
+                              const EdgeContext& c) {
+  const double dx = x[0] - edge.obstacle.x, dy = x[1] - edge.obstacle.y;
+  const double d = std::sqrt(dx * dx + dy * dy + 1e-12);
+  const ObstacleEdge::Terms t = ObstacleEdge::terms(d, c.cfg);
+  const auto e = errorOf(edge, x, c);
+  EXPECT_NEAR(t.e0, e[0], 1e-15);
+  EXPECT_NEAR(t.e1, e[1], 1e-15);
+  const ObstacleEdge::Jacobian ad = edgeJacobian(edge, x.data(), c);
+  const std::array<double, 2> de{t.de0, t.de1};
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(de[k] * dx / d, ad[k][0], 1e-12) << "component " << k;
+    EXPECT_NEAR(de[k] * dy / d, ad[k][1], 1e-12) << "component " << k;
+    EXPECT_EQ(ad[k][2], 0.0);
+  }
+  EXPECT_GE(ObstacleEdge::reach(c.cfg), d * (e[0] != 0.0 || e[1] != 0.0));
 }
 
 class EdgesTest : public ::testing::Test {
@@ -118,6 +133,15 @@ TEST_F(EdgesTest, ObstacleAppliesTheCostExponentAndInflation) {
   EXPECT_EQ(far[0], 0.0);
   EXPECT_EQ(far[1], 0.0);
   expectJacobianMatches(e, {0.05, 0.12, 0.4}, ctx);
+  expectObstacleTermsMatch(e, {0.05, 0.12, 0.4}, ctx);  // both terms active
+  expectObstacleTermsMatch(e, {-0.25, 0.1, 0.4}, ctx);  // inflation only: d = 0.56
+  expectObstacleTermsMatch(e, {-0.4, 0.3, 0.4}, ctx);   // beyond inflation: zero
+  cfg.obstacle_cost_exponent = 2.5;                     // pow() instead of multiplications
+  expectObstacleTermsMatch(e, {0.05, 0.12, 0.4}, ctx);
+  cfg.obstacle_cost_exponent = 1.0;
+  expectObstacleTermsMatch(e, {0.05, 0.12, 0.4}, ctx);
+  cfg.inflation_dist = 0.3;  // below min_obstacle_dist: no inflation term
+  expectObstacleTermsMatch(e, {0.05, 0.12, 0.4}, ctx);
 }
 
 TEST_F(EdgesTest, DynamicObstacleIsPredictedAlongTheBandTime) {

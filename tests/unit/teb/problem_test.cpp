@@ -83,6 +83,48 @@ TEST(Problem, GaussNewtonHessianIsExactWhereOnlyTimeTermsAreActive) {
   EXPECT_DOUBLE_EQ(hb[0], 2.0 * cfg.weight_optimaltime);  // d^2 (w dt_0^2) / d dt_0^2
 }
 
+TEST(Problem, ObstacleTermsAddTheGaussNewtonSumOfTheirEdges) {
+  // The obstacle edges' share (problem with obstacles minus without) of f, the gradient and the
+  // Hessian band against sum over the associated edges of w e^2, 2 w e J and 2 w J^T J, with J
+  // from AutoDiff of ObstacleEdge::error.
+  TebConfig cfg;
+  const Band band = wavyBand();
+  const std::vector<Vec2> obstacles{{0.5, 0.35}, {0.8, -0.3}, {1.2, 0.5}, {0.3, 0.1}, {3, 3}};
+  const Problem with(cfg, band, {obstacles, {}, {}, {0.2, 0.1}}, 2.0);
+  const Problem without(cfg, band, {{}, {}, {}, {0.2, 0.1}}, 2.0);
+  const std::vector<double> z = with.variables(band);
+  const int n = with.numVariables(), nb = n * (Problem::kBandwidth + 1);
+  std::vector<double> g1(n), g0(n), h1(nb), h0(nb);
+  const double f = with.evaluate(z.data(), g1.data(), h1.data()) -
+                   without.evaluate(z.data(), g0.data(), h0.data());
+  double f_ref = 0.0;
+  std::vector<double> g_ref(n), h_ref(nb);
+  const EdgeContext ctx{cfg, 2.0};
+  const AssociationDef def{cfg.min_obstacle_dist, cfg.obstacle_association_force_inclusion_factor,
+                           cfg.obstacle_association_cutoff_factor};
+  for (const ObstacleLink& link : associateObstacles(band, obstacles, def)) {
+    const ObstacleEdge edge{{}, link.pose, obstacles[link.obstacle]};
+    const Pose2& p = band.poses[link.pose];
+    const double x[3] = {p.x, p.y, p.theta};
+    const auto e = edge.error<double>(x, ctx);
+    const auto w = edge.weights(ctx);
+    const auto jac = edgeJacobian(edge, x, ctx);
+    const int v = 4 * link.pose - 3;
+    for (int d = 0; d < 2; ++d) {
+      f_ref += w[d] * e[d] * e[d];
+      for (int k = 0; k < 3; ++k) {
+        g_ref[v + k] += 2 * w[d] * e[d] * jac[d][k];
+        for (int l = 0; l <= k; ++l)
+          h_ref[(v + k) * (Problem::kBandwidth + 1) + k - l] += 2 * w[d] * jac[d][k] * jac[d][l];
+      }
+    }
+  }
+  EXPECT_GT(f_ref, 0.0);
+  EXPECT_NEAR(f, f_ref, 1e-12 * f_ref);
+  for (int k = 0; k < n; ++k) EXPECT_NEAR(g1[k] - g0[k], g_ref[k], 1e-9) << "variable " << k;
+  for (int k = 0; k < nb; ++k) EXPECT_NEAR(h1[k] - h0[k], h_ref[k], 1e-9) << "band entry " << k;
+}
+
 TEST(Problem, BandedStructureListsTheLowerTriangleInPackOrder) {
   TebConfig cfg;
   const Band band = wavyBand();

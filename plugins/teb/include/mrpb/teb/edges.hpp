@@ -1,9 +1,11 @@
 // The edges (cost terms) of the band, after teb_local_planner's g2o_types. Each edge reads a few
 // band poses and intervals, laid out in its local vector x as [poses (x, y, theta)..., dts...],
 // and returns its error vector e; the objective adds w_k e_k^2 over components k. The error is
-// templated so that it runs on double and on Eigen AutoDiff scalars (for the Jacobian).
+// templated so that it runs on double and on Eigen AutoDiff scalars (edgeJacobian), except for
+// the obstacle edge's hot path, which Problem evaluates from its hand-derived terms().
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -28,6 +30,7 @@ struct EdgeShape {
   template <class T>
   using Error = std::array<T, Dim>;
   using Weights = std::array<double, Dim>;
+  using Jacobian = std::array<std::array<double, kVars>, Dim>;  // [component][variable]
 };
 
 // Velocity limits on segment i: [rho(v, -max_vel_x_backwards, max_vel_x), rho_s(omega)].
@@ -165,6 +168,36 @@ struct ObstacleEdge : EdgeShape<1, 0, 2> {
         g.inflation_dist > g.min_obstacle_dist ? penaltyBelow(d, g.inflation_dist, 0.0) : T(0.0);
     return {e0, e1};
   }
+  // Both terms as functions of the distance d, with their derivatives by d, by hand: in narrow
+  // passages there are ~50 of these edges per pose and their AutoDiff was half of plan()'s
+  // instructions (callgrind), so Problem evaluates them in its own loop from these.
+  struct Terms {
+    double e0 = 0.0, e1 = 0.0;    // the error
+    double de0 = 0.0, de1 = 0.0;  // its derivative by d
+  };
+  static Terms terms(double d, const TebConfig& g) {
+    Terms t;
+    const double r0 = penaltyBelow(d, g.min_obstacle_dist, g.penalty_epsilon);
+    if (r0 > 0.0) {
+      t.e0 = r0;
+      t.de0 = -1.0;
+      if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0) {
+        // e0 = a q^p with q = r0 / a, so de0/dr0 = p q^(p-1) = p e0 / r0
+        t.e0 = g.min_obstacle_dist *
+               powNonNegative(r0 / g.min_obstacle_dist, g.obstacle_cost_exponent);
+        t.de0 = -g.obstacle_cost_exponent * t.e0 / r0;
+      }
+    }
+    if (g.inflation_dist > g.min_obstacle_dist && d < g.inflation_dist) {
+      t.e1 = g.inflation_dist - d;
+      t.de1 = -1.0;
+    }
+    return t;
+  }
+  // Beyond this distance both terms are zero.
+  static double reach(const TebConfig& g) {
+    return std::max(g.min_obstacle_dist + g.penalty_epsilon, g.inflation_dist);
+  }
 };
 
 // A moving disc at pose i, predicted at constant velocity to the pose's time t along the band
@@ -203,5 +236,19 @@ struct ViaPointEdge : EdgeShape<1, 0, 1> {
     return {smoothNorm(T(x[0] - via.x), T(x[1] - via.y))};
   }
 };
+
+// The Jacobian of edge.error at x by Eigen AutoDiff (fixed-size derivative vectors).
+template <class E>
+typename E::Jacobian edgeJacobian(const E& edge, const double* x, const EdgeContext& c) {
+  constexpr int N = E::kVars;
+  using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  Ad xa[N];
+  for (int k = 0; k < N; ++k) xa[k] = Ad(x[k], N, k);
+  const auto e = edge.template error<Ad>(xa, c);
+  typename E::Jacobian jac;
+  for (int d = 0; d < E::kDim; ++d)
+    for (int k = 0; k < N; ++k) jac[d][k] = e[d].derivatives()[k];
+  return jac;
+}
 
 }  // namespace mrpb::teb

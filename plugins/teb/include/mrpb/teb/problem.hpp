@@ -58,6 +58,7 @@ class Problem {
   template <class E>
   double accumulate(const std::vector<E>& edges, const double* z, double* grad,
                     double* hessian_band) const;
+  double accumulateObstacles(const double* z, double* grad, double* hessian_band) const;
   template <class E>
   void gather(const E& edge, const double* z, double* x, int* index) const;
   void buildMotionEdges(const Twist2& start_velocity);
