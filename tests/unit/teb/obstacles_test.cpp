@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "mrpb/teb/obstacles.hpp"
@@ -59,6 +62,68 @@ TEST(Association, SideFollowsThePoseHeading) {
   for (const ObstacleLink& l : links) ids.push_back(l.obstacle);
   std::sort(ids.begin(), ids.end());
   EXPECT_EQ(ids, (std::vector<int>{0, 2}));
+}
+
+// The association as the spec states it: every pose against every obstacle in index order.
+std::vector<ObstacleLink> bruteForceAssociation(const Band& band, const std::vector<Vec2>& obs,
+                                                const AssociationDef& def) {
+  const double force = def.min_obstacle_dist * def.force_inclusion_factor;
+  const double cutoff = def.min_obstacle_dist * def.cutoff_factor;
+  std::vector<ObstacleLink> links;
+  for (int i = 1; i < band.size() - 1; ++i) {
+    const Pose2& p = band.poses[i];
+    double best[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    int nearest[2] = {-1, -1};
+    for (int k = 0; k < static_cast<int>(obs.size()); ++k) {
+      const double dx = obs[k].x - p.x, dy = obs[k].y - p.y, d_sq = dx * dx + dy * dy;
+      if (d_sq < force * force) {
+        links.push_back({i, k});
+      } else if (d_sq <= cutoff * cutoff) {
+        const int side = std::cos(p.theta) * dy - std::sin(p.theta) * dx > 0.0 ? 0 : 1;
+        if (d_sq < best[side]) {
+          best[side] = d_sq;
+          nearest[side] = k;
+        }
+      }
+    }
+    for (int side : {0, 1})
+      if (nearest[side] >= 0) links.push_back({i, nearest[side]});
+  }
+  return links;
+}
+
+TEST(Association, EqualsTheBruteForceScanOnRandomScenes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), yaw(-M_PI, M_PI);
+  for (int scene = 0; scene < 40; ++scene) {
+    // Cell centres of a 0.05 m lattice (equal distances everywhere) and a few off-lattice points.
+    std::vector<Vec2> obs;
+    for (int k = 0; k < 300; ++k) {
+      const double x = 0.05 * std::round(u(rng) / 0.05) + 0.025;
+      const double y = 0.05 * std::round(u(rng) / 0.05) + 0.025;
+      obs.push_back(k % 10 == 0 ? Vec2{u(rng), u(rng)} : Vec2{x, y});
+    }
+    Band band;
+    for (int i = 0; i < 30; ++i) {
+      // Poses on the lattice too (ties), some far outside the obstacles' extent.
+      const double s = i % 7 == 0 ? 3.0 : 1.0;
+      band.poses.push_back({s * 0.05 * std::round(u(rng) / 0.05), 0.05 * std::round(u(rng) / 0.05),
+                            i % 3 == 0 ? 0.0 : yaw(rng)});
+    }
+    band.dts.assign(29, 0.3);
+    const AssociationDef def =
+        scene % 2 ? AssociationDef{0.4, 1.5, 5.0} : AssociationDef{0.2, 1.0, 3.0};
+    const std::vector<ObstacleLink> fast = associateObstacles(band, obs, def);
+    const std::vector<ObstacleLink> ref = bruteForceAssociation(band, obs, def);
+    ASSERT_EQ(fast.size(), ref.size()) << "scene " << scene;
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      EXPECT_EQ(fast[k].pose, ref[k].pose) << "scene " << scene << ", link " << k;
+      EXPECT_EQ(fast[k].obstacle, ref[k].obstacle) << "scene " << scene << ", link " << k;
+    }
+  }
+  EXPECT_TRUE(
+      associateObstacles(Band{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0.3, 0.3}}, {}, {0.4, 1.5, 5.0})
+          .empty());
 }
 
 }  // namespace
