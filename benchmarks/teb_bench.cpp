@@ -4,12 +4,21 @@
 // episode; each iteration restores that warm band so every call solves the same problem.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <exception>
 #include <memory>
+#include <span>
+#include <string>
+#include <vector>
 
+#include "bench_registration.hpp"
+#include "mrpb/error.hpp"
 #include "mrpb/teb/corridor_scene.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
 #include "mrpb/teb/teb_planner.hpp"
+#include "observation_recordings.hpp"
+#include "percentile.hpp"
 
 namespace {
 
@@ -45,6 +54,72 @@ void BM_TebNloptPlanPedestrian(benchmark::State& state) {
 void BM_TebIpoptPlanPedestrian(benchmark::State& state) {
   runPlan<mrpb::teb::IpoptSolver>(state, true);
 }
+
+// The latest global path handed over at or before observation i.
+std::span<const mrpb_pose2> pathBefore(const mrpb::ObservationLog& log, std::size_t i) {
+  for (std::size_t j = i + 1; j-- > 0;)
+    if (!log.newGlobalPath(j).empty()) return log.newGlobalPath(j);
+  return {};
+}
+
+template <class SolverT>
+void runColdCalls(benchmark::State& state, const mrpb::ObservationLog& log) {
+  const mrpb::teb::TebConfig cfg;  // MRPB defaults
+  SolverT solver;
+  mrpb::teb::TebPlanner planner(log.robot());
+  std::vector<double> band_sizes;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const std::span<const mrpb_pose2> path = pathBefore(log, i);
+    planner.reset();
+    planner.setGlobalPath(
+        {sizeof(mrpb_path_view), static_cast<std::uint32_t>(path.size()), path.data()});
+    const mrpb_observation obs = log.observation(i);
+    state.ResumeTiming();
+    mrpb_command cmd{sizeof(mrpb_command), {}};
+    try {
+      planner.plan(cfg, solver, obs, cmd);
+    } catch (const mrpb::NoCommand&) {
+      // a zero command is a call like any other here
+    }
+    benchmark::DoNotOptimize(cmd);
+    band_sizes.push_back(planner.stats()[3].value);
+    i = (i + 1) % log.size();
+  }
+  state.counters["band_p50"] = mrpb::bench::percentile(band_sizes, 0.5);
+  state.counters["band_max"] = *std::max_element(band_sizes.begin(), band_sizes.end());
+}
+
+void registerColdCalls() {
+  for (const auto& recording : mrpb::bench::recordings()) {
+    const std::string nlopt = "TebColdCall/teb_nlopt/" + recording.name;
+    const std::string ipopt = "TebColdCall/teb_ipopt/" + recording.name;
+    if (!mrpb::bench::selectedByFilter(nlopt) && !mrpb::bench::selectedByFilter(ipopt)) continue;
+    std::shared_ptr<const mrpb::ObservationLog> log;
+    try {
+      log = std::make_shared<const mrpb::ObservationLog>(mrpb::bench::loadRecording(recording));
+      if (log->size() == 0) throw mrpb::Error(recording.file.string() + ": no observations");
+    } catch (const std::exception& e) {
+      mrpb::bench::registerSkipped("TebColdCall/" + recording.name, e.what());
+      continue;
+    }
+    // One iteration per observation: a repetition plans every call of the recording once.
+    const auto calls = static_cast<benchmark::IterationCount>(log->size());
+    benchmark::RegisterBenchmark(
+        nlopt.c_str(),
+        [log](benchmark::State& s) { runColdCalls<mrpb::teb::NloptSolver>(s, *log); })
+        ->Iterations(calls)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+        ipopt.c_str(),
+        [log](benchmark::State& s) { runColdCalls<mrpb::teb::IpoptSolver>(s, *log); })
+        ->Iterations(calls)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+[[maybe_unused]] const bool kRegistered = mrpb::bench::registerAtStartup(registerColdCalls);
 
 }  // namespace
 
