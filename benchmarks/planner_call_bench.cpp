@@ -3,7 +3,10 @@
 // each recorded call set_global_path (where the episode had a new plan, untimed, as c_i is) and
 // plan(). One iteration is one call and a repetition replays the whole recording once, so the
 // reported time is the mean per call; p50/p95/max of the calls are counters (ms). Settings are
-// the planners' defaults. The replay is open loop: each planner sees what DWA saw.
+// the planners' defaults. Each planner replays its own episode on each MRPB scene, so its state
+// (TEB's band, an OMPL path) evolves as in closed loop; replaying another planner's poses would
+// leave TEB's band behind the robot and time bands ten times longer than any episode has.
+// Files in MRPB_OBSERVATIONS are replayed by every planner (open loop).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -60,26 +63,22 @@ std::string benchName(const std::string& planner, const mrpb::bench::Recording& 
   return "PlannerCall/" + planner + "/" + r.name;
 }
 
-void registerRecording(const mrpb::bench::Recording& recording) {
-  const auto& planners = mrpb::bench::buildPlugins().planners();
-  if (std::none_of(planners.begin(), planners.end(), [&](const auto& p) {
-        return mrpb::bench::selectedByFilter(benchName(p->id(), recording));
-      }))
-    return;
+void registerRecording(const std::shared_ptr<mrpb::PlannerType>& type,
+                       const mrpb::bench::Recording& recording) {
+  const std::string name = benchName(type->id(), recording);
+  if (!mrpb::bench::selectedByFilter(name)) return;
   std::shared_ptr<const mrpb::ObservationLog> log;
   try {
     log = std::make_shared<const mrpb::ObservationLog>(mrpb::bench::loadRecording(recording));
     if (log->size() == 0) throw mrpb::Error(recording.file.string() + ": no observations");
   } catch (const std::exception& e) {
-    mrpb::bench::registerSkipped("PlannerCall/" + recording.name, e.what());
+    mrpb::bench::registerSkipped(name, e.what());
     return;
   }
-  for (const auto& type : planners) {
-    benchmark::RegisterBenchmark(benchName(type->id(), recording).c_str(),
-                                 [type, log](benchmark::State& s) { replayCalls(s, type, *log); })
-        ->Iterations(static_cast<benchmark::IterationCount>(log->size()))
-        ->Unit(benchmark::kMillisecond);
-  }
+  benchmark::RegisterBenchmark(name.c_str(),
+                               [type, log](benchmark::State& s) { replayCalls(s, type, *log); })
+      ->Iterations(static_cast<benchmark::IterationCount>(log->size()))
+      ->Unit(benchmark::kMillisecond);
 }
 
 void registerPlannerCalls() {
@@ -87,7 +86,9 @@ void registerPlannerCalls() {
     mrpb::bench::registerSkipped("PlannerCall", "no planner plugins in " MRPB_PLUGIN_BUILD_DIR);
     return;
   }
-  for (const auto& recording : mrpb::bench::recordings()) registerRecording(recording);
+  for (const auto& type : mrpb::bench::buildPlugins().planners())
+    for (const auto& recording : mrpb::bench::recordings(type->id()))
+      registerRecording(type, recording);
 }
 
 [[maybe_unused]] const bool kRegistered = mrpb::bench::registerAtStartup(registerPlannerCalls);

@@ -15,19 +15,19 @@ namespace fs = std::filesystem;
 
 void addUserFiles(const fs::path& entry, std::vector<Recording>& out) {
   if (!fs::is_directory(entry)) {
-    out.push_back({entry.stem().string(), entry, std::nullopt});
+    out.push_back({entry.stem().string(), entry, std::nullopt, ""});
     return;
   }
   std::vector<fs::path> files;
   for (const auto& f : fs::directory_iterator(entry))
     if (f.path().extension() == ".obs") files.push_back(f.path());
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) out.push_back({f.stem().string(), f, std::nullopt});
+  for (const auto& f : files) out.push_back({f.stem().string(), f, std::nullopt, ""});
 }
 
-void record(const SceneRef& scene, const fs::path& file) {
+void record(const SceneRef& scene, const std::string& recorder, const fs::path& file) {
   const EpisodeDef def = mrpbEpisode(scene);
-  PlannerInstance planner(buildPlugins().get(kRecordingPlanner),
+  PlannerInstance planner(buildPlugins().get(recorder),
                           toPluginRobot(def.robot, def.control_period));
   ObservationLog log(toPluginRobot(def.robot, def.control_period));
   EpisodeHooks hooks;
@@ -36,13 +36,13 @@ void record(const SceneRef& scene, const fs::path& file) {
   fs::create_directories(file.parent_path());
   log.save(file);
   std::fprintf(stderr, "recorded %zu observations of %s with %s (%s) -> %s\n", log.size(),
-               sceneName(scene).c_str(), kRecordingPlanner,
+               sceneName(scene).c_str(), recorder.c_str(),
                std::string(outcomeName(result.outcome)).c_str(), file.c_str());
 }
 
 }  // namespace
 
-std::vector<Recording> recordings() {
+std::vector<Recording> recordings(const std::string& recorder) {
   std::vector<Recording> out;
   if (const char* user = std::getenv("MRPB_OBSERVATIONS"); user != nullptr && *user != '\0') {
     std::stringstream list(user);
@@ -50,19 +50,19 @@ std::vector<Recording> recordings() {
       if (!entry.empty()) addUserFiles(entry, out);
     return out;
   }
-  for (const SceneRef& scene : defaultScenes()) out.push_back(sceneRecording(scene));
+  for (const SceneRef& scene : defaultScenes()) out.push_back(sceneRecording(scene, recorder));
   return out;
 }
 
-Recording sceneRecording(const SceneRef& scene) {
+Recording sceneRecording(const SceneRef& scene, const std::string& recorder) {
   const std::string name = sceneName(scene);
-  return {name, cacheDir() / "observations" / (name + "_" + kRecordingPlanner + ".obs"), scene};
+  return {name, cacheDir() / "observations" / (name + "_" + recorder + ".obs"), scene, recorder};
 }
 
 ObservationLog loadRecording(const Recording& recording) {
   if (!fs::exists(recording.file)) {
     if (!recording.scene) throw Error(recording.file.string() + ": no such observation log");
-    record(*recording.scene, recording.file);
+    record(*recording.scene, recording.recorder, recording.file);
   }
   return ObservationLog::load(recording.file);
 }
