@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -93,9 +94,38 @@ oc::ControlSpacePtr makeControls(const ob::StateSpacePtr& space, const VelocityL
   return controls;
 }
 
+// OMPL 1.5's SST gives every witness its own state and control but frees neither
+// (SST::freeMemory only deletes the witness): 7.5 MB per short ompl_control episode, found by
+// LeakSanitizer. They are freed here, before SST's own clean-up, and nulled so that an OMPL
+// which frees them itself (null-checked, as it does for tree motions) does not free them twice.
+class WitnessFreeingSst : public oc::SST {
+ public:
+  using oc::SST::SST;
+  WitnessFreeingSst(const WitnessFreeingSst&) = delete;
+  WitnessFreeingSst& operator=(const WitnessFreeingSst&) = delete;
+  ~WitnessFreeingSst() override { freeWitnessMemory(); }
+  void clear() override {
+    freeWitnessMemory();
+    oc::SST::clear();
+  }
+
+ private:
+  void freeWitnessMemory() {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_ != nullptr) si_->freeState(w->state_);
+      if (w->control_ != nullptr) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
+  }
+};
+
 ob::PlannerPtr makePlanner(const ControlSolverDef& def, const oc::SpaceInformationPtr& si) {
   if (def.planner == "SST") {
-    auto p = std::make_shared<oc::SST>(si);
+    auto p = std::make_shared<WitnessFreeingSst>(si);
     p->setGoalBias(def.goal_bias);
     p->setSelectionRadius(def.selection_radius);
     p->setPruningRadius(def.pruning_radius);
