@@ -15,6 +15,7 @@ struct WallScene {
   static constexpr int kCells = 110;
   static constexpr double kRes = 0.05;
   std::vector<std::uint8_t> costs = std::vector<std::uint8_t>(kCells * kCells, MRPB_COST_FREE);
+  mrpb_pose2 goal{5.0, 0.0, 0.0};  // the end of `path`, kept apart: tests clear the path
   std::vector<mrpb_pose2> path;
   mrpb_observation obs{};
 
@@ -37,7 +38,7 @@ struct WallScene {
   void moveTo(const mrpb_pose2& pose) {
     obs.struct_size = sizeof(obs);
     obs.pose = pose;
-    obs.goal = path.back();
+    obs.goal = goal;
     obs.local_costmap = {
         sizeof(mrpb_costmap_view), kCells, kCells, kRes, -2.75, -2.75, costs.data()};
     obs.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(path.size()),
