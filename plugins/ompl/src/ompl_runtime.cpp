@@ -61,6 +61,29 @@ OmplSolveLock::~OmplSolveLock() {
   solveMutex().unlock();
 }
 
+namespace {
+
+// A deterministic budget: OMPL planners test their termination condition once per iteration,
+// so counting those tests bounds the work exactly. A wall-clock limit of `seconds` (> 0) from
+// construction also ends the solve: the backstop against any wait inside OMPL, far beyond what
+// a budget costs, so that it fires only in pathological cases (repeatability is lost then).
+class SolveBudget {
+ public:
+  SolveBudget(int iterations, double seconds);
+  const ob::PlannerTerminationCondition& condition() const { return condition_; }
+  long used() const { return state_->count; }
+  // Whether the clock, not the count, ended the solve.
+  bool stoppedByClock() const { return state_->clock_fired; }
+
+ private:
+  struct State {
+    long count = 0;
+    bool clock_fired = false;
+  };
+  std::shared_ptr<State> state_;
+  ob::PlannerTerminationCondition condition_;
+};
+
 SolveBudget::SolveBudget(int iterations, double seconds)
     : state_(std::make_shared<State>()),
       condition_([state = state_, iterations,
@@ -73,9 +96,20 @@ SolveBudget::SolveBudget(int iterations, double seconds)
         return state->clock_fired;
       }) {}
 
+// Logs a warning when the backstop (not an explicit time budget) ended the solve.
+void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const Host& host) {
+  if (!budget.stoppedByClock() || time_budget > 0.0) return;
+  host.log(MRPB_LOG_WARNING, "OMPL solve stopped by the wall-clock backstop after " +
+                                 std::to_string(budget.used()) +
+                                 " checks: this call is not repeatable");
+}
+
+// The wall-clock limit of a solve: the backstop, or a shorter explicit time budget (> 0).
 double wallLimit(double time_budget, double backstop) {
   return time_budget > 0.0 ? std::min(time_budget, backstop) : backstop;
 }
+
+}  // namespace
 
 std::optional<long> solveWithin(ob::Planner& planner, const ob::ProblemDefinitionPtr& pdef,
                                 const SolveLimits& limits, const Host& host) {
@@ -106,13 +140,6 @@ ob::ProblemDefinitionPtr positionQuery(const ob::SpaceInformationPtr& si, const 
 
 bool validEndpoints(const ob::SpaceInformation& si, const ob::State* start, const ob::State* goal) {
   return si.isValid(start) && si.isValid(goal);
-}
-
-void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const Host& host) {
-  if (!budget.stoppedByClock() || time_budget > 0.0) return;
-  host.log(MRPB_LOG_WARNING, "OMPL solve stopped by the wall-clock backstop after " +
-                                 std::to_string(budget.used()) +
-                                 " checks: this call is not repeatable");
 }
 
 ob::RealVectorBounds windowBounds(const DistanceField& field) {

@@ -34,35 +34,8 @@ class OmplSolveLock {
   OmplSolveLock& operator=(const OmplSolveLock&) = delete;
 };
 
-// A deterministic budget: OMPL planners test their termination condition once per iteration,
-// so counting those tests bounds the work exactly. A wall-clock limit of `seconds` (> 0) from
-// construction also ends the solve: the backstop against any wait inside OMPL, far beyond what
-// a budget costs, so that it fires only in pathological cases (repeatability is lost then).
-class SolveBudget {
- public:
-  SolveBudget(int iterations, double seconds);
-  const ompl::base::PlannerTerminationCondition& condition() const { return condition_; }
-  long used() const { return state_->count; }
-  // Whether the clock, not the count, ended the solve.
-  bool stoppedByClock() const { return state_->clock_fired; }
-
- private:
-  struct State {
-    long count = 0;
-    bool clock_fired = false;
-  };
-  std::shared_ptr<State> state_;
-  ompl::base::PlannerTerminationCondition condition_;
-};
-
-// Logs a warning when the backstop (not an explicit time budget) ended the solve.
-void warnIfStoppedByClock(const SolveBudget& budget, double time_budget, const Host& host);
-
-// The wall-clock limit of a solve: the backstop, or a shorter explicit time budget (> 0).
-double wallLimit(double time_budget, double backstop);
-
 // The limits of one solve: its iteration budget, the wall-clock backstop and an optional
-// shorter explicit time budget (wallLimit).
+// shorter explicit time budget.
 struct SolveLimits {
   int iterations = 0;          // termination checks
   double time_budget = 0.0;    // s, 0 = none
