@@ -6,9 +6,7 @@
 // transform, so costs equal costmap_2d's, which may sit slightly below C(exact distance).
 #pragma once
 
-#include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "mrpb/geometry.hpp"
 #include "mrpb/grid.hpp"
@@ -93,7 +91,6 @@ class LayeredCostmap {
 
  private:
   struct Layers;
-  std::vector<std::uint8_t> cellsUnknownInPrior() const;
 
   CostmapDef def_;
   CostGrid master_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "costmap_footprint.hpp"
 #include "costmap_inflation_layer.hpp"
@@ -101,6 +102,19 @@ GridInfo masterGeometry(const CostmapDef& def, const OccupancyGrid* map) {
   return info;
 }
 
+// Where the static layer leaves the master grid unknown (all of it without a static layer):
+// there only the obstacle layer can hold a wall.
+std::vector<std::uint8_t> cellsUnknownInPrior(const costmap::StaticLayer* static_layer,
+                                              const GridInfo& master) {
+  CostGrid prior(master, kCostUnknown);
+  if (static_layer != nullptr)
+    static_layer->updateCosts(prior, {0, 0, master.width, master.height});
+  std::vector<std::uint8_t> unknown(prior.data.size());
+  std::transform(prior.data.begin(), prior.data.end(), unknown.begin(),
+                 [](std::uint8_t c) { return c == kCostUnknown ? 1 : 0; });
+  return unknown;
+}
+
 }  // namespace
 
 LayeredCostmap::LayeredCostmap(const CostmapDef& def, const OccupancyGrid* static_map)
@@ -115,21 +129,10 @@ LayeredCostmap::LayeredCostmap(const CostmapDef& def, const OccupancyGrid* stati
   if (def.obstacle_layer) {
     layers_->obstacle_layer.emplace(def, master_.info, footprint);
     if (def.clearing == CostmapDef::Clearing::kThroughHit)
-      layers_->obstacle_layer->rememberHitsIn(cellsUnknownInPrior());
+      layers_->obstacle_layer->rememberHitsIn(cellsUnknownInPrior(
+          layers_->static_layer ? &*layers_->static_layer : nullptr, master_.info));
   }
   if (def.inflation_layer) layers_->inflation_layer.emplace(def, inscribed_radius_);
-}
-
-// Where the static layer leaves the master grid unknown (all of it without a static layer):
-// there only the obstacle layer can hold a wall.
-std::vector<std::uint8_t> LayeredCostmap::cellsUnknownInPrior() const {
-  CostGrid prior(master_.info, kCostUnknown);
-  if (layers_->static_layer)
-    layers_->static_layer->updateCosts(prior, {0, 0, prior.info.width, prior.info.height});
-  std::vector<std::uint8_t> unknown(prior.data.size());
-  std::transform(prior.data.begin(), prior.data.end(), unknown.begin(),
-                 [](std::uint8_t c) { return c == kCostUnknown ? 1 : 0; });
-  return unknown;
 }
 
 LayeredCostmap::~LayeredCostmap() = default;
