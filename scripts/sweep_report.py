@@ -107,6 +107,14 @@ def as_number(text):
         return None
 
 
+def save_figure(plt, fig, out, name, title, fontsize):
+    """Titles, lays out and writes a figure to out/plots/name, then frees it."""
+    fig.suptitle(title, fontsize=fontsize)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "plots", name), dpi=100)
+    plt.close(fig)
+
+
 def sensitivity_plots(plt, out, planner, configs, keys, metrics):
     """One figure per swept parameter: each metric's configuration means against its values."""
     names = []
@@ -132,11 +140,8 @@ def sensitivity_plots(plt, out, planner, configs, keys, metrics):
             if not numeric:
                 ax.set_xticks(range(len(levels)), levels, rotation=30, fontsize=7)
         axes[0][0].legend(fontsize=7)
-        fig.suptitle(f"{planner}: sensitivity to {key}", fontsize=10)
-        fig.tight_layout()
         name = f"sweep_{planner}_{re.sub(r'[^A-Za-z0-9_.-]', '_', key)}.png"
-        fig.savefig(os.path.join(out, "plots", name), dpi=100)
-        plt.close(fig)
+        save_figure(plt, fig, out, name, f"{planner}: sensitivity to {key}", 10)
         names.append(name)
     return names
 
@@ -158,11 +163,8 @@ def front_plot(plt, out, planner, configs, front, objectives):
     for ax in list(axes.flat)[len(pairs):]:
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle(f"{planner}: Pareto front over {', '.join(objectives)}", fontsize=10)
-    fig.tight_layout()
     name = f"sweep_{planner}_front.png"
-    fig.savefig(os.path.join(out, "plots", name), dpi=100)
-    plt.close(fig)
+    save_figure(plt, fig, out, name, f"{planner}: Pareto front over {', '.join(objectives)}", 10)
     return name
 
 
@@ -251,10 +253,8 @@ def scaling_section(plt, out, bench_json):
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(params):]:
         ax.axis("off")
-    fig.suptitle("Compute-time scaling: plan() time against each cost-driving parameter", fontsize=11)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "plots", "param_scaling.png"), dpi=100)
-    plt.close(fig)
+    save_figure(plt, fig, out, "param_scaling.png",
+                "Compute-time scaling: plan() time against each cost-driving parameter", 11)
     return sections, [("Compute-time scaling", ["param_scaling.png"])]
 
 
