@@ -21,8 +21,11 @@ struct EdgeContext {
   double obstacle_weight_multiplier = 1.0;  // m of the outer loop
 };
 
-template <int Poses, int Dts, int Dim>
+// PenaltyOnly: every error component is a penalty (rho, rho_b), which is flat wherever it is
+// zero; so a zero error has a zero Jacobian, and evaluate skips it.
+template <int Poses, int Dts, int Dim, bool PenaltyOnly = false>
 struct EdgeShape {
+  static constexpr bool kPenaltyOnly = PenaltyOnly;
   static constexpr int kPoses = Poses;
   static constexpr int kDts = Dts;
   static constexpr int kVars = 3 * Poses + Dts;
@@ -34,7 +37,7 @@ struct EdgeShape {
 };
 
 // Velocity limits on segment i: [rho(v, -max_vel_x_backwards, max_vel_x), rho_s(omega)].
-struct VelocityEdge : EdgeShape<2, 1, 2> {
+struct VelocityEdge : EdgeShape<2, 1, 2, true> {
   int i = 0;
   std::array<int, 2> poses() const { return {i, i + 1}; }
   std::array<int, 1> dts() const { return {i}; }
@@ -52,7 +55,7 @@ struct VelocityEdge : EdgeShape<2, 1, 2> {
 };
 
 // Acceleration limits over segments i and i+1: a = 2 (v2 - v1) / (dt_i + dt_{i+1}).
-struct AccelerationEdge : EdgeShape<3, 2, 2> {
+struct AccelerationEdge : EdgeShape<3, 2, 2, true> {
   int i = 0;
   std::array<int, 3> poses() const { return {i, i + 1, i + 2}; }
   std::array<int, 2> dts() const { return {i, i + 1}; }
@@ -77,7 +80,7 @@ struct AccelerationEdge : EdgeShape<3, 2, 2> {
 
 // Acceleration from a given velocity at one end of segment i: at the start the measured robot
 // velocity, a = (v - v_start) / dt_0; at the goal the goal velocity, a = (v_goal - v) / dt.
-struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2> {
+struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2, true> {
   int i = 0;
   bool at_start = true;
   double v = 0.0;      // m/s, the given velocity
@@ -147,7 +150,7 @@ struct ShortestPathEdge : EdgeShape<2, 0, 1> {
 
 // A point obstacle at pose i (point footprint): [obstacle term with obstacle_cost_exponent,
 // inflation term], weights (w_obstacle * m, w_inflation).
-struct ObstacleEdge : EdgeShape<1, 0, 2> {
+struct ObstacleEdge : EdgeShape<1, 0, 2, true> {
   int i = 0;
   Vec2 obstacle;
   std::array<int, 1> poses() const { return {i}; }
@@ -203,7 +206,7 @@ struct ObstacleEdge : EdgeShape<1, 0, 2> {
 // A moving disc at pose i, predicted at constant velocity to the pose's time t along the band
 // (TEB's EdgeDynamicObstacle): distance d = |p - (c + v t)| - r, terms as the static obstacle
 // without the exponent, weights (w_dynamic_obstacle * m, w_dynamic_obstacle_inflation).
-struct DynamicObstacleEdge : EdgeShape<1, 0, 2> {
+struct DynamicObstacleEdge : EdgeShape<1, 0, 2, true> {
   int i = 0;
   MovingObstacle obstacle;
   double time = 0.0;  // s from the band start to pose i
