@@ -1,6 +1,6 @@
 # Plugin: teb — the timed elastic band without g2o, as teb_ipopt and teb_nlopt.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
 find_package(NLopt REQUIRED)
 
 # The formulation and both solvers; linked by the MODULE, the unit tests and the benchmark.
@@ -9,6 +9,8 @@ add_library(mrpb_teb_core STATIC
   src/band.cpp
   src/command.cpp
   src/feasibility.cpp
+  src/band_ldlt.cpp
+  src/ipopt_band_solver.cpp
   src/ipopt_solver.cpp
   src/nlopt_solver.cpp
   src/obstacles.cpp

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "mrpb/teb/ipopt_band_solver.hpp"
+
 namespace mrpb::teb {
 
 namespace {
@@ -31,6 +33,8 @@ class BandTnlp final : public Ipopt::TNLP {
     lower_ = problem.lowerBounds();
     grad_.resize(z.size());
     hessian_band_.resize(z.size() * (Problem::kBandwidth + 1));
+    value_current_ = false;
+    derivatives_current_ = false;
     objective_ = 0.0;
   }
 
@@ -68,13 +72,20 @@ class BandTnlp final : public Ipopt::TNLP {
     return true;  // m = 0: there are no constraint multipliers to set
   }
 
-  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
-    obj_value = problem_->evaluate(x, nullptr, nullptr);
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override {
+    if (new_x || !value_current_) {
+      value_ = problem_->evaluate(x, nullptr, nullptr);
+      value_current_ = true;
+      derivatives_current_ = false;
+    }
+    obj_value = value_;
     return std::isfinite(obj_value);
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
-    problem_->evaluate(x, grad_f, nullptr);
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad_f) override {
+    updateDerivatives(x, new_x);
+    std::copy(grad_.begin(), grad_.end(), grad_f);
     return std::all_of(grad_f, grad_f + n, [](double g) { return std::isfinite(g); });
   }
 
@@ -87,19 +98,14 @@ class BandTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
               Ipopt::Index* jCol, Ipopt::Number* values) override {
     if (values == nullptr) {
       problem_->hessianStructure(iRow, jCol);
       return true;
     }
-    problem_->evaluate(x, grad_.data(), hessian_band_.data());
-    // Levenberg-Marquardt damping, as g2o adds lambda I: the Gauss-Newton model is singular
-    // along directions where every penalty sits in its dead zone.
-    for (std::size_t r = 0; r < z_->size(); ++r) {
-      hessian_band_[r * (Problem::kBandwidth + 1)] += damping_;
-    }
+    updateDerivatives(x, new_x);
     problem_->packHessian(hessian_band_.data(), values);
     for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] *= obj_factor;
     return true;
@@ -117,6 +123,20 @@ class BandTnlp final : public Ipopt::TNLP {
   double objective() const { return objective_; }
 
  private:
+  // Ipopt asks for the gradient and then the Hessian at each accepted point (new_x false the
+  // second time): one pass computes both, and the value with them.
+  void updateDerivatives(const double* x, bool new_x) {
+    if (!new_x && derivatives_current_) return;
+    value_ = problem_->evaluate(x, grad_.data(), hessian_band_.data());
+    value_current_ = true;
+    // Levenberg-Marquardt damping, as g2o adds lambda I: the Gauss-Newton model is singular
+    // along directions where every penalty sits in its dead zone.
+    for (std::size_t r = 0; r < grad_.size(); ++r) {
+      hessian_band_[r * (Problem::kBandwidth + 1)] += damping_;
+    }
+    derivatives_current_ = true;
+  }
+
   const Problem* problem_ = nullptr;
   std::vector<double>* z_ = nullptr;
   double damping_ = 0.0;
@@ -124,6 +144,9 @@ class BandTnlp final : public Ipopt::TNLP {
   std::vector<double> lower_;
   std::vector<double> grad_;
   std::vector<double> hessian_band_;
+  double value_ = 0.0;                // f at the last x Ipopt evaluated
+  bool value_current_ = false;        // false until this round's first evaluation
+  bool derivatives_current_ = false;  // grad_ and hessian_band_ are at that x too
   double objective_ = 0.0;
 };
 
@@ -141,29 +164,37 @@ bool usable(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+// What Ipopt set up in its last solve; re-optimising needs all of it unchanged.
+struct SetUp {
+  int n = -1;  // -1: nothing set up yet
+  bool limited_memory = false;
+  IpoptLinearSolver linear_solver = IpoptLinearSolver::kBand;
+  bool operator==(const SetUp&) const = default;
+};
+
 }  // namespace
 
 struct IpoptSolver::App {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp();
-  // The structure Ipopt last set up: variables and Hessian mode (-1: none yet).
-  int solved_n = -1;
-  bool solved_limited_memory = false;
+  SetUp solved;
 };
 
 IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
   Ipopt::OptionsList& o = *app_->app->Options();
   o.SetStringValue("sb", "yes");
   o.SetIntegerValue("print_level", 0);
+  // The KKT matrix is the damped Gauss-Newton Hessian plus the barrier diagonal: positive
+  // definite and well scaled, so neither solver gains from pre-scaling it.
+  o.SetStringValue("linear_system_scaling", "none");
   // For bands of ~100 variables MUMPS' per-call overhead dominates; pre-scaling and a large
   // workspace only add to it (profiled: see docs/planners/teb.md).
-  o.SetStringValue("linear_solver", "mumps");
   o.SetIntegerValue("mumps_permuting_scaling", 0);
   o.SetIntegerValue("mumps_scaling", 0);
   o.SetIntegerValue("mumps_mem_percent", 5);
   // With m = 0 there is no constraint violation for second-order corrections to reduce, and the
-  // damped Gauss-Newton KKT matrix is positive definite, so MUMPS' direct solve needs no
-  // iterative refinement: both only added MUMPS calls (measured: 17 -> 13 ms CPU per plan()).
+  // damped Gauss-Newton KKT matrix is positive definite, so a direct solve needs no iterative
+  // refinement: both only added MUMPS calls (measured: 17 -> 13 ms CPU per plan()).
   o.SetIntegerValue("max_soc", 0);
   o.SetIntegerValue("min_refinement_steps", 0);
   std::istringstream no_option_file;  // never read an ipopt.opt from the working directory
@@ -183,19 +214,21 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, i
   o.SetStringValue("hessian_approximation", def_.limited_memory ? "limited-memory" : "exact");
   o.SetIntegerValue("limited_memory_max_history", def_.limited_memory_history);
   o.SetStringValue("warm_start_init_point", def_.warm_start_init_point ? "yes" : "no");
+  const bool band = def_.linear_solver == IpoptLinearSolver::kBand;
+  if (band) registerIpoptBandSolver();
+  o.SetStringValue("linear_solver", band ? "ma27" : "mumps");
 
   BandTnlp& tnlp = *app_->tnlp;
   tnlp.bind(problem, z, def_.damping);
-  const bool same_structure = app_->solved_n == static_cast<int>(z.size()) &&
-                              app_->solved_limited_memory == def_.limited_memory;
+  const SetUp setup{static_cast<int>(z.size()), def_.limited_memory, def_.linear_solver};
   Ipopt::ApplicationReturnStatus status;
   {
-    std::lock_guard<std::mutex> lock(ipoptMutex());
-    status = same_structure ? app_->app->ReOptimizeTNLP(app_->tnlp)
-                            : app_->app->OptimizeTNLP(app_->tnlp);
+    std::unique_lock<std::mutex> lock(ipoptMutex(), std::defer_lock);
+    if (!band) lock.lock();
+    status = setup == app_->solved ? app_->app->ReOptimizeTNLP(app_->tnlp)
+                                   : app_->app->OptimizeTNLP(app_->tnlp);
   }
-  app_->solved_n = static_cast<int>(z.size());
-  app_->solved_limited_memory = def_.limited_memory;
+  app_->solved = setup;
   SolveReport r;
   r.status = static_cast<int>(status);
   r.ok =

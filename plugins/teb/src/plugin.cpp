@@ -18,6 +18,7 @@ struct IpoptTraits {
       "Timed elastic band (teb_local_planner, one band) solved by Ipopt with a banded "
       "Gauss-Newton Hessian.";
   struct Params : TebConfig {
+    std::string linear_solver = "band_ldlt";
     std::string hessian = "gauss_newton";
     double damping = 1.0;
     int limited_memory_history = 6;
@@ -31,6 +32,8 @@ struct IpoptTraits {
   static const ParamSchema<Params>& schema() {
     using S = ParamSchema<Params>;
     static const ParamSchema<Params> s = tebSchema<Params>(
+        S::choice("ipopt.linear_solver", &Params::linear_solver, {"band_ldlt", "mumps"},
+                  "KKT solver: a pivot-free band LDL^T (fast for the band) or MUMPS."),
         S::choice("ipopt.hessian", &Params::hessian, {"gauss_newton", "limited_memory"},
                   "Hessian model: the Gauss-Newton sum of g2o's LM, or L-BFGS updates."),
         S::real("ipopt.damping", &Params::damping, 0.0, 1e6, "",
@@ -49,9 +52,11 @@ struct IpoptTraits {
     return s;
   }
   static void configure(Solver& solver, const Params& p) {
-    solver.configure({p.hessian == "limited_memory", p.damping, p.limited_memory_history, p.tol,
-                      p.mu_strategy == "adaptive", p.mu_init, p.warm_start_init_point,
-                      p.iteration_factor});
+    const auto linear_solver =
+        p.linear_solver == "mumps" ? IpoptLinearSolver::kMumps : IpoptLinearSolver::kBand;
+    solver.configure({linear_solver, p.hessian == "limited_memory", p.damping,
+                      p.limited_memory_history, p.tol, p.mu_strategy == "adaptive", p.mu_init,
+                      p.warm_start_init_point, p.iteration_factor});
   }
 };
 

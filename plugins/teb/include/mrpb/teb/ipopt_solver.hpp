@@ -1,5 +1,6 @@
-// Ipopt (interior point, MUMPS) on the band problem with the banded Gauss-Newton Hessian or a
-// limited-memory approximation. Solves are serialised process-wide: MUMPS is not re-entrant.
+// Ipopt (interior point) on the band problem with the banded Gauss-Newton Hessian or a
+// limited-memory approximation, its linear systems solved by the band LDL^T (ipopt_band_solver.hpp)
+// or by MUMPS. MUMPS solves are serialised process-wide: MUMPS is not re-entrant.
 #pragma once
 
 #include <memory>
@@ -8,7 +9,13 @@
 
 namespace mrpb::teb {
 
+enum class IpoptLinearSolver {
+  kBand,   // factorBandLdlt, registered as Ipopt's MA27
+  kMumps,  // the MUMPS Debian's Ipopt is built with
+};
+
 struct IpoptDef {
+  IpoptLinearSolver linear_solver = IpoptLinearSolver::kBand;
   bool limited_memory = false;  // hessian_approximation limited-memory instead of Gauss-Newton
   double damping = 1.0;         // lambda added to the Gauss-Newton diagonal (LM damping)
   int limited_memory_history = 6;
