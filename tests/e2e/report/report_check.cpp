@@ -281,31 +281,6 @@ void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
 
 }  // namespace
 
-std::vector<std::string> queryRows(const fs::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  std::vector<std::string> out;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    ADD_FAILURE() << db << ": cannot open";
-    sqlite3_close(h);
-    return out;
-  }
-  sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
-    ADD_FAILURE() << sql << ": " << sqlite3_errmsg(h);
-  while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
-    std::string line;
-    for (int i = 0; i < sqlite3_column_count(s); ++i) {
-      const auto* t = sqlite3_column_text(s, i);
-      if (i > 0) line += '|';
-      line += t != nullptr ? reinterpret_cast<const char*>(t) : "NULL";
-    }
-    out.push_back(line);
-  }
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return out;
-}
-
 void expectReportMatchesDb(const fs::path& db, const fs::path& report) {
   const std::vector<Episode> all = readEpisodes(db);
   ASSERT_FALSE(all.empty()) << db;

@@ -3,13 +3,8 @@
 #pragma once
 
 #include <filesystem>
-#include <string>
-#include <vector>
 
 namespace mrpb::testing {
-
-// Rows of an SQL query as text ("NULL" for NULL), columns joined by "|".
-std::vector<std::string> queryRows(const std::filesystem::path& db, const std::string& sql);
 
 // Adds a GoogleTest failure for every table cell, CSV row, plot or link that does not match:
 // paper tables (d_o, p_o, T, C in ms, f_ps, f_vs, S of each planner's lowest seed; "-" exactly

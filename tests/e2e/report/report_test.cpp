@@ -13,6 +13,7 @@
 #include "mrpb/suite.hpp"
 #include "mrpb_test_data.hpp"
 #include "report_check.hpp"
+#include "sqlite_rows.hpp"
 #include "test_scenes.hpp"
 
 namespace {

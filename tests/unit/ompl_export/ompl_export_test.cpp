@@ -13,6 +13,7 @@
 #include "mrpb/ompl_export.hpp"
 #include "mrpb/results_db.hpp"
 #include "mrpb/version.hpp"
+#include "sqlite_rows.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -184,29 +185,8 @@ TEST(OmplExport, RefusesAMissingDatabaseAndAnEmptySelection) {
   }
 }
 
-// Rows of a query as text, NULL as "NULL", columns joined by "|".
-std::vector<std::string> rows(const std::filesystem::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* s = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK)
-      << sql << ": " << sqlite3_errmsg(h);
-  std::vector<std::string> out;
-  while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
-    std::string line;
-    for (int i = 0; i < sqlite3_column_count(s); ++i) {
-      const auto* t = sqlite3_column_text(s, i);
-      if (i > 0) line += '|';
-      line += t != nullptr ? reinterpret_cast<const char*>(t) : "NULL";
-    }
-    out.push_back(line);
-  }
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return out;
-}
-
 using Rows = std::vector<std::string>;
+using mrpb::testing::queryRows;
 
 TEST(OmplExport, OmplsOwnParserReadsEveryRunAndProgressSample) {
   const char* parser = "/usr/bin/ompl_benchmark_statistics";
@@ -220,33 +200,35 @@ TEST(OmplExport, OmplsOwnParserReadsEveryRunAndProgressSample) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "parser.txt");
   EXPECT_EQ(readText(dir / "parser.txt").find("Ignoring duplicate progress"), std::string::npos);
   EXPECT_EQ(
-      rows(
+      queryRows(
           sql,
           "SELECT name, hostname, seed, timelimit, memorylimit, runcount, totaltime, family, suite,"
           " version FROM experiments ORDER BY id"),
       (Rows{"hall|hostA|1|0.0|-1.0|1|0.0|static|unit|mrpb " + std::string(mrpb::version()),
             "lane|hostA,hostB|1,2|40.0|-1.0|3|0.875|static|unit|mrpb " +
                 std::string(mrpb::version())}));
-  EXPECT_EQ(rows(sql, "SELECT name FROM plannerConfigs ORDER BY id"),
+  EXPECT_EQ(queryRows(sql, "SELECT name FROM plannerConfigs ORDER BY id"),
             (Rows{"beta@" + mrpb::configId({{"k", "1"}}), "beta@" + mrpb::configId({{"k", "2"}}),
                   "alpha"}));
-  EXPECT_EQ(rows(sql,
-                 "SELECT time, solved, status, d_o, p_o, C, f_ps, f_vs, S, seed, test, time_limit, "
-                 "wall_time"
-                 " FROM runs WHERE experimentid = 2 ORDER BY id"),
-            (Rows{"0.0|0|1|0.1|100.0|4.0|0.0|NULL|0.0|1|1|30.0|0.25",
-                  "0.2|1|0|0.4|0.0|1.0|0.0|2.5|0.1|2|1|30.0|0.125",
-                  "0.2|1|0|0.5|0.0|1.5|0.0|1.25|0.05|1|2|40.0|0.5"}));
-  EXPECT_EQ(rows(sql, "SELECT COUNT(*) FROM runs"), Rows{"5"});
   EXPECT_EQ(
-      rows(sql,
-           "SELECT r.id, COUNT(*), MIN(p.time), MAX(p.time), COUNT(p.d) FROM progress p"
-           " JOIN runs r ON r.id = p.runid GROUP BY r.id ORDER BY r.id"),
+      queryRows(sql,
+                "SELECT time, solved, status, d_o, p_o, C, f_ps, f_vs, S, seed, test, time_limit, "
+                "wall_time"
+                " FROM runs WHERE experimentid = 2 ORDER BY id"),
+      (Rows{"0.0|0|1|0.1|100.0|4.0|0.0|NULL|0.0|1|1|30.0|0.25",
+            "0.2|1|0|0.4|0.0|1.0|0.0|2.5|0.1|2|1|30.0|0.125",
+            "0.2|1|0|0.5|0.0|1.5|0.0|1.25|0.05|1|2|40.0|0.5"}));
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM runs"), Rows{"5"});
+  EXPECT_EQ(
+      queryRows(sql,
+                "SELECT r.id, COUNT(*), MIN(p.time), MAX(p.time), COUNT(p.d) FROM progress p"
+                " JOIN runs r ON r.id = p.runid GROUP BY r.id ORDER BY r.id"),
       (Rows{"1|1|0.0|0.0|1", "2|1|0.0|0.0|1", "3|1|0.0|0.0|1", "4|2|0.0|0.2|1", "5|2|0.0|0.2|2"}));
-  EXPECT_EQ(rows(sql, "SELECT value, description FROM enums WHERE name = 'status' ORDER BY value"),
-            (Rows{"0|success", "1|collision", "2|timeout", "3|no progress", "4|planner error",
-                  "5|invalid command", "6|crash", "7|hang"}));
-  EXPECT_EQ(rows(sql, "SELECT COUNT(*) FROM bestPlannerConfigs"),
+  EXPECT_EQ(
+      queryRows(sql, "SELECT value, description FROM enums WHERE name = 'status' ORDER BY value"),
+      (Rows{"0|success", "1|collision", "2|timeout", "3|no progress", "4|planner error",
+            "5|invalid command", "6|crash", "7|hang"}));
+  EXPECT_EQ(queryRows(sql, "SELECT COUNT(*) FROM bestPlannerConfigs"),
             Rows{"3"});  // its views work on our columns
 }
 
