@@ -9,12 +9,7 @@ namespace mrpb::generators {
 namespace {
 
 // six_people's actors: legs of 4-6 m at 0.15-0.28 m/s, standing 5-10 s where they turn.
-constexpr double kMinSpeed = 0.15;  // m/s
-constexpr double kMaxSpeed = 0.28;
-constexpr double kMinLeg = 4.0;  // m
-constexpr double kMaxLeg = 6.0;
-constexpr double kMinPause = 5.0;  // s
-constexpr double kMaxPause = 10.0;
+constexpr PacingDef kPacing{0.15, 0.28, 4.0, 6.0, 5.0, 10.0};
 
 double round1(double v) { return std::round(v * 10.0) / 10.0; }
 
@@ -34,12 +29,12 @@ Layout makeCrowd(const GenerateDef& def, Rng& rng) {
     do {
       a = {round1(rng.uniform(-hw, hw)), round1(rng.uniform(-1.0, h - 1.0))};
       const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
-      const double leg = rng.uniform(kMinLeg, kMaxLeg);
+      const double leg = rng.uniform(kPacing.min_leg, kPacing.max_leg);
       b = {round1(a.x + leg * std::cos(heading)), round1(a.y + leg * std::sin(heading))};
     } while (!inside(b));
     layout.pedestrians.push_back(pacingPerson("person" + std::to_string(i + 1), a, b,
-                                              rng.uniform(kMinSpeed, kMaxSpeed),
-                                              rng.uniform(kMinPause, kMaxPause)));
+                                              rng.uniform(kPacing.min_speed, kPacing.max_speed),
+                                              rng.uniform(kPacing.min_pause, kPacing.max_pause)));
   }
   const double up = std::numbers::pi / 2;
   layout.test_hints = {{{0.0, -4.0, up}, {0.0, h + 0.5, up}},

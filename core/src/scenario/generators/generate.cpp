@@ -21,12 +21,7 @@ using generators::Rng;
 constexpr double kPoseClearance = 0.1;
 // MRPB's office02_dynamic and shopping_mall_dynamic actors walk legs of 3-8 m at 0.2-0.4 m/s
 // and stand 5 s where they turn.
-constexpr double kMinWalkerSpeed = 0.2;  // m/s
-constexpr double kMaxWalkerSpeed = 0.4;
-constexpr double kMinLeg = 5.0;  // m
-constexpr double kMaxLeg = 8.0;
-constexpr double kMinPause = 5.0;  // s
-constexpr double kMaxPause = 10.0;
+constexpr generators::PacingDef kLanePacing{0.2, 0.4, 5.0, 8.0, 5.0, 10.0};
 
 struct Kind {
   std::string_view name;
@@ -163,16 +158,16 @@ std::vector<Pedestrian> lanePeople(const Layout& layout, const GenerateDef& def,
     const generators::Segment& lane =
         layout.lanes[static_cast<std::size_t>(i) % layout.lanes.size()];
     const double len = std::hypot(lane.b.x - lane.a.x, lane.b.y - lane.a.y);
-    const double walk = std::min(len, rng.uniform(kMinLeg, kMaxLeg));
+    const double walk = std::min(len, rng.uniform(kLanePacing.min_leg, kLanePacing.max_leg));
     const double from = rng.uniform(0.0, (len - walk) / len);
     auto at = [&](double f) {
       return Vec2{roundPos(lane.a.x + f * (lane.b.x - lane.a.x)),
                   roundPos(lane.a.y + f * (lane.b.y - lane.a.y))};
     };
-    const double speed = rng.uniform(kMinWalkerSpeed, kMaxWalkerSpeed);
-    people.push_back(generators::pacingPerson("person" + std::to_string(i + 1), at(from),
-                                              at(from + walk / len), speed,
-                                              rng.uniform(kMinPause, kMaxPause)));
+    const double speed = rng.uniform(kLanePacing.min_speed, kLanePacing.max_speed);
+    people.push_back(
+        generators::pacingPerson("person" + std::to_string(i + 1), at(from), at(from + walk / len),
+                                 speed, rng.uniform(kLanePacing.min_pause, kLanePacing.max_pause)));
   }
   return people;
 }

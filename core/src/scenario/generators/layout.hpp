@@ -64,6 +64,13 @@ class Canvas {
   OccupancyGrid grid_;
 };
 
+// The ranges a kind draws its pacing people from, each uniformly per person.
+struct PacingDef {
+  double min_speed, max_speed;  // m/s
+  double min_leg, max_leg;      // m, from one turn to the other
+  double min_pause, max_pause;  // s, standing at each turn
+};
+
 // A looping script from a to b and back at `speed` (m/s), standing `pause` s at each end (MRPB's
 // actors walk legs of 4-8 m at 0.15-0.4 m/s and hold 5-10 s where they turn). Times in 0.1 s.
 Pedestrian pacingPerson(std::string name, Vec2 a, Vec2 b, double speed, double pause);
