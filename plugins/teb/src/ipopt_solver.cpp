@@ -3,6 +3,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
+#include <coin/IpUtils.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,19 @@
 #include <sstream>
 
 #include "mrpb/teb/ipopt_band_solver.hpp"
+
+// Ipopt 3.11 times every step of every iteration (TimedTask::Start/End), each time asking the
+// kernel for the process' user and system time through these two functions (getrusage). The
+// times only feed Ipopt's timing statistics and its max_cpu_time limit, which the planner uses
+// neither of; but on a virtual machine each getrusage is a slow exit to the hypervisor, and they
+// were ~40 % of teb_ipopt's plan() here (perf, docs/planners/teb.md). Ipopt 3.12 made the timing
+// optional and 3.14 turned it off by default; for 3.11 these definitions, exported, take the
+// place of libipopt's own (its calls go through the PLT, and this library comes before it in
+// their lookup scope), so every process with this solver runs Ipopt without step timing.
+namespace Ipopt {
+__attribute__((visibility("default"))) Number CpuTime() { return 0.0; }
+__attribute__((visibility("default"))) Number SysTime() { return 0.0; }
+}  // namespace Ipopt
 
 namespace mrpb::teb {
 
