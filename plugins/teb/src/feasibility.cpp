@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "mrpb/plugin/costmap_view.hpp"
 
@@ -29,6 +30,35 @@ bool lineFree(const plugin::CostmapView& map, int x0, int y0, int x1, int y1) {
     if (e2 <= dx) {
       err += dx;
       y0 += sy;
+    }
+  }
+}
+
+// Whether the segment from a to b passes through no lethal cell: every cell it touches is
+// visited (Amanatides & Woo's traversal), so it cannot slip diagonally between two cells.
+bool segmentFree(const plugin::CostmapView& map, const Pose2& a, const Pose2& b) {
+  const double fx = (a.x - map.originX()) / map.resolution();
+  const double fy = (a.y - map.originY()) / map.resolution();
+  const double dx = (b.x - a.x) / map.resolution(), dy = (b.y - a.y) / map.resolution();
+  int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
+  const int i_end = static_cast<int>(std::floor(fx + dx));
+  const int j_end = static_cast<int>(std::floor(fy + dy));
+  const int si = dx > 0.0 ? 1 : -1, sj = dy > 0.0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  // Segment parameter at the next vertical / horizontal cell border, and per cell.
+  const double step_x = dx != 0.0 ? 1.0 / std::abs(dx) : kNever;
+  const double step_y = dy != 0.0 ? 1.0 / std::abs(dy) : kNever;
+  double tx = dx > 0.0 ? (i + 1 - fx) * step_x : dx < 0.0 ? (fx - i) * step_x : kNever;
+  double ty = dy > 0.0 ? (j + 1 - fy) * step_y : dy < 0.0 ? (fy - j) * step_y : kNever;
+  while (true) {
+    if (map.contains(i, j) && map.cost(i, j) == MRPB_COST_LETHAL) return false;
+    if (i == i_end && j == j_end) return true;
+    if (j == j_end || (i != i_end && tx < ty)) {
+      i += si;
+      tx += step_x;
+    } else {
+      j += sj;
+      ty += step_y;
     }
   }
 }
@@ -79,6 +109,14 @@ bool bandFeasible(const mrpb_costmap_view& costmap, const Band& band, double rad
                       normalizeAngle(p.theta + f * dtheta)};
       if (!footprintFree(costmap, mid, radius)) return false;
     }
+  }
+  return true;
+}
+
+bool bandPathFree(const mrpb_costmap_view& costmap, const Band& band) {
+  const plugin::CostmapView map(costmap);
+  for (int i = 0; i + 1 < band.size(); ++i) {
+    if (!segmentFree(map, band.poses[i], band.poses[i + 1])) return false;
   }
   return true;
 }

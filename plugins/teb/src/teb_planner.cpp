@@ -56,10 +56,16 @@ SaturationLimits limitsOf(const TebConfig& cfg, const mrpb_robot& robot) {
 
 }  // namespace
 
+std::array<Stat, 8> TebPlanner::freshStats() {
+  return {Stat{"solver_status", 0.0}, Stat{"iterations", 0.0}, Stat{"objective", 0.0},
+          Stat{"band_size", 0.0},     Stat{"obstacles", 0.0},  Stat{"obstacle_edges", 0.0},
+          Stat{"goal_reached", 0.0},  Stat{"band_reset", 0.0}};
+}
+
 void TebPlanner::reset() {
   global_path_.clear();
   band_.clear();
-  stats_ = {};
+  stats_ = freshStats();
 }
 
 void TebPlanner::setGlobalPath(const mrpb_path_view& path) {
@@ -116,9 +122,7 @@ void TebPlanner::fail(const std::string& why) {
 void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs,
                       mrpb_command& cmd) {
   checkObservation(obs);
-  stats_ = {Stat{"solver_status", 0.0}, Stat{"iterations", 0.0}, Stat{"objective", 0.0},
-            Stat{"band_size", 0.0},     Stat{"obstacles", 0.0},  Stat{"obstacle_edges", 0.0},
-            Stat{"goal_reached", 0.0}};
+  stats_ = freshStats();
   cmd.velocity = {0.0, 0.0, 0.0};
   if (goalReached(cfg, obs)) {
     stats_[6].value = 1.0;
@@ -160,6 +164,15 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   }
   const Twist2 out = saturate(*raw, limitsOf(cfg, robot_));
   cmd.velocity = {out.v, 0.0, out.omega};
+  // The obstacle edges act on poses only: once consecutive poses straddle an obstacle (a thin
+  // wall seen after the band was laid across it), the band sits in a local minimum no round
+  // leaves, beyond the poses checked above, while the poses in front of the obstacle keep the
+  // robot from ever bringing the cut into them. TEB's answer to an infeasible band applies: the
+  // next call starts again from the global plan. This command stands, its poses having passed.
+  if (!bandPathFree(costmap, band_)) {
+    band_.clear();
+    stats_[7].value = 1.0;
+  }
 }
 
 }  // namespace mrpb::teb

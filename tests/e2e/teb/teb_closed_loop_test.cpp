@@ -99,11 +99,11 @@ INSTANTIATE_TEST_SUITE_P(IpoptStatic, TebOnMrpb,
                          caseName);
 
 // Partially unknown: they pass since the global costmap keeps walls it learns in unknown space
-// and a route that grows does not cost progress. teb_nlopt's office02 test 2 is left out: it
-// stalls at the hairpin into the goal room's west door (no_progress at 165 s;
-// docs/planners/teb.md).
+// and a route that grows does not cost progress. office02 test 2 is the one where a wall seen
+// late cuts the band beyond the checked poses (the band is then reset; docs/planners/teb.md).
 INSTANTIATE_TEST_SUITE_P(NloptPartiallyUnknown, TebOnMrpb,
                          ::testing::Values(Case{"teb_nlopt", "office02_partially_unknown", 1},
+                                           Case{"teb_nlopt", "office02_partially_unknown", 2},
                                            Case{"teb_nlopt", "office02_partially_unknown", 3},
                                            Case{"teb_nlopt", "shopping_mall_partially_unknown", 1},
                                            Case{"teb_nlopt", "shopping_mall_partially_unknown", 2},

@@ -14,4 +14,7 @@ bool footprintFree(const mrpb_costmap_view& costmap, const Pose2& pose, double r
 bool bandFeasible(const mrpb_costmap_view& costmap, const Band& band, double radius,
                   int look_ahead);
 
+// Whether the band's centre line, pose to pose, passes through no lethal cell of the costmap.
+bool bandPathFree(const mrpb_costmap_view& costmap, const Band& band);
+
 }  // namespace mrpb::teb

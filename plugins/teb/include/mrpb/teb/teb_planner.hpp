@@ -26,7 +26,9 @@ class TebPlanner {
   void plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs, mrpb_command& cmd);
 
   const Band& band() const { return band_; }
-  // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached.
+  // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached,
+  // band_reset (1 when the band was dropped after this call because it runs through a lethal
+  // cell, see bandPathFree).
   std::span<const Stat> stats() const { return stats_; }
 
  private:
@@ -34,11 +36,13 @@ class TebPlanner {
   bool goalReached(const TebConfig& cfg, const mrpb_observation& obs) const;
   void prepareBand(const TebConfig& cfg, const std::vector<Pose2>& window);
   [[noreturn]] void fail(const std::string& why);
+  // Named before the first call: the host reads the names once, up front.
+  static std::array<Stat, 8> freshStats();
 
   mrpb_robot robot_;
   std::vector<Pose2> global_path_;
   Band band_;
-  std::array<Stat, 7> stats_{};
+  std::array<Stat, 8> stats_ = freshStats();
 };
 
 }  // namespace mrpb::teb
