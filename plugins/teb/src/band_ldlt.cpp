@@ -18,31 +18,34 @@ double largestMagnitude(int n, int b, const double* band) {
 
 BandFactorResult factorBandLdlt(int n, int b, double* band) {
   const int stride = b + 1;
-  auto at = [&](int r, int c) -> double& { return band[r * stride + r - c]; };
+  // Row r's entry in column c is row(r)[-c]: rows are stored diagonal first, columns descending.
   // Entries outside the matrix (row r < b has only r + 1) are never read: every loop starts at
   // max(0, r - b).
+  auto row = [band, stride](int r) { return band + r * stride + r; };
   const double tiny = 64.0 * std::numeric_limits<double>::epsilon() * largestMagnitude(n, b, band);
   BandFactorResult result;
   for (int r = 0; r < n; ++r) {
+    double* const lr = row(r);
     const int first = std::max(0, r - b);
     // Row r of L D: u_c = A_rc - sum_{k<c} u_k L_ck, then L_rc = u_c / d_c. The u_k are kept
     // in L's slots until the row is done, so no scratch is needed.
-    double d = at(r, r);
     for (int c = first; c < r; ++c) {
-      double u = at(r, c);
-      for (int k = std::max(first, c - b); k < c; ++k) u -= at(r, k) * at(c, k);
-      at(r, c) = u;
+      const double* const lc = row(c);
+      double u = lr[-c];
+      for (int k = std::max(first, c - b); k < c; ++k) u -= lr[-k] * lc[-k];
+      lr[-c] = u;
     }
+    double d = lr[-r];
     for (int c = first; c < r; ++c) {
-      const double u = at(r, c);
-      at(r, c) = u / at(c, c);
-      d -= u * at(r, c);
+      const double u = lr[-c];
+      lr[-c] = u / row(c)[-c];
+      d -= u * lr[-c];
     }
     if (!(std::abs(d) > tiny)) {
       result.singular = true;
       return result;
     }
-    at(r, r) = d;
+    lr[-r] = d;
     if (d < 0.0) ++result.negative_pivots;
   }
   return result;

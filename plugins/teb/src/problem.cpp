@@ -152,13 +152,17 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
       if (ed == 0.0 && std::all_of(jd.begin(), jd.end(), [](double j) { return j == 0.0; })) {
         continue;
       }
+      // The products are grouped as (2 w e) J_k and (2 w J_k) J_l, left to right as written out.
+      const double ge = 2.0 * w[d] * ed;
       for (int k = 0; k < N; ++k) {
         if (index[k] < 0) continue;
-        grad[index[k]] += 2.0 * w[d] * ed * jd[k];
+        grad[index[k]] += ge * jd[k];
         if (hessian_band == nullptr) continue;
+        const double hk = 2.0 * w[d] * jd[k];
+        double* const row = hessian_band + index[k] * kStride + index[k];  // row[-c]: column c
         for (int l = 0; l < N; ++l) {
           if (index[l] < 0 || index[l] > index[k]) continue;
-          hessian_band[index[k] * kStride + index[k] - index[l]] += 2.0 * w[d] * jd[k] * jd[l];
+          row[-index[l]] += hk * jd[l];
         }
       }
     }
@@ -170,7 +174,10 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
 // edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach.
 double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
   constexpr int kStride = kBandwidth + 1;
-  const double reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
+  // A local copy: the stores into grad and hessian_band cannot alias it, so the compiler keeps
+  // the parameters terms() reads in registers instead of reloading them for every edge.
+  const TebConfig cfg = cfg_;
+  const double reach_sq = std::pow(ObstacleEdge::reach(cfg), 2) * (1.0 + 1e-9);
   const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
   double f = 0.0;
   for (const ObstacleEdge& edge : obstacle_) {
@@ -179,7 +186,7 @@ double Problem::accumulateObstacles(const double* z, double* grad, double* hessi
     const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
     if (s >= reach_sq) continue;
     const double d = std::sqrt(s);
-    const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg_);
+    const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg);
     f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
     if (grad == nullptr) continue;
     const double ux = dx / d, uy = dy / d;  // dd/dx, dd/dy
