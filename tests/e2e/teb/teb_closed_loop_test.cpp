@@ -87,31 +87,21 @@ const std::vector<ScenarioTests> kStatic = {
     {"office02", 3},    {"shopping_mall", 3}, {"maze", 3}, {"room02", 3},
     {"office01add", 3}, {"narrow_graph", 3},  {"track", 1}};
 
-// Every static test with teb_nlopt (~1 s CPU each). teb_ipopt costs ~7 s CPU per episode, so CI
-// runs a subset: the two tests that stalled before the mu_init fix and two dense rooms.
+const std::vector<ScenarioTests> kPartiallyUnknown = {{"office02_partially_unknown", 3},
+                                                      {"shopping_mall_partially_unknown", 3}};
+
+// Every static test with both planners (~1 s CPU per episode each).
 INSTANTIATE_TEST_SUITE_P(NloptStatic, TebOnMrpb,
                          ::testing::ValuesIn(everyTest("teb_nlopt", kStatic)), caseName);
 INSTANTIATE_TEST_SUITE_P(IpoptStatic, TebOnMrpb,
-                         ::testing::Values(Case{"teb_ipopt", "narrow_graph", 1},
-                                           Case{"teb_ipopt", "maze", 2},
-                                           Case{"teb_ipopt", "office01add", 2},
-                                           Case{"teb_ipopt", "room02", 3}),
-                         caseName);
+                         ::testing::ValuesIn(everyTest("teb_ipopt", kStatic)), caseName);
 
-// Partially unknown: they pass since the global costmap keeps walls it learns in unknown space
-// and a route that grows does not cost progress. office02 test 2 is the one where a wall seen
-// late cuts the band beyond the checked poses (the band is then reset; docs/planners/teb.md).
+// Partially unknown: they pass since the global costmap keeps walls it learns in unknown space,
+// a route that grows does not cost progress, and a band that a wall seen late cuts beyond the
+// checked poses is reset (teb_nlopt's office02 test 2; docs/planners/teb.md).
 INSTANTIATE_TEST_SUITE_P(NloptPartiallyUnknown, TebOnMrpb,
-                         ::testing::Values(Case{"teb_nlopt", "office02_partially_unknown", 1},
-                                           Case{"teb_nlopt", "office02_partially_unknown", 2},
-                                           Case{"teb_nlopt", "office02_partially_unknown", 3},
-                                           Case{"teb_nlopt", "shopping_mall_partially_unknown", 1},
-                                           Case{"teb_nlopt", "shopping_mall_partially_unknown", 2},
-                                           Case{"teb_nlopt", "shopping_mall_partially_unknown", 3}),
-                         caseName);
+                         ::testing::ValuesIn(everyTest("teb_nlopt", kPartiallyUnknown)), caseName);
 INSTANTIATE_TEST_SUITE_P(IpoptPartiallyUnknown, TebOnMrpb,
-                         ::testing::Values(Case{"teb_ipopt", "office02_partially_unknown", 1},
-                                           Case{"teb_ipopt", "shopping_mall_partially_unknown", 3}),
-                         caseName);
+                         ::testing::ValuesIn(everyTest("teb_ipopt", kPartiallyUnknown)), caseName);
 
 }  // namespace
