@@ -171,7 +171,9 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
 }
 
 // The obstacle edges' share of evaluate() without the generic gather and AutoDiff (they are most
-// edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach.
+// edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach. The edges
+// come pose by pose (associateObstacles), so each pose's run is summed in registers and added to
+// the gradient and Hessian once.
 double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
   constexpr int kStride = kBandwidth + 1;
   // A local copy: the stores into grad and hessian_band cannot alias it, so the compiler keeps
@@ -180,24 +182,36 @@ double Problem::accumulateObstacles(const double* z, double* grad, double* hessi
   const double reach_sq = std::pow(ObstacleEdge::reach(cfg), 2) * (1.0 + 1e-9);
   const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
   double f = 0.0;
-  for (const ObstacleEdge& edge : obstacle_) {
-    const int v = poseVariable(edge.i);
-    const double dx = z[v] - edge.obstacle.x, dy = z[v + 1] - edge.obstacle.y;
-    const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
-    if (s >= reach_sq) continue;
-    const double d = std::sqrt(s);
-    const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg);
-    f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
+  for (std::size_t k = 0; k < obstacle_.size();) {
+    const int pose = obstacle_[k].i;
+    const int v = poseVariable(pose);
+    const double px = z[v], py = z[v + 1];
+    double gx = 0.0, gy = 0.0, hxx = 0.0, hyy = 0.0, hxy = 0.0;
+    for (; k < obstacle_.size() && obstacle_[k].i == pose; ++k) {
+      const double dx = px - obstacle_[k].obstacle.x, dy = py - obstacle_[k].obstacle.y;
+      const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
+      if (s >= reach_sq) continue;
+      const double d = std::sqrt(s);
+      const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg);
+      f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
+      if (grad == nullptr) continue;
+      const double inv_d = 1.0 / d;
+      const double ux = dx * inv_d, uy = dy * inv_d;  // dd/dx, dd/dy
+      const double g = 2.0 * (w[0] * t.e0 * t.de0 + w[1] * t.e1 * t.de1);
+      const double h = 2.0 * (w[0] * t.de0 * t.de0 + w[1] * t.de1 * t.de1);
+      gx += g * ux;
+      gy += g * uy;
+      hxx += h * ux * ux;
+      hyy += h * uy * uy;
+      hxy += h * uy * ux;
+    }
     if (grad == nullptr) continue;
-    const double ux = dx / d, uy = dy / d;  // dd/dx, dd/dy
-    const double g = 2.0 * (w[0] * t.e0 * t.de0 + w[1] * t.e1 * t.de1);
-    grad[v] += g * ux;
-    grad[v + 1] += g * uy;
+    grad[v] += gx;
+    grad[v + 1] += gy;
     if (hessian_band == nullptr) continue;
-    const double h = 2.0 * (w[0] * t.de0 * t.de0 + w[1] * t.de1 * t.de1);
-    hessian_band[v * kStride] += h * ux * ux;
-    hessian_band[(v + 1) * kStride] += h * uy * uy;
-    hessian_band[(v + 1) * kStride + 1] += h * uy * ux;
+    hessian_band[v * kStride] += hxx;
+    hessian_band[(v + 1) * kStride] += hyy;
+    hessian_band[(v + 1) * kStride + 1] += hxy;
   }
   return f;
 }

@@ -185,10 +185,11 @@ struct ObstacleEdge : EdgeShape<1, 0, 2, true> {
       t.e0 = r0;
       t.de0 = -1.0;
       if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0) {
-        // e0 = a q^p with q = r0 / a, so de0/dr0 = p q^(p-1) = p e0 / r0
-        t.e0 = g.min_obstacle_dist *
-               powNonNegative(r0 / g.min_obstacle_dist, g.obstacle_cost_exponent);
-        t.de0 = -g.obstacle_cost_exponent * t.e0 / r0;
+        // e0 = a q^p with q = r0 / a, so de0/dr0 = p q^(p-1): one division for both.
+        const double q = r0 / g.min_obstacle_dist;
+        const double q_p1 = powNonNegative(q, g.obstacle_cost_exponent - 1.0);
+        t.e0 = g.min_obstacle_dist * q * q_p1;
+        t.de0 = -g.obstacle_cost_exponent * q_p1;
       }
     }
     if (g.inflation_dist > g.min_obstacle_dist && d < g.inflation_dist) {
