@@ -145,7 +145,7 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
     // The gradient 2 w e J vanishes with e; only the Gauss-Newton term needs J of a zero error,
     // and not even that when the error is a penalty.
     if (grad == nullptr || (fe == 0.0 && (hessian_band == nullptr || E::kPenaltyOnly))) continue;
-    const typename E::Jacobian jac = edgeJacobian(edge, x, ctx_);
+    const typename E::Jacobian jac = jacobianOf(edge, x, ctx_);
     for (int d = 0; d < E::kDim; ++d) {
       const double ed = ev[d];
       const auto& jd = jac[d];

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 
 #include "mrpb/teb/edges.hpp"
 
@@ -170,6 +171,49 @@ TEST_F(EdgesTest, ExactArcLengthUsesTheArcOfTheTurn) {
   EXPECT_NEAR(errorOf(e, {0, 0, 0, 1, 1, M_PI / 2, 10.0}, ctx)[0], M_PI / 20 * 100.0 / 101.0 + 0.05,
               1e-9);
   expectJacobianMatches(e, {0, 0, 0.1, 1, 0.8, 1.2, 3.0}, ctx);
+}
+
+// The motion edges' hand-derived Jacobians equal AutoDiff's on random segments: poses within a
+// metre, any headings, intervals of 0.05-0.6 s, so that every penalty is met below, inside and
+// above its band.
+template <class E>
+void expectHandJacobianMatchesAutoDiff(const E& edge, const EdgeContext& c) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-1.0, 1.0), yaw(-3.1, 3.1), dt(0.05, 0.6);
+  int active = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::array<double, E::kVars> x{};
+    for (int p = 0; p < E::kPoses; ++p) {
+      x[3 * p] = pos(rng);
+      x[3 * p + 1] = pos(rng);
+      x[3 * p + 2] = yaw(rng);
+    }
+    for (int t = 0; t < E::kDts; ++t) x[3 * E::kPoses + t] = dt(rng);
+    const typename E::Jacobian hand = jacobianOf(edge, x.data(), c);
+    const typename E::Jacobian ad = edgeJacobian(edge, x.data(), c);
+    for (int d = 0; d < E::kDim; ++d) {
+      for (int k = 0; k < E::kVars; ++k) {
+        ASSERT_NEAR(hand[d][k], ad[d][k], 1e-9 * std::max(1.0, std::abs(ad[d][k])))
+            << "trial " << trial << ", component " << d << ", variable " << k;
+        active += hand[d][k] != 0.0;
+      }
+    }
+  }
+  EXPECT_GT(active, 400);
+}
+
+TEST_F(EdgesTest, MotionEdgesHandJacobiansMatchAutoDiff) {
+  expectHandJacobianMatchesAutoDiff(VelocityEdge{{}, 1}, ctx);
+  expectHandJacobianMatchesAutoDiff(AccelerationEdge{{}, 1}, ctx);
+  expectHandJacobianMatchesAutoDiff(BoundaryAccelerationEdge{{}, 0, true, 0.3, 0.1}, ctx);
+  expectHandJacobianMatchesAutoDiff(BoundaryAccelerationEdge{{}, 4, false, 0.0, 0.0}, ctx);
+  expectHandJacobianMatchesAutoDiff(KinematicsEdge{{}, 1}, ctx);
+}
+
+TEST_F(EdgesTest, MotionEdgesFallBackToAutoDiffWithExactArcLength) {
+  cfg.exact_arc_length = true;
+  expectHandJacobianMatchesAutoDiff(VelocityEdge{{}, 1}, ctx);
+  expectHandJacobianMatchesAutoDiff(AccelerationEdge{{}, 1}, ctx);
 }
 
 }  // namespace

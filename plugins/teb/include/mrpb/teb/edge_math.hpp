@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
+#include <array>
 #include <cmath>
 
 #include "mrpb/geometry.hpp"
@@ -90,6 +91,47 @@ T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
 template <class T>
 T segmentOmega(const T* a, const T* b, const T& dt) {
   return T(wrapAngle(T(b[2] - a[2])) / dt);
+}
+
+// segmentSpeed (exact_arc_length false) and segmentOmega with their derivatives by the
+// segment's seven variables [a (x, y, theta), b (x, y, theta), dt], derived by hand: the motion
+// edges' Jacobians without AutoDiff. A derivative at the sigmoid's kink (100 p = 0) is AutoDiff's
+// there (|u| differentiated as u).
+struct SegmentRate {
+  double value = 0.0;
+  std::array<double, 7> d{};
+};
+
+inline SegmentRate segmentSpeedRate(const double* a, const double* b, double dt) {
+  const double c = std::cos(a[2]), s = std::sin(a[2]);
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double n = smoothNorm(dx, dy);
+  const double p = dx * c + dy * s;  // displacement along a's heading
+  const double u = 100.0 * p;
+  const double g = fastSigmoid(u);
+  const double dg_dp = 100.0 / ((1.0 + std::abs(u)) * (1.0 + std::abs(u)));
+  // v = (n / dt) g: dv = g / dt dn + n / dt dg
+  const double gn = g / dt / n, nd = n / dt * dg_dp;
+  SegmentRate r;
+  r.value = n / dt * g;
+  r.d = {-gn * dx - nd * c, -gn * dy - nd * s, nd * (dy * c - dx * s),
+         gn * dx + nd * c,  gn * dy + nd * s,  0.0,
+         -r.value / dt};
+  return r;
+}
+
+inline SegmentRate segmentOmegaRate(const double* a, const double* b, double dt) {
+  SegmentRate r;
+  r.value = wrapAngle(b[2] - a[2]) / dt;
+  r.d = {0.0, 0.0, -1.0 / dt, 0.0, 0.0, 1.0 / dt, -r.value / dt};
+  return r;
+}
+
+// The derivative of penaltyInterval(v, a, b, eps) by v: -1 below the interval, +1 above, 0 in.
+inline double penaltyIntervalSlope(double v, double a, double b, double eps) {
+  if (v < a + eps) return -1.0;
+  if (v <= b - eps) return 0.0;
+  return 1.0;
 }
 
 }  // namespace mrpb::teb

@@ -21,6 +21,10 @@ struct EdgeContext {
   double obstacle_weight_multiplier = 1.0;  // m of the outer loop
 };
 
+// The Jacobian of edge.error at x by Eigen AutoDiff (defined below the edges).
+template <class E>
+typename E::Jacobian edgeJacobian(const E& edge, const double* x, const EdgeContext& c);
+
 // PenaltyOnly: every error component is a penalty (rho, rho_b), which is flat wherever it is
 // zero; so a zero error has a zero Jacobian, and evaluate skips it.
 template <int Poses, int Dts, int Dim, bool PenaltyOnly = false>
@@ -52,6 +56,23 @@ struct VelocityEdge : EdgeShape<2, 1, 2, true> {
     return {penaltyInterval(v, -g.max_vel_x_backwards, g.max_vel_x, g.penalty_epsilon),
             penaltySymmetric(w, g.max_vel_theta, g.penalty_epsilon)};
   }
+  // By hand from the segment rates; AutoDiff with exact_arc_length.
+  Jacobian jacobian(const double* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    if (g.exact_arc_length) return edgeJacobian(*this, x, c);
+    const SegmentRate v = segmentSpeedRate(x, x + 3, x[6]);
+    const SegmentRate w = segmentOmegaRate(x, x + 3, x[6]);
+    const double sv =
+        penaltyIntervalSlope(v.value, -g.max_vel_x_backwards, g.max_vel_x, g.penalty_epsilon);
+    const double sw =
+        penaltyIntervalSlope(w.value, -g.max_vel_theta, g.max_vel_theta, g.penalty_epsilon);
+    Jacobian j;
+    for (int k = 0; k < kVars; ++k) {
+      j[0][k] = sv * v.d[k];
+      j[1][k] = sw * w.d[k];
+    }
+    return j;
+  }
 };
 
 // Acceleration limits over segments i and i+1: a = 2 (v2 - v1) / (dt_i + dt_{i+1}).
@@ -75,6 +96,36 @@ struct AccelerationEdge : EdgeShape<3, 2, 2, true> {
     const T alpha = T(2.0 * (w2 - w1) / (dt1 + dt2));
     return {penaltySymmetric(acc, g.acc_lim_x, g.penalty_epsilon),
             penaltySymmetric(alpha, g.acc_lim_theta, g.penalty_epsilon)};
+  }
+  // By hand from the segment rates; AutoDiff with exact_arc_length.
+  Jacobian jacobian(const double* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    if (g.exact_arc_length) return edgeJacobian(*this, x, c);
+    // Segment 1 reads [pose 0, pose 1, dt1], segment 2 [pose 1, pose 2, dt2].
+    static constexpr std::array<int, 7> kFirst = {0, 1, 2, 3, 4, 5, 9};
+    static constexpr std::array<int, 7> kSecond = {3, 4, 5, 6, 7, 8, 10};
+    const double sum = x[9] + x[10];
+    const SegmentRate rates[2][2] = {
+        {segmentSpeedRate(x, x + 3, x[9]), segmentSpeedRate(x + 3, x + 6, x[10])},
+        {segmentOmegaRate(x, x + 3, x[9]), segmentOmegaRate(x + 3, x + 6, x[10])}};
+    const double limits[2] = {g.acc_lim_x, g.acc_lim_theta};
+    Jacobian j{};
+    for (int d = 0; d < 2; ++d) {
+      // a = 2 (r2 - r1) / (dt1 + dt2): da = 2 (dr2 - dr1) / sum - a / sum (ddt1 + ddt2)
+      const SegmentRate& r1 = rates[d][0];
+      const SegmentRate& r2 = rates[d][1];
+      const double a = 2.0 * (r2.value - r1.value) / sum;
+      const double slope = penaltyIntervalSlope(a, -limits[d], limits[d], g.penalty_epsilon);
+      if (slope == 0.0) continue;
+      const double f = slope * 2.0 / sum;
+      for (int k = 0; k < 7; ++k) {
+        j[d][kFirst[k]] -= f * r1.d[k];
+        j[d][kSecond[k]] += f * r2.d[k];
+      }
+      j[d][9] -= slope * a / sum;
+      j[d][10] -= slope * a / sum;
+    }
+    return j;
   }
 };
 
@@ -101,6 +152,25 @@ struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2, true> {
     return {penaltySymmetric(acc, g.acc_lim_x, g.penalty_epsilon),
             penaltySymmetric(alpha, g.acc_lim_theta, g.penalty_epsilon)};
   }
+  // By hand from the segment rates; AutoDiff with exact_arc_length.
+  Jacobian jacobian(const double* x, const EdgeContext& c) const {
+    const TebConfig& g = c.cfg;
+    if (g.exact_arc_length) return edgeJacobian(*this, x, c);
+    const double sign = at_start ? 1.0 : -1.0;
+    const double dt = x[6];
+    const SegmentRate rates[2] = {segmentSpeedRate(x, x + 3, dt), segmentOmegaRate(x, x + 3, dt)};
+    const double given[2] = {v, omega};
+    const double limits[2] = {g.acc_lim_x, g.acc_lim_theta};
+    Jacobian j{};
+    for (int d = 0; d < 2; ++d) {
+      // a = sign (r - given) / dt: da = sign dr / dt - a / dt ddt
+      const double a = sign * (rates[d].value - given[d]) / dt;
+      const double slope = penaltyIntervalSlope(a, -limits[d], limits[d], g.penalty_epsilon);
+      for (int k = 0; k < kVars; ++k) j[d][k] = slope * sign * rates[d].d[k] / dt;
+      j[d][6] -= slope * a / dt;
+    }
+    return j;
+  }
 };
 
 // Differential-drive kinematics on segment i: [non-holonomic residual, forward drive]. TEB's
@@ -121,6 +191,19 @@ struct KinematicsEdge : EdgeShape<2, 0, 2> {
     const T c1 = cos(x[2]), s1 = sin(x[2]);
     const T nh = T((c1 + cos(x[5])) * dy - (s1 + sin(x[5])) * dx);
     return {nh, penaltyBelow(T(dx * c1 + dy * s1), 0.0, 0.0)};
+  }
+  // By hand.
+  Jacobian jacobian(const double* x, const EdgeContext&) const {
+    const double dx = x[3] - x[0], dy = x[4] - x[1];
+    const double c1 = std::cos(x[2]), s1 = std::sin(x[2]);
+    const double c2 = std::cos(x[5]), s2 = std::sin(x[5]);
+    const double cs = c1 + c2, ss = s1 + s2;
+    // penaltyBelow(p, 0, 0) = -p while p < 0: slope -1 there, else 0.
+    const double slope = dx * c1 + dy * s1 < 0.0 ? -1.0 : 0.0;
+    Jacobian j;
+    j[0] = {ss, -cs, -s1 * dy - c1 * dx, -ss, cs, -s2 * dy - c2 * dx};
+    j[1] = {-slope * c1, -slope * s1, slope * (dy * c1 - dx * s1), slope * c1, slope * s1, 0.0};
+    return j;
   }
 };
 
@@ -241,7 +324,7 @@ struct ViaPointEdge : EdgeShape<1, 0, 1> {
   }
 };
 
-// The Jacobian of edge.error at x by Eigen AutoDiff (fixed-size derivative vectors).
+// Fixed-size derivative vectors.
 template <class E>
 typename E::Jacobian edgeJacobian(const E& edge, const double* x, const EdgeContext& c) {
   constexpr int N = E::kVars;
@@ -253,6 +336,16 @@ typename E::Jacobian edgeJacobian(const E& edge, const double* x, const EdgeCont
   for (int d = 0; d < E::kDim; ++d)
     for (int k = 0; k < N; ++k) jac[d][k] = e[d].derivatives()[k];
   return jac;
+}
+
+// The edge's own Jacobian where it has one (by hand: the motion edges), else AutoDiff's.
+template <class E>
+typename E::Jacobian jacobianOf(const E& edge, const double* x, const EdgeContext& c) {
+  if constexpr (requires { edge.jacobian(x, c); }) {
+    return edge.jacobian(x, c);
+  } else {
+    return edgeJacobian(edge, x, c);
+  }
 }
 
 }  // namespace mrpb::teb

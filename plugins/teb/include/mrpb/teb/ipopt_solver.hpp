@@ -26,7 +26,7 @@ struct IpoptDef {
   // a round has.
   double mu_init = 1e-4;
   bool warm_start_init_point = true;
-  double iteration_factor = 1.0;   // max_iter = iteration_factor * no_inner_iterations
+  double iteration_factor = 1.0;  // max_iter = iteration_factor * no_inner_iterations
 };
 
 class IpoptSolver final : public Solver {
