@@ -6,7 +6,9 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "mrpb/geometry.hpp"
 
@@ -16,6 +18,35 @@ inline double valueOf(double x) { return x; }
 template <class D>
 double valueOf(const Eigen::AutoDiffScalar<D>& x) {
   return x.value();
+}
+
+// A yaw's cosine and sine. For doubles they come from a small per-thread memo: in one
+// evaluation of the band each pose's yaw goes through eight to twelve of them (the velocity,
+// acceleration and kinematics edges, values and Jacobians), and sincos was 7 % of teb_ipopt's
+// instructions. The memo returns std::cos and std::sin's own results, so nothing changes but
+// the time.
+template <class T>
+struct CosSin {
+  T c, s;
+};
+
+inline CosSin<double> cosSin(double a) {
+  struct Entry {
+    std::uint64_t key = 0;  // the bits of 0.0, whose values the entry starts with
+    CosSin<double> value{1.0, 0.0};
+  };
+  static thread_local std::array<Entry, 64> memo{};
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(a);
+  Entry& e = memo[((bits ^ (bits >> 31)) * 0x9E3779B97F4A7C15ULL) >> 58];
+  if (e.key != bits) e = {bits, {std::cos(a), std::sin(a)}};
+  return e.value;
+}
+
+template <class D>
+CosSin<Eigen::AutoDiffScalar<D>> cosSin(const Eigen::AutoDiffScalar<D>& a) {
+  using std::cos;
+  using std::sin;
+  return {cos(a), sin(a)};
 }
 
 // norm(a) with derivative 1: the wrap is a constant shift.
@@ -77,7 +108,6 @@ T fastSigmoid(const T& x) {
 template <class T>
 T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
   using std::abs;
-  using std::cos;
   using std::sin;
   const T dx = b[0] - a[0], dy = b[1] - a[1];
   T dist = smoothNorm(dx, dy);
@@ -85,7 +115,8 @@ T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
     const T dtheta = wrapAngle(T(b[2] - a[2]));
     if (valueOf(dtheta) != 0.0) dist = T(abs(dtheta * dist / (2.0 * sin(dtheta / 2.0))));
   }
-  return T(dist / dt * fastSigmoid(T(100.0 * (dx * cos(a[2]) + dy * sin(a[2])))));
+  const CosSin<T> h = cosSin(a[2]);
+  return T(dist / dt * fastSigmoid(T(100.0 * (dx * h.c + dy * h.s))));
 }
 
 template <class T>
@@ -103,7 +134,7 @@ struct SegmentRate {
 };
 
 inline SegmentRate segmentSpeedRate(const double* a, const double* b, double dt) {
-  const double c = std::cos(a[2]), s = std::sin(a[2]);
+  const auto [c, s] = cosSin(a[2]);
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double n = smoothNorm(dx, dy);
   const double p = dx * c + dy * s;  // displacement along a's heading

@@ -185,18 +185,17 @@ struct KinematicsEdge : EdgeShape<2, 0, 2> {
   }
   template <class T>
   Error<T> error(const T* x, const EdgeContext&) const {
-    using std::cos;
-    using std::sin;
     const T dx = x[3] - x[0], dy = x[4] - x[1];
-    const T c1 = cos(x[2]), s1 = sin(x[2]);
-    const T nh = T((c1 + cos(x[5])) * dy - (s1 + sin(x[5])) * dx);
+    const auto [c1, s1] = cosSin(x[2]);
+    const auto [c2, s2] = cosSin(x[5]);
+    const T nh = T((c1 + c2) * dy - (s1 + s2) * dx);
     return {nh, penaltyBelow(T(dx * c1 + dy * s1), 0.0, 0.0)};
   }
   // By hand.
   Jacobian jacobian(const double* x, const EdgeContext&) const {
     const double dx = x[3] - x[0], dy = x[4] - x[1];
-    const double c1 = std::cos(x[2]), s1 = std::sin(x[2]);
-    const double c2 = std::cos(x[5]), s2 = std::sin(x[5]);
+    const auto [c1, s1] = cosSin(x[2]);
+    const auto [c2, s2] = cosSin(x[5]);
     const double cs = c1 + c2, ss = s1 + s2;
     // penaltyBelow(p, 0, 0) = -p while p < 0: slope -1 there, else 0.
     const double slope = dx * c1 + dy * s1 < 0.0 ? -1.0 : 0.0;
