@@ -6,6 +6,7 @@
 //     INFO(15) = the number of negative eigenvalues;
 //   MA27CD (solve) overwrites RHS with the solution, from A and IW alone.
 // Triplets are 1-based, may name either triangle and may repeat (repeats add up), as in MA27.
+// MA27AD checks their range; MA27BD takes the pattern MA27AD saw, as Ipopt passes it unchanged.
 #include "mrpb/teb/ipopt_band_solver.hpp"
 
 #include <coin/HSLLoader.h>
@@ -20,9 +21,12 @@ namespace mrpb::teb {
 
 namespace {
 
-// IKEEP carries the pattern's bandwidth from MA27AD to MA27BD, IW the factors' layout from MA27BD
-// to MA27CD.
+// IKEEP carries the pattern's bandwidth from MA27AD to MA27BD, and whether IW holds the band slot
+// of every triplet yet; IW holds the factors' layout for MA27CD, then those slots. Ipopt keeps
+// both arrays between factorisations of one structure; it replaces IW only after MA27BD asks for
+// more room, which clears the flag.
 constexpr int kIkeepBandwidth = 0;
+constexpr int kIkeepSlotsReady = 1;
 constexpr int kIwBandwidth = 0;
 constexpr int kIwFactorOffset = 1;
 constexpr int kIwHeader = 2;
@@ -50,6 +54,23 @@ int halfBandwidth(int n, int nz, const ipfint* irn, const ipfint* icn) {
 
 // The factors follow the NZ input values in A: MA27BD reads those while it fills the band.
 int realsNeeded(int n, int nz, int b) { return nz + n * (b + 1); }
+int integersNeeded(int nz) { return kIwHeader + nz; }
+
+// Where triplet k adds into the band (row-major lower band, half bandwidth b).
+void computeSlots(int nz, int b, const ipfint* irn, const ipfint* icn, ipfint* slots) {
+  for (int k = 0; k < nz; ++k) {
+    const int r = std::max(irn[k], icn[k]) - 1;
+    const int c = std::min(irn[k], icn[k]) - 1;
+    slots[k] = r * (b + 1) + r - c;
+  }
+}
+
+// Asks Ipopt for larger workspaces (it reallocates IW, so the slots must be made again).
+void needMore(int flag, int size, ipfint* ikeep, ipfint* info) {
+  info[kInfoFlag] = flag;
+  info[kInfoError] = size;
+  ikeep[kIkeepSlotsReady] = 0;
+}
 
 void clear(ipfint* info) { std::fill(info, info + kInfoLength, 0); }
 
@@ -71,37 +92,32 @@ void analyse(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint
   ikeep[kIkeepBandwidth] = b;
   *nsteps = 1;
   info[kInfoRealsNeeded] = realsNeeded(*n, *nz, b);
-  info[kInfoIntegersNeeded] = kIwHeader;
+  info[kInfoIntegersNeeded] = integersNeeded(*nz);
   *ops = static_cast<double>(*n) * b * b;
 }
 
 void factorise(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
-               ipfint* iw, ipfint* liw, ipfint*, ipfint*, ipfint* maxfrt, ipfint*, ipfint*, double*,
-               ipfint* info) {
+               ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
+               double*, ipfint* info) {
   clear(info);
   *maxfrt = 1;  // MA27CD's workspace W, which the band solve does not use
-  const int b = halfBandwidth(*n, *nz, irn, icn);
-  if (b < 0) {
-    info[kInfoFlag] = kFlagIndexOutOfRange;
-    return;
-  }
-  if (*liw < kIwHeader) {
-    info[kInfoFlag] = kFlagIntegersTooFew;
-    info[kInfoError] = kIwHeader;
+  const int b = ikeep[kIkeepBandwidth];
+  if (*liw < integersNeeded(*nz)) {
+    needMore(kFlagIntegersTooFew, integersNeeded(*nz), ikeep, info);
     return;
   }
   if (*la < realsNeeded(*n, *nz, b)) {
-    info[kInfoFlag] = kFlagRealsTooFew;
-    info[kInfoError] = realsNeeded(*n, *nz, b);
+    needMore(kFlagRealsTooFew, realsNeeded(*n, *nz, b), ikeep, info);
     return;
+  }
+  ipfint* const slots = iw + kIwHeader;
+  if (ikeep[kIkeepSlotsReady] == 0) {
+    computeSlots(*nz, b, irn, icn, slots);
+    ikeep[kIkeepSlotsReady] = 1;
   }
   double* band = a + *nz;
   std::fill(band, band + *n * (b + 1), 0.0);
-  for (int k = 0; k < *nz; ++k) {
-    const int r = std::max(irn[k], icn[k]) - 1;
-    const int c = std::min(irn[k], icn[k]) - 1;
-    band[r * (b + 1) + r - c] += a[k];
-  }
+  for (int k = 0; k < *nz; ++k) band[slots[k]] += a[k];
   iw[kIwBandwidth] = b;
   iw[kIwFactorOffset] = *nz;
   const BandFactorResult f = factorBandLdlt(*n, b, band);
