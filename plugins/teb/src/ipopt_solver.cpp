@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "mrpb/teb/ipopt_band_solver.hpp"
@@ -192,6 +193,8 @@ struct IpoptSolver::App {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp();
   SetUp solved;
+  std::optional<IpoptDef> applied;  // the options of the last solve
+  int applied_max_iter = 0;
 };
 
 IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
@@ -217,11 +220,10 @@ IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
 
 IpoptSolver::~IpoptSolver() = default;
 
-SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, int max_iterations) {
+void IpoptSolver::applyOptions(int max_iter) {
+  if (app_->applied && *app_->applied == def_ && app_->applied_max_iter == max_iter) return;
   Ipopt::OptionsList& o = *app_->app->Options();
-  o.SetIntegerValue(
-      "max_iter",
-      std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
+  o.SetIntegerValue("max_iter", max_iter);
   o.SetNumericValue("tol", def_.tol);
   o.SetStringValue("mu_strategy", def_.adaptive_mu ? "adaptive" : "monotone");
   o.SetNumericValue("mu_init", def_.mu_init);
@@ -231,7 +233,13 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, i
   const bool band = def_.linear_solver == IpoptLinearSolver::kBand;
   if (band) registerIpoptBandSolver();
   o.SetStringValue("linear_solver", band ? "ma27" : "mumps");
+  app_->applied = def_;
+  app_->applied_max_iter = max_iter;
+}
 
+SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, int max_iterations) {
+  applyOptions(std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
+  const bool band = def_.linear_solver == IpoptLinearSolver::kBand;
   BandTnlp& tnlp = *app_->tnlp;
   tnlp.bind(problem, z, def_.damping);
   const SetUp setup{static_cast<int>(z.size()), def_.limited_memory, def_.linear_solver};

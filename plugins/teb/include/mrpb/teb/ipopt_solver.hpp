@@ -27,6 +27,7 @@ struct IpoptDef {
   double mu_init = 1e-4;
   bool warm_start_init_point = true;
   double iteration_factor = 1.0;  // max_iter = iteration_factor * no_inner_iterations
+  bool operator==(const IpoptDef&) const = default;
 };
 
 class IpoptSolver final : public Solver {
@@ -37,6 +38,10 @@ class IpoptSolver final : public Solver {
   SolveReport solve(const Problem& problem, std::vector<double>& z, int max_iterations) override;
 
  private:
+  // Sets Ipopt's options from def_ and max_iter, unless they are those of the last solve:
+  // every option set is a lookup by name.
+  void applyOptions(int max_iter);
+
   struct App;
   std::unique_ptr<App> app_;
   IpoptDef def_;
