@@ -25,22 +25,23 @@ namespace {
 // of every triplet yet; IW holds the factors' layout for MA27CD, then those slots. Ipopt keeps
 // both arrays between factorisations of one structure; it replaces IW only after MA27BD asks for
 // more room, which clears the flag.
-constexpr int kIkeepBandwidth = 0;
-constexpr int kIkeepSlotsReady = 1;
-constexpr int kIwBandwidth = 0;
-constexpr int kIwFactorOffset = 1;
-constexpr int kIwHeader = 2;
-
-constexpr int kInfoFlag = 0;
-constexpr int kInfoError = 1;
-constexpr int kInfoRealsNeeded = 4;
-constexpr int kInfoIntegersNeeded = 5;
-constexpr int kInfoNegativeEigenvalues = 14;
-constexpr int kInfoLength = 20;
-constexpr int kFlagIndexOutOfRange = 1;
-constexpr int kFlagIntegersTooFew = -3;
-constexpr int kFlagRealsTooFew = -4;
-constexpr int kFlagSingular = 3;
+enum IkeepEntry : int { kIkeepBandwidth = 0, kIkeepSlotsReady = 1 };
+enum IwEntry : int { kIwBandwidth = 0, kIwFactorOffset = 1, kIwHeader = 2 };
+// MA27's INFO array (0-based here) and the values of its INFO(1), IFLAG.
+enum InfoEntry : int {
+  kInfoFlag = 0,
+  kInfoError = 1,
+  kInfoRealsNeeded = 4,
+  kInfoIntegersNeeded = 5,
+  kInfoNegativeEigenvalues = 14,
+  kInfoLength = 20
+};
+enum Flag : int {
+  kFlagIndexOutOfRange = 1,
+  kFlagSingular = 3,
+  kFlagIntegersTooFew = -3,
+  kFlagRealsTooFew = -4
+};
 
 // The half bandwidth of the pattern, or -1 when an index is outside 1..n.
 int halfBandwidth(int n, int nz, const ipfint* irn, const ipfint* icn) {
