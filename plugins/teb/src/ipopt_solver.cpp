@@ -41,10 +41,12 @@ std::mutex& ipoptMutex() {
 // structure stays the same.
 class BandTnlp final : public Ipopt::TNLP {
  public:
-  void bind(const Problem& problem, std::vector<double>& z, double damping) {
+  // exact_hessian false: Ipopt approximates the Hessian (limited memory) and never asks for it.
+  void bind(const Problem& problem, std::vector<double>& z, double damping, bool exact_hessian) {
     problem_ = &problem;
     z_ = &z;
     damping_ = damping;
+    exact_hessian_ = exact_hessian;
     lower_ = problem.lowerBounds();
     grad_.resize(z.size());
     hessian_band_.resize(z.size() * (Problem::kBandwidth + 1));
@@ -142,19 +144,21 @@ class BandTnlp final : public Ipopt::TNLP {
   // second time): one pass computes both, and the value with them.
   void updateDerivatives(const double* x, bool new_x) {
     if (!new_x && derivatives_current_) return;
-    value_ = problem_->evaluate(x, grad_.data(), hessian_band_.data());
+    double* const hessian = exact_hessian_ ? hessian_band_.data() : nullptr;
+    value_ = problem_->evaluate(x, grad_.data(), hessian);
     value_current_ = true;
+    derivatives_current_ = true;
+    if (hessian == nullptr) return;
     // Levenberg-Marquardt damping, as g2o adds lambda I: the Gauss-Newton model is singular
     // along directions where every penalty sits in its dead zone.
-    for (std::size_t r = 0; r < grad_.size(); ++r) {
-      hessian_band_[r * (Problem::kBandwidth + 1)] += damping_;
-    }
-    derivatives_current_ = true;
+    for (std::size_t r = 0; r < grad_.size(); ++r)
+      hessian[r * (Problem::kBandwidth + 1)] += damping_;
   }
 
   const Problem* problem_ = nullptr;
   std::vector<double>* z_ = nullptr;
   double damping_ = 0.0;
+  bool exact_hessian_ = true;
   std::vector<double> z_lower_;  // bound multipliers of the last solve, for warm starts
   std::vector<double> lower_;
   std::vector<double> grad_;
@@ -241,7 +245,7 @@ SolveReport IpoptSolver::solve(const Problem& problem, std::vector<double>& z, i
   applyOptions(std::max(1, static_cast<int>(std::lround(def_.iteration_factor * max_iterations))));
   const bool band = def_.linear_solver == IpoptLinearSolver::kBand;
   BandTnlp& tnlp = *app_->tnlp;
-  tnlp.bind(problem, z, def_.damping);
+  tnlp.bind(problem, z, def_.damping, !def_.limited_memory);
   const SetUp setup{static_cast<int>(z.size()), def_.limited_memory, def_.linear_solver};
   Ipopt::ApplicationReturnStatus status;
   {
