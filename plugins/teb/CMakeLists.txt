@@ -25,6 +25,9 @@ target_link_libraries(mrpb_teb_core
   PRIVATE PkgConfig::IPOPT NLopt::nlopt)
 set_target_properties(mrpb_teb_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Nothing here reads errno: without it sqrt is one instruction, not a call guarded by a branch
+# in the obstacle loop (the values are the same).
+target_compile_options(mrpb_teb_core PRIVATE -fno-math-errno)
 mrpb_warnings(mrpb_teb_core)
 
 mrpb_add_planner_plugin(mrpb_teb SOURCES src/plugin.cpp LIBS mrpb_teb_core)

@@ -176,10 +176,10 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
 // the gradient and Hessian once.
 double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
   constexpr int kStride = kBandwidth + 1;
-  // A local copy: the stores into grad and hessian_band cannot alias it, so the compiler keeps
-  // the parameters terms() reads in registers instead of reloading them for every edge.
-  const TebConfig cfg = cfg_;
-  const double reach_sq = std::pow(ObstacleEdge::reach(cfg), 2) * (1.0 + 1e-9);
+  // A local: the stores into grad and hessian_band cannot alias it, so the compiler keeps the
+  // parameters in registers instead of reloading them for every edge.
+  const ObstacleEdge::TermsDef terms_def = ObstacleEdge::TermsDef::of(cfg_);
+  const double reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
   const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
   double f = 0.0;
   for (std::size_t k = 0; k < obstacle_.size();) {
@@ -192,7 +192,7 @@ double Problem::accumulateObstacles(const double* z, double* grad, double* hessi
       const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
       if (s >= reach_sq) continue;
       const double d = std::sqrt(s);
-      const ObstacleEdge::Terms t = ObstacleEdge::terms(d, cfg);
+      const ObstacleEdge::Terms t = ObstacleEdge::terms(d, terms_def);
       f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
       if (grad == nullptr) continue;
       const double inv_d = 1.0 / d;

@@ -42,7 +42,7 @@ void expectObstacleTermsMatch(const ObstacleEdge& edge, const std::array<double,
                               const EdgeContext& c) {
   const double dx = x[0] - edge.obstacle.x, dy = x[1] - edge.obstacle.y;
   const double d = std::sqrt(dx * dx + dy * dy + 1e-12);
-  const ObstacleEdge::Terms t = ObstacleEdge::terms(d, c.cfg);
+  const ObstacleEdge::Terms t = ObstacleEdge::terms(d, ObstacleEdge::TermsDef::of(c.cfg));
   const auto e = errorOf(edge, x, c);
   EXPECT_NEAR(t.e0, e[0], 1e-15);
   EXPECT_NEAR(t.e1, e[1], 1e-15);

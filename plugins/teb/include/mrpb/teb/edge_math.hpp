@@ -83,17 +83,26 @@ T penaltyBelow(const T& v, double a, double eps) {
   return T((a + eps) - v);
 }
 
+// x^n for a whole n >= 1, multiplied out left to right.
+template <class T>
+T wholePower(const T& x, int n) {
+  T r = x;
+  for (int k = 1; k < n; ++k) r = T(r * x);
+  return r;
+}
+
+// The exponent p as a whole number in 1..8, for which powNonNegative multiplies out, else 0.
+inline int wholeExponent(double p) {
+  return p == std::floor(p) && p >= 1.0 && p <= 8.0 ? static_cast<int>(p) : 0;
+}
+
 // x^p for x >= 0, by multiplication when p is a small whole number (TEB's exponent 4 is the
 // hot case).
 template <class T>
 T powNonNegative(const T& x, double p) {
   using std::pow;
-  if (p == std::floor(p) && p >= 1.0 && p <= 8.0) {
-    T r = x;
-    for (int k = 1; k < static_cast<int>(p); ++k) r = T(r * x);
-    return r;
-  }
-  return T(pow(x, p));
+  const int n = wholeExponent(p);
+  return n > 0 ? wholePower(x, n) : T(pow(x, p));
 }
 
 // g(x) = x / (1 + |x|), TEB's fast sigmoid for the sign of the motion direction.

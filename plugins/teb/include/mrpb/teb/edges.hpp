@@ -260,22 +260,41 @@ struct ObstacleEdge : EdgeShape<1, 0, 2, true> {
     double e0 = 0.0, e1 = 0.0;    // the error
     double de0 = 0.0, de1 = 0.0;  // its derivative by d
   };
-  static Terms terms(double d, const TebConfig& g) {
+  // The parameters of terms(), with the cases of the exponent and the inflation decided once
+  // per round rather than per edge.
+  struct TermsDef {
+    double min_dist, epsilon, inflation, exponent;
+    bool raised;    // obstacle_cost_exponent != 1 (and min_dist > 0)
+    int q_power;    // exponent - 1 when it is whole in 1..8 (multiplied out), else 0 (pow)
+    bool inflated;  // inflation_dist > min_dist
+    static TermsDef of(const TebConfig& g) {
+      const bool raised = g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0;
+      return {g.min_obstacle_dist,
+              g.penalty_epsilon,
+              g.inflation_dist,
+              g.obstacle_cost_exponent,
+              raised,
+              wholeExponent(g.obstacle_cost_exponent - 1.0),
+              g.inflation_dist > g.min_obstacle_dist};
+    }
+  };
+  static Terms terms(double d, const TermsDef& p) {
     Terms t;
-    const double r0 = penaltyBelow(d, g.min_obstacle_dist, g.penalty_epsilon);
+    const double r0 = penaltyBelow(d, p.min_dist, p.epsilon);
     if (r0 > 0.0) {
       t.e0 = r0;
       t.de0 = -1.0;
-      if (g.obstacle_cost_exponent != 1.0 && g.min_obstacle_dist > 0.0) {
+      if (p.raised) {
         // e0 = a q^p with q = r0 / a, so de0/dr0 = p q^(p-1): one division for both.
-        const double q = r0 / g.min_obstacle_dist;
-        const double q_p1 = powNonNegative(q, g.obstacle_cost_exponent - 1.0);
-        t.e0 = g.min_obstacle_dist * q * q_p1;
-        t.de0 = -g.obstacle_cost_exponent * q_p1;
+        const double q = r0 / p.min_dist;
+        const double q_p1 =
+            p.q_power > 0 ? wholePower(q, p.q_power) : std::pow(q, p.exponent - 1.0);
+        t.e0 = p.min_dist * q * q_p1;
+        t.de0 = -p.exponent * q_p1;
       }
     }
-    if (g.inflation_dist > g.min_obstacle_dist && d < g.inflation_dist) {
-      t.e1 = g.inflation_dist - d;
+    if (p.inflated && d < p.inflation) {
+      t.e1 = p.inflation - d;
       t.de1 = -1.0;
     }
     return t;
