@@ -14,6 +14,7 @@ add_library(mrpb_teb_core STATIC
   src/ipopt_solver.cpp
   src/nlopt_solver.cpp
   src/obstacles.cpp
+  src/oscillation.cpp
   src/optimizer.cpp
   src/plan_window.cpp
   src/problem.cpp

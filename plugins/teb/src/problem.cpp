@@ -26,6 +26,7 @@ Problem::Problem(const TebConfig& cfg, const Band& band, const ProblemInputs& in
   buildMotionEdges(in.start_velocity);
   buildObstacleEdges(band, in);
   buildViaPointEdges(band, in.via_points);
+  buildPreferRotationEdges(in.preferred_turn);
 }
 
 void Problem::buildMotionEdges(const Twist2& start_velocity) {
@@ -77,6 +78,12 @@ void Problem::buildViaPointEdges(const Band& band, std::span<const Vec2> via_poi
     if (nearest < 1) continue;
     via_point_.push_back(ViaPointEdge{{}, nearest, via});
   }
+}
+
+// As TEB: the first three segments only, and none without a direction or a weight.
+void Problem::buildPreferRotationEdges(int turn) {
+  if (turn == 0 || cfg_.weight_prefer_rotdir == 0.0) return;
+  for (int i = 0; i < n_ - 1 && i < 3; ++i) prefer_rotation_.push_back({{}, i, turn > 0 ? 1 : -1});
 }
 
 std::vector<double> Problem::variables(const Band& band) const {
@@ -230,6 +237,7 @@ double Problem::evaluate(const double* z, double* grad, double* hessian_band) co
   f += accumulateObstacles(z, grad, hessian_band);
   f += accumulate(dynamic_obstacle_, z, grad, hessian_band);
   f += accumulate(via_point_, z, grad, hessian_band);
+  f += accumulate(prefer_rotation_, z, grad, hessian_band);
   return f;
 }
 
@@ -261,7 +269,8 @@ void Problem::packHessian(const double* hessian_band, double* values) const {
 int Problem::edgeCount() const {
   return static_cast<int>(velocity_.size() + acceleration_.size() + boundary_acceleration_.size() +
                           kinematics_.size() + time_optimal_.size() + shortest_path_.size() +
-                          obstacle_.size() + dynamic_obstacle_.size() + via_point_.size());
+                          obstacle_.size() + dynamic_obstacle_.size() + via_point_.size() +
+                          prefer_rotation_.size());
 }
 
 }  // namespace mrpb::teb

@@ -56,15 +56,16 @@ SaturationLimits limitsOf(const TebConfig& cfg, const mrpb_robot& robot) {
 
 }  // namespace
 
-std::array<Stat, 8> TebPlanner::freshStats() {
+std::array<Stat, 9> TebPlanner::freshStats() {
   return {Stat{"solver_status", 0.0}, Stat{"iterations", 0.0}, Stat{"objective", 0.0},
           Stat{"band_size", 0.0},     Stat{"obstacles", 0.0},  Stat{"obstacle_edges", 0.0},
-          Stat{"goal_reached", 0.0},  Stat{"band_reset", 0.0}};
+          Stat{"goal_reached", 0.0},  Stat{"band_reset", 0.0}, Stat{"preferred_turn", 0.0}};
 }
 
 void TebPlanner::reset() {
   global_path_.clear();
   band_.clear();
+  oscillation_.reset();
   stats_ = freshStats();
 }
 
@@ -114,8 +115,9 @@ void TebPlanner::prepareBand(const TebConfig& cfg, const std::vector<Pose2>& win
   }
 }
 
-void TebPlanner::fail(const std::string& why) {
+void TebPlanner::fail(const TebConfig& cfg, double time, const std::string& why) {
   band_.clear();
+  oscillation_.record(cfg, time, 0.0, 0.0);  // the call sends the zero command
   throw NoCommand("teb: " + why);
 }
 
@@ -130,7 +132,7 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
     return;
   }
   std::vector<Pose2> plan = planSource(obs);
-  if (plan.empty()) fail("no global plan");
+  if (plan.empty()) fail(cfg, obs.time, "no global plan");
   const Pose2 robot{obs.pose.x, obs.pose.y, obs.pose.theta};
   prunePlan(plan, robot, cfg.global_plan_prune_distance);
   const mrpb_costmap_view& costmap = obs.local_costmap;
@@ -146,7 +148,9 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
           ? costmapObstacles(costmap, robot, cfg.costmap_obstacles_behind_robot_dist)
           : std::vector<Vec2>{};
   const std::vector<MovingObstacle> moving = movingObstacles(obs);
-  const ProblemInputs inputs{obstacles, moving, via, {obs.velocity.vx, obs.velocity.omega}};
+  const int turn = oscillation_.preferredTurn(cfg, obs.time, obs.velocity.omega);
+  stats_[8].value = turn;
+  const ProblemInputs inputs{obstacles, moving, via, {obs.velocity.vx, obs.velocity.omega}, turn};
   const OptimizeReport r = optimizeBand(band_, cfg, inputs, solver);
   stats_[0].value = r.status;
   stats_[1].value = r.iterations;
@@ -154,16 +158,18 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   stats_[3].value = band_.size();
   stats_[4].value = static_cast<double>(obstacles.size());
   stats_[5].value = r.obstacle_edges;
-  if (!r.ok) fail("the optimiser failed (solver status " + std::to_string(r.status) + ")");
+  if (!r.ok)
+    fail(cfg, obs.time, "the optimiser failed (solver status " + std::to_string(r.status) + ")");
   if (!bandFeasible(costmap, band_, robot_.radius, cfg.feasibility_check_no_poses)) {
-    fail("trajectory not feasible: the first poses collide with lethal cells");
+    fail(cfg, obs.time, "trajectory not feasible: the first poses collide with lethal cells");
   }
   const std::optional<Twist2> raw = extractCommand(band_, cfg);
   if (!raw || !std::isfinite(raw->v) || !std::isfinite(raw->omega)) {
-    fail("no finite velocity command from the band");
+    fail(cfg, obs.time, "no finite velocity command from the band");
   }
   const Twist2 out = saturate(*raw, limitsOf(cfg, robot_));
   cmd.velocity = {out.v, 0.0, out.omega};
+  oscillation_.record(cfg, obs.time, out.v, out.omega);
   // The obstacle edges act on poses only: once consecutive poses straddle an obstacle (a thin
   // wall seen after the band was laid across it), the band sits in a local minimum no round
   // leaves, beyond the poses checked above, while the poses in front of the obstacle keep the

@@ -66,7 +66,15 @@ struct TebConfig {
   double weight_dynamic_obstacle = 10.0;
   double weight_dynamic_obstacle_inflation = 0.2;
   double weight_viapoint = 1.0;
+  double weight_prefer_rotdir = 50.0;  // TEB's default; MRPB's file leaves it
   double weight_adapt_factor = 2.0;
+
+  // Oscillation recovery: while the robot dithers, prefer its turning direction.
+  bool oscillation_recovery = true;
+  double oscillation_v_eps = 0.1;                   // of max_vel_x, mean over the filter window
+  double oscillation_omega_eps = 0.1;               // of max_vel_theta
+  double oscillation_recovery_min_duration = 10.0;  // s
+  double oscillation_filter_duration = 10.0;        // s
 
   // Goal.
   double xy_goal_tolerance = 0.2;   // m

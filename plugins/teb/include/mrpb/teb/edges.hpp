@@ -329,6 +329,20 @@ struct DynamicObstacleEdge : EdgeShape<1, 0, 2, true> {
   }
 };
 
+// Oscillation recovery's preferred turning direction on segment i (TEB's EdgePreferRotDir):
+// e = rho_b(turn * wrap(theta_{i+1} - theta_i), 0, 0), turn +1 to prefer left, -1 right.
+struct PreferRotationEdge : EdgeShape<2, 0, 1, true> {
+  int i = 0;
+  int turn = 1;
+  std::array<int, 2> poses() const { return {i, i + 1}; }
+  std::array<int, 0> dts() const { return {}; }
+  Weights weights(const EdgeContext& c) const { return {c.cfg.weight_prefer_rotdir}; }
+  template <class T>
+  Error<T> error(const T* x, const EdgeContext&) const {
+    return {penaltyBelow(T(turn * wrapAngle(T(x[5] - x[2]))), 0.0, 0.0)};
+  }
+};
+
 // A via-point attracting pose i: e = |p_i - via|.
 struct ViaPointEdge : EdgeShape<1, 0, 1> {
   int i = 0;

@@ -22,7 +22,8 @@ struct ProblemInputs {
   std::span<const Vec2> obstacles;         // static point obstacles
   std::span<const MovingObstacle> moving;  // used when include_dynamic_obstacles
   std::span<const Vec2> via_points;
-  Twist2 start_velocity;  // measured, body frame
+  Twist2 start_velocity;   // measured, body frame
+  int preferred_turn = 0;  // oscillation recovery: +1 left, -1 right, 0 none
 };
 
 class Problem {
@@ -64,6 +65,7 @@ class Problem {
   void buildMotionEdges(const Twist2& start_velocity);
   void buildObstacleEdges(const Band& band, const ProblemInputs& in);
   void buildViaPointEdges(const Band& band, std::span<const Vec2> via_points);
+  void buildPreferRotationEdges(int turn);
 
   const TebConfig& cfg_;
   EdgeContext ctx_;
@@ -78,6 +80,7 @@ class Problem {
   std::vector<ObstacleEdge> obstacle_;
   std::vector<DynamicObstacleEdge> dynamic_obstacle_;
   std::vector<ViaPointEdge> via_point_;
+  std::vector<PreferRotationEdge> prefer_rotation_;
 };
 
 }  // namespace mrpb::teb

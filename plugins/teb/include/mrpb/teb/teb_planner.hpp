@@ -9,6 +9,7 @@
 #include "mrpb/planner.hpp"
 #include "mrpb/teb/band.hpp"
 #include "mrpb/teb/config.hpp"
+#include "mrpb/teb/oscillation.hpp"
 #include "mrpb/teb/solver.hpp"
 
 namespace mrpb::teb {
@@ -28,21 +29,22 @@ class TebPlanner {
   const Band& band() const { return band_; }
   // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached,
   // band_reset (1 when the band was dropped after this call because it runs through a lethal
-  // cell, see bandPathFree).
+  // cell, see bandPathFree), preferred_turn (oscillation recovery: +1 left, -1 right, 0 none).
   std::span<const Stat> stats() const { return stats_; }
 
  private:
   std::vector<Pose2> planSource(const mrpb_observation& obs) const;
   bool goalReached(const TebConfig& cfg, const mrpb_observation& obs) const;
   void prepareBand(const TebConfig& cfg, const std::vector<Pose2>& window);
-  [[noreturn]] void fail(const std::string& why);
+  [[noreturn]] void fail(const TebConfig& cfg, double time, const std::string& why);
   // Named before the first call: the host reads the names once, up front.
-  static std::array<Stat, 8> freshStats();
+  static std::array<Stat, 9> freshStats();
 
   mrpb_robot robot_;
   std::vector<Pose2> global_path_;
   Band band_;
-  std::array<Stat, 8> stats_ = freshStats();
+  OscillationRecovery oscillation_;
+  std::array<Stat, 9> stats_ = freshStats();
 };
 
 }  // namespace mrpb::teb
