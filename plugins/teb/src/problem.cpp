@@ -17,7 +17,7 @@ int dtVariable(int i) { return 4 * i; }
 
 Problem::Problem(const TebConfig& cfg, const Band& band, const ProblemInputs& in,
                  double weight_multiplier)
-    : cfg_(cfg), ctx_{cfg, weight_multiplier}, n_(band.size()) {
+    : cfg_(cfg), ctx_{cfg, weight_multiplier, &memo_}, n_(band.size()) {
   if (n_ < 3 || band.dts.size() + 1 != band.poses.size()) {
     throw Error("teb problem: the band needs at least 3 poses and one interval between each");
   }

@@ -20,30 +20,40 @@ double valueOf(const Eigen::AutoDiffScalar<D>& x) {
   return x.value();
 }
 
-// A yaw's cosine and sine. For doubles they come from a small per-thread memo: in one
-// evaluation of the band each pose's yaw goes through eight to twelve of them (the velocity,
-// acceleration and kinematics edges, values and Jacobians), and sincos was 7 % of teb_ipopt's
-// instructions. The memo returns std::cos and std::sin's own results, so nothing changes but
-// the time.
+// A yaw's cosine and sine.
 template <class T>
 struct CosSin {
   T c, s;
 };
 
-inline CosSin<double> cosSin(double a) {
+// The cosines and sines of the yaws one Problem evaluates: in one evaluation of the band each
+// pose's yaw goes through eight to twelve of them (the velocity, acceleration and kinematics
+// edges, values and Jacobians), and sincos was 7 % of teb_ipopt's instructions. It returns
+// std::cos and std::sin's own results, so nothing changes but the time. One user at a time.
+class CosSinMemo {
+ public:
+  CosSin<double> of(double a) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(a);
+    Entry& e = entries_[((bits ^ (bits >> 31)) * 0x9E3779B97F4A7C15ULL) >> 58];
+    if (e.key != bits) e = {bits, {std::cos(a), std::sin(a)}};
+    return e.value;
+  }
+
+ private:
   struct Entry {
     std::uint64_t key = 0;  // the bits of 0.0, whose values the entry starts with
     CosSin<double> value{1.0, 0.0};
   };
-  static thread_local std::array<Entry, 64> memo{};
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(a);
-  Entry& e = memo[((bits ^ (bits >> 31)) * 0x9E3779B97F4A7C15ULL) >> 58];
-  if (e.key != bits) e = {bits, {std::cos(a), std::sin(a)}};
-  return e.value;
+  std::array<Entry, 64> entries_{};
+};
+
+// From `memo` when there is one.
+inline CosSin<double> cosSin(double a, CosSinMemo* memo) {
+  return memo != nullptr ? memo->of(a) : CosSin<double>{std::cos(a), std::sin(a)};
 }
 
 template <class D>
-CosSin<Eigen::AutoDiffScalar<D>> cosSin(const Eigen::AutoDiffScalar<D>& a) {
+CosSin<Eigen::AutoDiffScalar<D>> cosSin(const Eigen::AutoDiffScalar<D>& a, CosSinMemo*) {
   using std::cos;
   using std::sin;
   return {cos(a), sin(a)};
@@ -115,7 +125,7 @@ T fastSigmoid(const T& x) {
 // Signed speed of the segment from pose a to pose b (x, y, theta each) in time dt: positive when
 // the displacement points along a's heading.
 template <class T>
-T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
+T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length, CosSinMemo* memo) {
   using std::abs;
   using std::sin;
   const T dx = b[0] - a[0], dy = b[1] - a[1];
@@ -124,7 +134,7 @@ T segmentSpeed(const T* a, const T* b, const T& dt, bool exact_arc_length) {
     const T dtheta = wrapAngle(T(b[2] - a[2]));
     if (valueOf(dtheta) != 0.0) dist = T(abs(dtheta * dist / (2.0 * sin(dtheta / 2.0))));
   }
-  const CosSin<T> h = cosSin(a[2]);
+  const CosSin<T> h = cosSin(a[2], memo);
   return T(dist / dt * fastSigmoid(T(100.0 * (dx * h.c + dy * h.s))));
 }
 
@@ -142,8 +152,8 @@ struct SegmentRate {
   std::array<double, 7> d{};
 };
 
-inline SegmentRate segmentSpeedRate(const double* a, const double* b, double dt) {
-  const auto [c, s] = cosSin(a[2]);
+inline SegmentRate segmentSpeedRate(const double* a, const double* b, double dt, CosSinMemo* memo) {
+  const auto [c, s] = cosSin(a[2], memo);
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double n = smoothNorm(dx, dy);
   const double p = dx * c + dy * s;  // displacement along a's heading

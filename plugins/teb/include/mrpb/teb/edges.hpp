@@ -19,6 +19,7 @@ namespace mrpb::teb {
 struct EdgeContext {
   const TebConfig& cfg;
   double obstacle_weight_multiplier = 1.0;  // m of the outer loop
+  CosSinMemo* memo = nullptr;               // the yaws' cos and sin, when the caller keeps one
 };
 
 // The Jacobian of edge.error at x by Eigen AutoDiff (defined below the edges).
@@ -51,7 +52,7 @@ struct VelocityEdge : EdgeShape<2, 1, 2, true> {
   template <class T>
   Error<T> error(const T* x, const EdgeContext& c) const {
     const TebConfig& g = c.cfg;
-    const T v = segmentSpeed(x, x + 3, x[6], g.exact_arc_length);
+    const T v = segmentSpeed(x, x + 3, x[6], g.exact_arc_length, c.memo);
     const T w = segmentOmega(x, x + 3, x[6]);
     return {penaltyInterval(v, -g.max_vel_x_backwards, g.max_vel_x, g.penalty_epsilon),
             penaltySymmetric(w, g.max_vel_theta, g.penalty_epsilon)};
@@ -60,7 +61,7 @@ struct VelocityEdge : EdgeShape<2, 1, 2, true> {
   Jacobian jacobian(const double* x, const EdgeContext& c) const {
     const TebConfig& g = c.cfg;
     if (g.exact_arc_length) return edgeJacobian(*this, x, c);
-    const SegmentRate v = segmentSpeedRate(x, x + 3, x[6]);
+    const SegmentRate v = segmentSpeedRate(x, x + 3, x[6], c.memo);
     const SegmentRate w = segmentOmegaRate(x, x + 3, x[6]);
     const double sv =
         penaltyIntervalSlope(v.value, -g.max_vel_x_backwards, g.max_vel_x, g.penalty_epsilon);
@@ -88,8 +89,8 @@ struct AccelerationEdge : EdgeShape<3, 2, 2, true> {
     const TebConfig& g = c.cfg;
     const T& dt1 = x[9];
     const T& dt2 = x[10];
-    const T v1 = segmentSpeed(x, x + 3, dt1, g.exact_arc_length);
-    const T v2 = segmentSpeed(x + 3, x + 6, dt2, g.exact_arc_length);
+    const T v1 = segmentSpeed(x, x + 3, dt1, g.exact_arc_length, c.memo);
+    const T v2 = segmentSpeed(x + 3, x + 6, dt2, g.exact_arc_length, c.memo);
     const T w1 = segmentOmega(x, x + 3, dt1);
     const T w2 = segmentOmega(x + 3, x + 6, dt2);
     const T acc = T(2.0 * (v2 - v1) / (dt1 + dt2));
@@ -106,7 +107,7 @@ struct AccelerationEdge : EdgeShape<3, 2, 2, true> {
     static constexpr std::array<int, 7> kSecond = {3, 4, 5, 6, 7, 8, 10};
     const double sum = x[9] + x[10];
     const SegmentRate rates[2][2] = {
-        {segmentSpeedRate(x, x + 3, x[9]), segmentSpeedRate(x + 3, x + 6, x[10])},
+        {segmentSpeedRate(x, x + 3, x[9], c.memo), segmentSpeedRate(x + 3, x + 6, x[10], c.memo)},
         {segmentOmegaRate(x, x + 3, x[9]), segmentOmegaRate(x + 3, x + 6, x[10])}};
     const double limits[2] = {g.acc_lim_x, g.acc_lim_theta};
     Jacobian j{};
@@ -144,7 +145,7 @@ struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2, true> {
   template <class T>
   Error<T> error(const T* x, const EdgeContext& c) const {
     const TebConfig& g = c.cfg;
-    const T vs = segmentSpeed(x, x + 3, x[6], g.exact_arc_length);
+    const T vs = segmentSpeed(x, x + 3, x[6], g.exact_arc_length, c.memo);
     const T ws = segmentOmega(x, x + 3, x[6]);
     const double sign = at_start ? 1.0 : -1.0;
     const T acc = T(sign * (vs - v) / x[6]);
@@ -158,7 +159,8 @@ struct BoundaryAccelerationEdge : EdgeShape<2, 1, 2, true> {
     if (g.exact_arc_length) return edgeJacobian(*this, x, c);
     const double sign = at_start ? 1.0 : -1.0;
     const double dt = x[6];
-    const SegmentRate rates[2] = {segmentSpeedRate(x, x + 3, dt), segmentOmegaRate(x, x + 3, dt)};
+    const SegmentRate rates[2] = {segmentSpeedRate(x, x + 3, dt, c.memo),
+                                  segmentOmegaRate(x, x + 3, dt)};
     const double given[2] = {v, omega};
     const double limits[2] = {g.acc_lim_x, g.acc_lim_theta};
     Jacobian j{};
@@ -184,18 +186,18 @@ struct KinematicsEdge : EdgeShape<2, 0, 2> {
     return {c.cfg.weight_kinematics_nh, c.cfg.weight_kinematics_forward_drive};
   }
   template <class T>
-  Error<T> error(const T* x, const EdgeContext&) const {
+  Error<T> error(const T* x, const EdgeContext& c) const {
     const T dx = x[3] - x[0], dy = x[4] - x[1];
-    const auto [c1, s1] = cosSin(x[2]);
-    const auto [c2, s2] = cosSin(x[5]);
+    const auto [c1, s1] = cosSin(x[2], c.memo);
+    const auto [c2, s2] = cosSin(x[5], c.memo);
     const T nh = T((c1 + c2) * dy - (s1 + s2) * dx);
     return {nh, penaltyBelow(T(dx * c1 + dy * s1), 0.0, 0.0)};
   }
   // By hand.
-  Jacobian jacobian(const double* x, const EdgeContext&) const {
+  Jacobian jacobian(const double* x, const EdgeContext& c) const {
     const double dx = x[3] - x[0], dy = x[4] - x[1];
-    const auto [c1, s1] = cosSin(x[2]);
-    const auto [c2, s2] = cosSin(x[5]);
+    const auto [c1, s1] = cosSin(x[2], c.memo);
+    const auto [c2, s2] = cosSin(x[5], c.memo);
     const double cs = c1 + c2, ss = s1 + s2;
     // penaltyBelow(p, 0, 0) = -p while p < 0: slope -1 there, else 0.
     const double slope = dx * c1 + dy * s1 < 0.0 ? -1.0 : 0.0;

@@ -34,6 +34,8 @@ class Problem {
   // current poses; `weight_multiplier` scales the obstacle weights.
   Problem(const TebConfig& cfg, const Band& band, const ProblemInputs& in,
           double weight_multiplier);
+  Problem(const Problem&) = delete;  // its edge context points at its own memo
+  Problem& operator=(const Problem&) = delete;
 
   int numVariables() const { return 4 * n_ - 7; }
   std::vector<double> variables(const Band& band) const;
@@ -44,7 +46,8 @@ class Problem {
 
   // f(z); when given, adds the gradient into grad (numVariables() values, zeroed here) and the
   // Gauss-Newton Hessian sum 2 w J^T J into hessian_band (numVariables() * (kBandwidth + 1)
-  // values, zeroed here; entry (r, c), c <= r, at r * (kBandwidth + 1) + r - c).
+  // values, zeroed here; entry (r, c), c <= r, at r * (kBandwidth + 1) + r - c). One call at a
+  // time: it keeps a memo of the yaws' cos and sin.
   double evaluate(const double* z, double* grad, double* hessian_band) const;
 
   // The lower triangle of the band as (row, col) pairs, and the band values in that order.
@@ -68,6 +71,7 @@ class Problem {
   void buildPreferRotationEdges(int turn);
 
   const TebConfig& cfg_;
+  mutable CosSinMemo memo_;
   EdgeContext ctx_;
   int n_;
   Pose2 start_, goal_;
