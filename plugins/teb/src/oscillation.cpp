@@ -41,11 +41,10 @@ bool OscillationRecovery::oscillating(const TebConfig& cfg, double time) const {
 int OscillationRecovery::preferredTurn(const TebConfig& cfg, double time, double measured_omega) {
   if (!cfg.oscillation_recovery) return 0;
   const bool recently =
-      detected_once_ && time - last_detection_ < cfg.oscillation_recovery_min_duration;
+      last_detection_ && time - *last_detection_ < cfg.oscillation_recovery_min_duration;
   if (oscillating(cfg, time)) {
     if (!recently) preferred_ = measured_omega > 0.0 ? 1 : -1;
     last_detection_ = time;
-    detected_once_ = true;
   } else if (!recently) {
     preferred_ = 0;
   }
@@ -54,7 +53,7 @@ int OscillationRecovery::preferredTurn(const TebConfig& cfg, double time, double
 
 void OscillationRecovery::reset() {
   window_.clear();
-  detected_once_ = false;
+  last_detection_.reset();
   preferred_ = 0;
 }
 

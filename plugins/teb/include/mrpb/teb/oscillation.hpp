@@ -7,6 +7,7 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 
 #include "mrpb/teb/config.hpp"
 
@@ -28,8 +29,7 @@ class OscillationRecovery {
   bool oscillating(const TebConfig& cfg, double time) const;
 
   std::deque<Sample> window_;
-  double last_detection_ = 0.0;
-  bool detected_once_ = false;
+  std::optional<double> last_detection_;  // s
   int preferred_ = 0;
 };
 
