@@ -14,16 +14,17 @@
 #include "mrpb/teb/ipopt_band_solver.hpp"
 
 // Ipopt 3.11 times every step of every iteration (TimedTask::Start/End), each time asking the
-// kernel for the process' user and system time through these two functions (getrusage). The
-// times only feed Ipopt's timing statistics and its max_cpu_time limit, which the planner uses
-// neither of; but on a virtual machine each getrusage is a slow exit to the hypervisor, and they
-// were ~40 % of teb_ipopt's plan() here (perf, docs/planners/teb.md). Ipopt 3.12 made the timing
-// optional and 3.14 turned it off by default; for 3.11 these definitions, exported, take the
-// place of libipopt's own (its calls go through the PLT, and this library comes before it in
-// their lookup scope), so every process with this solver runs Ipopt without step timing.
+// kernel for the process' user and system time (getrusage) and the wall clock. The times only
+// feed Ipopt's timing statistics and its max_cpu_time limit, which the planner uses neither of;
+// but on a virtual machine each getrusage is a slow exit to the hypervisor, and they were ~40 % of
+// teb_ipopt's plan() here, the wall clock another ~1.5 % (perf, docs/planners/teb.md). Ipopt 3.12
+// made the timing optional and 3.14 turned it off by default; for 3.11 these definitions,
+// exported, take the place of libipopt's own (its calls go through the PLT, and this library comes
+// before it in their lookup scope), so every process with this solver runs Ipopt untimed.
 namespace Ipopt {
 __attribute__((visibility("default"))) Number CpuTime() { return 0.0; }
 __attribute__((visibility("default"))) Number SysTime() { return 0.0; }
+__attribute__((visibility("default"))) Number WallclockTime() { return 0.0; }
 }  // namespace Ipopt
 
 namespace mrpb::teb {
@@ -50,6 +51,7 @@ class BandTnlp final : public Ipopt::TNLP {
     lower_ = problem.lowerBounds();
     grad_.resize(z.size());
     hessian_band_.resize(z.size() * (Problem::kBandwidth + 1));
+    x_.resize(z.size());
     value_current_ = false;
     derivatives_current_ = false;
     objective_ = 0.0;
@@ -89,9 +91,10 @@ class BandTnlp final : public Ipopt::TNLP {
     return true;  // m = 0: there are no constraint multipliers to set
   }
 
-  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override {
-    if (new_x || !value_current_) {
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    if (!atEvaluatedPoint(x)) {
       value_ = problem_->evaluate(x, nullptr, nullptr);
+      std::copy(x, x + x_.size(), x_.begin());
       value_current_ = true;
       derivatives_current_ = false;
     }
@@ -99,9 +102,8 @@ class BandTnlp final : public Ipopt::TNLP {
     return std::isfinite(obj_value);
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
-                   Ipopt::Number* grad_f) override {
-    updateDerivatives(x, new_x);
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    updateDerivatives(x);
     std::copy(grad_.begin(), grad_.end(), grad_f);
     return std::all_of(grad_f, grad_f + n, [](double g) { return std::isfinite(g); });
   }
@@ -115,14 +117,14 @@ class BandTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
-              Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number*, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
               Ipopt::Index* jCol, Ipopt::Number* values) override {
     if (values == nullptr) {
       problem_->hessianStructure(iRow, jCol);
       return true;
     }
-    updateDerivatives(x, new_x);
+    updateDerivatives(x);
     problem_->packHessian(hessian_band_.data(), values);
     for (Ipopt::Index k = 0; k < nele_hess; ++k) values[k] *= obj_factor;
     return true;
@@ -140,12 +142,20 @@ class BandTnlp final : public Ipopt::TNLP {
   double objective() const { return objective_; }
 
  private:
-  // Ipopt asks for the gradient and then the Hessian at each accepted point (new_x false the
-  // second time): one pass computes both, and the value with them.
-  void updateDerivatives(const double* x, bool new_x) {
-    if (!new_x && derivatives_current_) return;
+  // Whether the last evaluation was at x. Ipopt's new_x only compares x with its own previous
+  // call; but its gradient scaling evaluates the starting point through another vector before
+  // the algorithm evaluates it again, and comparing the values makes that a single evaluation.
+  bool atEvaluatedPoint(const double* x) const {
+    return value_current_ && std::equal(x_.begin(), x_.end(), x);
+  }
+
+  // Ipopt asks for the gradient and then the Hessian at each accepted point: one pass computes
+  // both, and the value with them.
+  void updateDerivatives(const double* x) {
+    if (derivatives_current_ && atEvaluatedPoint(x)) return;
     double* const hessian = exact_hessian_ ? hessian_band_.data() : nullptr;
     value_ = problem_->evaluate(x, grad_.data(), hessian);
+    std::copy(x, x + x_.size(), x_.begin());
     value_current_ = true;
     derivatives_current_ = true;
     if (hessian == nullptr) return;
@@ -163,9 +173,10 @@ class BandTnlp final : public Ipopt::TNLP {
   std::vector<double> lower_;
   std::vector<double> grad_;
   std::vector<double> hessian_band_;
-  double value_ = 0.0;                // f at the last x Ipopt evaluated
+  std::vector<double> x_;             // the point of the last evaluation
+  double value_ = 0.0;                // f at x_
   bool value_current_ = false;        // false until this round's first evaluation
-  bool derivatives_current_ = false;  // grad_ and hessian_band_ are at that x too
+  bool derivatives_current_ = false;  // grad_ and hessian_band_ are at x_ too
   double objective_ = 0.0;
 };
 
@@ -218,6 +229,10 @@ IpoptSolver::IpoptSolver() : app_(std::make_unique<App>()) {
   // refinement: both only added MUMPS calls (measured: 17 -> 13 ms CPU per plan()).
   o.SetIntegerValue("max_soc", 0);
   o.SetIntegerValue("min_refinement_steps", 0);
+  // The band solver asks for exactly the workspace it uses; Ipopt's default of five times that
+  // for HSL's MA27 put each solve's arrays past malloc's mmap threshold (page faults, munmap).
+  o.SetNumericValue("ma27_la_init_factor", 1.0);
+  o.SetNumericValue("ma27_liw_init_factor", 1.0);
   std::istringstream no_option_file;  // never read an ipopt.opt from the working directory
   app_->app->Initialize(no_option_file);
 }
