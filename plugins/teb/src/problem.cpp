@@ -48,9 +48,16 @@ void Problem::buildMotionEdges(const Twist2& start_velocity) {
 void Problem::buildObstacleEdges(const Band& band, const ProblemInputs& in) {
   const AssociationDef def{cfg_.min_obstacle_dist, cfg_.obstacle_association_force_inclusion_factor,
                            cfg_.obstacle_association_cutoff_factor};
+  std::vector<ObstacleColumns::Run>& runs = obstacle_.runs;
   for (const ObstacleLink& link : associateObstacles(band, in.obstacles, def)) {
-    obstacle_.push_back(ObstacleEdge{{}, link.pose, in.obstacles[link.obstacle]});
+    const int v = poseVariable(link.pose);
+    if (runs.empty() || runs.back().variable != v) runs.push_back({v, 0});
+    obstacle_.x.push_back(in.obstacles[link.obstacle].x);
+    obstacle_.y.push_back(in.obstacles[link.obstacle].y);
+    runs.back().end = static_cast<int>(obstacle_.x.size());
   }
+  obstacle_.distance.resize(obstacle_.x.size());
+  obstacle_.inverse_distance.resize(obstacle_.x.size());
   if (!cfg_.include_dynamic_obstacles) return;
   for (const MovingObstacle& m : in.moving) {
     double time = band.dts[0];
@@ -178,32 +185,41 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
 }
 
 // The obstacle edges' share of evaluate() without the generic gather and AutoDiff (they are most
-// edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach. The edges
-// come pose by pose (associateObstacles), so each pose's run is summed in registers and added to
-// the gradient and Hessian once.
+// edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach. The square
+// roots and divisions, most of the cost, come first in loops of their own, which the compiler
+// vectorises. The edges come pose by pose (associateObstacles), and each pose's run is summed in
+// registers and added to the gradient and Hessian once.
 double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
   constexpr int kStride = kBandwidth + 1;
-  // A local: the stores into grad and hessian_band cannot alias it, so the compiler keeps the
+  // Locals: the stores into grad and hessian_band cannot alias them, so the compiler keeps the
   // parameters in registers instead of reloading them for every edge.
   const ObstacleEdge::TermsDef terms_def = ObstacleEdge::TermsDef::of(cfg_);
   const double reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
   const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
+  const double* const ox = obstacle_.x.data();
+  const double* const oy = obstacle_.y.data();
+  double* const distance = obstacle_.distance.data();
+  double* const inverse = obstacle_.inverse_distance.data();
   double f = 0.0;
-  for (std::size_t k = 0; k < obstacle_.size();) {
-    const int pose = obstacle_[k].i;
-    const int v = poseVariable(pose);
+  int begin = 0;
+  for (const ObstacleColumns::Run& run : obstacle_.runs) {
+    const int v = run.variable, end = run.end;
     const double px = z[v], py = z[v + 1];
+    for (int k = begin; k < end; ++k) {
+      const double dx = px - ox[k], dy = py - oy[k];
+      distance[k] = std::sqrt(dx * dx + dy * dy + 1e-12);  // smoothNorm
+    }
+    if (grad != nullptr) {
+      for (int k = begin; k < end; ++k) inverse[k] = 1.0 / distance[k];
+    }
     double gx = 0.0, gy = 0.0, hxx = 0.0, hyy = 0.0, hxy = 0.0;
-    for (; k < obstacle_.size() && obstacle_[k].i == pose; ++k) {
-      const double dx = px - obstacle_[k].obstacle.x, dy = py - obstacle_[k].obstacle.y;
-      const double s = dx * dx + dy * dy + 1e-12;  // smoothNorm's square
-      if (s >= reach_sq) continue;
-      const double d = std::sqrt(s);
-      const ObstacleEdge::Terms t = ObstacleEdge::terms(d, terms_def);
+    for (int k = begin; k < end; ++k) {
+      const double dx = px - ox[k], dy = py - oy[k];
+      if (dx * dx + dy * dy + 1e-12 >= reach_sq) continue;
+      const ObstacleEdge::Terms t = ObstacleEdge::terms(distance[k], terms_def);
       f += w[0] * t.e0 * t.e0 + w[1] * t.e1 * t.e1;
       if (grad == nullptr) continue;
-      const double inv_d = 1.0 / d;
-      const double ux = dx * inv_d, uy = dy * inv_d;  // dd/dx, dd/dy
+      const double ux = dx * inverse[k], uy = dy * inverse[k];  // dd/dx, dd/dy
       const double g = 2.0 * (w[0] * t.e0 * t.de0 + w[1] * t.e1 * t.de1);
       const double h = 2.0 * (w[0] * t.de0 * t.de0 + w[1] * t.de1 * t.de1);
       gx += g * ux;
@@ -212,6 +228,7 @@ double Problem::accumulateObstacles(const double* z, double* grad, double* hessi
       hyy += h * uy * uy;
       hxy += h * uy * ux;
     }
+    begin = end;
     if (grad == nullptr) continue;
     grad[v] += gx;
     grad[v + 1] += gy;
@@ -269,7 +286,7 @@ void Problem::packHessian(const double* hessian_band, double* values) const {
 int Problem::edgeCount() const {
   return static_cast<int>(velocity_.size() + acceleration_.size() + boundary_acceleration_.size() +
                           kinematics_.size() + time_optimal_.size() + shortest_path_.size() +
-                          obstacle_.size() + dynamic_obstacle_.size() + via_point_.size() +
+                          obstacle_.x.size() + dynamic_obstacle_.size() + via_point_.size() +
                           prefer_rotation_.size());
 }
 

@@ -56,7 +56,7 @@ class Problem {
   void packHessian(const double* hessian_band, double* values) const;
 
   int edgeCount() const;
-  int obstacleEdgeCount() const { return static_cast<int>(obstacle_.size()); }
+  int obstacleEdgeCount() const { return static_cast<int>(obstacle_.x.size()); }
 
  private:
   template <class E>
@@ -81,7 +81,17 @@ class Problem {
   std::vector<KinematicsEdge> kinematics_;
   std::vector<TimeOptimalEdge> time_optimal_;
   std::vector<ShortestPathEdge> shortest_path_;
-  std::vector<ObstacleEdge> obstacle_;
+  // The obstacle edges (ObstacleEdge's terms) as columns, pose by pose: most edges in narrow
+  // passages, evaluated by accumulateObstacles with their distances in a pass of their own.
+  struct ObstacleColumns {
+    struct Run {
+      int variable;  // the first variable (x) of the pose
+      int end;       // its edges are [the previous run's end, end)
+    };
+    std::vector<Run> runs;
+    std::vector<double> x, y;                                // the obstacle of each edge
+    mutable std::vector<double> distance, inverse_distance;  // evaluate()'s scratch
+  } obstacle_;
   std::vector<DynamicObstacleEdge> dynamic_obstacle_;
   std::vector<ViaPointEdge> via_point_;
   std::vector<PreferRotationEdge> prefer_rotation_;
