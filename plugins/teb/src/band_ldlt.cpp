@@ -19,34 +19,29 @@ double largestMagnitude(int n, int b, const double* band) {
 BandFactorResult factorBandLdlt(int n, int b, double* band) {
   const int stride = b + 1;
   // Row r's entry in column c is row(r)[-c]: rows are stored diagonal first, columns descending.
-  // Entries outside the matrix (row r < b has only r + 1) are never read: every loop starts at
-  // max(0, r - b).
+  // Entries outside the matrix (row r < b has only r + 1) are never read.
   auto row = [band, stride](int r) { return band + r * stride + r; };
   const double tiny = 64.0 * std::numeric_limits<double>::epsilon() * largestMagnitude(n, b, band);
   BandFactorResult result;
-  for (int r = 0; r < n; ++r) {
-    double* const lr = row(r);
-    const int first = std::max(0, r - b);
-    // Row r of L D: u_c = A_rc - sum_{k<c} u_k L_ck, then L_rc = u_c / d_c. The u_k are kept
-    // in L's slots until the row is done, so no scratch is needed.
-    for (int c = first; c < r; ++c) {
-      const double* const lc = row(c);
-      double u = lr[-c];
-      for (int k = std::max(first, c - b); k < c; ++k) u -= lr[-k] * lc[-k];
-      lr[-c] = u;
-    }
-    double d = lr[-r];
-    for (int c = first; c < r; ++c) {
-      const double u = lr[-c];
-      lr[-c] = u / row(c)[-c];
-      d -= u * lr[-c];
-    }
+  // Right-looking: column k's pivot scales its column into L and updates the rows below it,
+  // A_rj -= A_rk L_jk for k < j <= r <= k + b. Each entry receives its updates in ascending k,
+  // the order of the dot products of a row-by-row factorisation, so the factors are the same to
+  // the bit; but the updates of one column are independent of each other, where a row's dot
+  // products are one chain of dependent subtractions (profiled: that chain bounded the time).
+  for (int k = 0; k < n; ++k) {
+    const double d = row(k)[-k];
     if (!(std::abs(d) > tiny)) {
       result.singular = true;
       return result;
     }
-    lr[-r] = d;
     if (d < 0.0) ++result.negative_pivots;
+    const int last = std::min(n - 1, k + b);
+    for (int r = k + 1; r <= last; ++r) {
+      double* const lr = row(r);
+      const double u = lr[-k];
+      lr[-k] = u / d;
+      for (int j = k + 1; j <= r; ++j) lr[-j] -= u * row(j)[-k];
+    }
   }
   return result;
 }
