@@ -13,9 +13,12 @@
 
 #include "bench_registration.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/teb/band_ldlt.hpp"
 #include "mrpb/teb/corridor_scene.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
+#include "mrpb/teb/obstacles.hpp"
+#include "mrpb/teb/problem.hpp"
 #include "mrpb/teb/teb_planner.hpp"
 #include "observation_recordings.hpp"
 #include "percentile.hpp"
@@ -53,6 +56,35 @@ void BM_TebNloptPlanPedestrian(benchmark::State& state) {
 }
 void BM_TebIpoptPlanPedestrian(benchmark::State& state) {
   runPlan<mrpb::teb::IpoptSolver>(state, true);
+}
+
+// teb_ipopt's linear solver on the damped Gauss-Newton Hessian of the corridor band, as Ipopt
+// hands it over (without its barrier diagonal): five factorisations per round.
+void BM_TebBandFactor(benchmark::State& state) {
+  CorridorScene scene;
+  scene.setRobot(CorridorScene::arcPose(0.1), {0.4, 0.0, 0.12});
+  const mrpb_observation obs = scene.observation();
+  const mrpb::teb::TebConfig cfg;  // MRPB defaults
+  mrpb::teb::IpoptSolver solver;
+  mrpb::teb::TebPlanner planner(mrpb_robot_default());
+  mrpb_command cmd{sizeof(mrpb_command), {}};
+  for (int k = 0; k < 3; ++k) planner.plan(cfg, solver, obs, cmd);
+  const mrpb::Pose2 robot{obs.pose.x, obs.pose.y, obs.pose.theta};
+  const std::vector<mrpb::Vec2> obstacles = mrpb::teb::costmapObstacles(
+      obs.local_costmap, robot, cfg.costmap_obstacles_behind_robot_dist);
+  const mrpb::teb::Problem problem(cfg, planner.band(), {obstacles, {}, {}, {}, 0}, 1.0);
+  const std::vector<double> z = problem.variables(planner.band());
+  const int n = problem.numVariables(), b = mrpb::teb::Problem::kBandwidth;
+  std::vector<double> grad(n), hessian(n * (b + 1));
+  problem.evaluate(z.data(), grad.data(), hessian.data());
+  for (int r = 0; r < n; ++r) hessian[r * (b + 1)] += mrpb::teb::IpoptDef{}.damping;
+  std::vector<double> band;
+  for (auto _ : state) {
+    band = hessian;
+    benchmark::DoNotOptimize(mrpb::teb::factorBandLdlt(n, b, band.data()));
+    benchmark::ClobberMemory();
+  }
+  state.counters["variables"] = n;
 }
 
 // The latest global path handed over at or before observation i.
@@ -127,3 +159,4 @@ BENCHMARK(BM_TebNloptPlan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebIpoptPlan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebNloptPlanPedestrian)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebIpoptPlanPedestrian)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TebBandFactor)->Unit(benchmark::kMicrosecond);
