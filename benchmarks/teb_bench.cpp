@@ -58,35 +58,6 @@ void BM_TebIpoptPlanPedestrian(benchmark::State& state) {
   runPlan<mrpb::teb::IpoptSolver>(state, true);
 }
 
-// teb_ipopt's linear solver on the damped Gauss-Newton Hessian of the corridor band, as Ipopt
-// hands it over (without its barrier diagonal): five factorisations per round.
-void BM_TebBandFactor(benchmark::State& state) {
-  CorridorScene scene;
-  scene.setRobot(CorridorScene::arcPose(0.1), {0.4, 0.0, 0.12});
-  const mrpb_observation obs = scene.observation();
-  const mrpb::teb::TebConfig cfg;  // MRPB defaults
-  mrpb::teb::IpoptSolver solver;
-  mrpb::teb::TebPlanner planner(mrpb_robot_default());
-  mrpb_command cmd{sizeof(mrpb_command), {}};
-  for (int k = 0; k < 3; ++k) planner.plan(cfg, solver, obs, cmd);
-  const mrpb::Pose2 robot{obs.pose.x, obs.pose.y, obs.pose.theta};
-  const std::vector<mrpb::Vec2> obstacles = mrpb::teb::costmapObstacles(
-      obs.local_costmap, robot, cfg.costmap_obstacles_behind_robot_dist);
-  const mrpb::teb::Problem problem(cfg, planner.band(), {obstacles, {}, {}, {}, 0}, 1.0);
-  const std::vector<double> z = problem.variables(planner.band());
-  const int n = problem.numVariables(), b = mrpb::teb::Problem::kBandwidth;
-  std::vector<double> grad(n), hessian(n * (b + 1));
-  problem.evaluate(z.data(), grad.data(), hessian.data());
-  for (int r = 0; r < n; ++r) hessian[r * (b + 1)] += mrpb::teb::IpoptDef{}.damping;
-  std::vector<double> band;
-  for (auto _ : state) {
-    band = hessian;
-    benchmark::DoNotOptimize(mrpb::teb::factorBandLdlt(n, b, band.data()));
-    benchmark::ClobberMemory();
-  }
-  state.counters["variables"] = n;
-}
-
 // The latest global path handed over at or before observation i.
 std::span<const mrpb_pose2> pathBefore(const mrpb::ObservationLog& log, std::size_t i) {
   for (std::size_t j = i + 1; j-- > 0;)
@@ -123,6 +94,101 @@ void runColdCalls(benchmark::State& state, const mrpb::ObservationLog& log) {
   state.counters["band_max"] = *std::max_element(band_sizes.begin(), band_sizes.end());
 }
 
+// One optimisation round as teb_ipopt meets it halfway through a recorded episode: the band
+// after planning every call before, and that call's costmap obstacles.
+struct RecordedRound {
+  mrpb::teb::TebConfig cfg;  // MRPB defaults
+  mrpb::teb::TebPlanner planner;
+  std::vector<mrpb::Vec2> obstacles;
+  std::unique_ptr<mrpb::teb::Problem> problem;
+  std::vector<double> z;
+
+  explicit RecordedRound(const mrpb::ObservationLog& log) : planner(log.robot()) {
+    mrpb::teb::IpoptSolver solver;
+    const std::size_t middle = log.size() / 2;
+    for (std::size_t i = 0; i <= middle; ++i) {
+      const std::span<const mrpb_pose2> path = log.newGlobalPath(i);
+      if (!path.empty()) {
+        planner.setGlobalPath(
+            {sizeof(mrpb_path_view), static_cast<std::uint32_t>(path.size()), path.data()});
+      }
+      mrpb_command cmd{sizeof(mrpb_command), {}};
+      try {
+        planner.plan(cfg, solver, log.observation(i), cmd);
+      } catch (const mrpb::NoCommand&) {
+        // the band stays as the planner left it
+      }
+    }
+    const mrpb_observation obs = log.observation(middle);
+    obstacles =
+        mrpb::teb::costmapObstacles(obs.local_costmap, {obs.pose.x, obs.pose.y, obs.pose.theta},
+                                    cfg.costmap_obstacles_behind_robot_dist);
+    problem = std::make_unique<mrpb::teb::Problem>(
+        cfg, planner.band(), mrpb::teb::ProblemInputs{obstacles, {}, {}, {}, 0}, 1.0);
+    z = problem->variables(planner.band());
+  }
+};
+
+// Problem::evaluate: the value alone (Ipopt's line search) or with the gradient and Gauss-Newton
+// Hessian (each accepted point).
+void runEvaluate(benchmark::State& state, const RecordedRound& round, bool derivatives) {
+  const int n = round.problem->numVariables();
+  std::vector<double> grad(n), hessian(n * (mrpb::teb::Problem::kBandwidth + 1));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(round.problem->evaluate(round.z.data(),
+                                                     derivatives ? grad.data() : nullptr,
+                                                     derivatives ? hessian.data() : nullptr));
+    benchmark::ClobberMemory();
+  }
+  state.counters["edges"] = round.problem->edgeCount();
+  state.counters["obstacle_edges"] = round.problem->obstacleEdgeCount();
+}
+
+// teb_ipopt's linear solver on the damped Gauss-Newton Hessian, as Ipopt hands it over without
+// its barrier diagonal (about five factorisations per round).
+void runBandFactor(benchmark::State& state, const RecordedRound& round) {
+  const int n = round.problem->numVariables(), b = mrpb::teb::Problem::kBandwidth;
+  std::vector<double> grad(n), hessian(n * (b + 1));
+  round.problem->evaluate(round.z.data(), grad.data(), hessian.data());
+  for (int r = 0; r < n; ++r) hessian[r * (b + 1)] += mrpb::teb::IpoptDef{}.damping;
+  std::vector<double> band;
+  for (auto _ : state) {
+    band = hessian;
+    benchmark::DoNotOptimize(mrpb::teb::factorBandLdlt(n, b, band.data()));
+    benchmark::ClobberMemory();
+  }
+  state.counters["variables"] = n;
+}
+
+void registerRounds() {
+  for (const auto& recording : mrpb::bench::recordings("teb_ipopt")) {
+    const std::string value = "TebEvaluate/value/" + recording.name;
+    const std::string derivatives = "TebEvaluate/derivatives/" + recording.name;
+    const std::string factor = "TebBandFactor/" + recording.name;
+    if (!mrpb::bench::selectedByFilter(value) && !mrpb::bench::selectedByFilter(derivatives) &&
+        !mrpb::bench::selectedByFilter(factor))
+      continue;
+    std::shared_ptr<const RecordedRound> round;
+    try {
+      const mrpb::ObservationLog log = mrpb::bench::loadRecording(recording);
+      if (log.size() == 0) throw mrpb::Error(recording.file.string() + ": no observations");
+      round = std::make_shared<const RecordedRound>(log);
+    } catch (const std::exception& e) {
+      mrpb::bench::registerSkipped("TebRound/" + recording.name, e.what());
+      continue;
+    }
+    benchmark::RegisterBenchmark(value.c_str(), [round](benchmark::State& s) {
+      runEvaluate(s, *round, false);
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(derivatives.c_str(), [round](benchmark::State& s) {
+      runEvaluate(s, *round, true);
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(factor.c_str(), [round](benchmark::State& s) {
+      runBandFactor(s, *round);
+    })->Unit(benchmark::kMicrosecond);
+  }
+}
+
 void registerColdCalls() {
   for (const auto& recording : mrpb::bench::recordings()) {
     const std::string nlopt = "TebColdCall/teb_nlopt/" + recording.name;
@@ -151,7 +217,8 @@ void registerColdCalls() {
   }
 }
 
-[[maybe_unused]] const bool kRegistered = mrpb::bench::registerAtStartup(registerColdCalls);
+[[maybe_unused]] const bool kColdCalls = mrpb::bench::registerAtStartup(registerColdCalls);
+[[maybe_unused]] const bool kRounds = mrpb::bench::registerAtStartup(registerRounds);
 
 }  // namespace
 
@@ -159,4 +226,3 @@ BENCHMARK(BM_TebNloptPlan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebIpoptPlan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebNloptPlanPedestrian)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebIpoptPlanPedestrian)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TebBandFactor)->Unit(benchmark::kMicrosecond);
