@@ -54,9 +54,12 @@ TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
   }
   const PathPoint& end = path_.back();
   const mrpb_pose2& goal = scene.goal().pose;
-  const bool moved_on =
-      std::hypot(end.x - goal.x, end.y - goal.y) > params.goal_tolerance + 0.5 * params.lookahead;
-  return moved_on ? Replan::kProgress : Replan::kNo;
+  const double end_to_goal = std::hypot(end.x - goal.x, end.y - goal.y);
+  const bool moved_on = end_to_goal > params.goal_tolerance + 0.5 * params.lookahead;
+  // A robot at the path's last pose with the goal elsewhere has nothing left to follow.
+  const bool used_up = nearestIndex(path_, obs.pose.x, obs.pose.y) + 1 == path_.size() &&
+                       end_to_goal > params.goal_tolerance;
+  return moved_on || used_up ? Replan::kProgress : Replan::kNo;
 }
 
 bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
@@ -86,8 +89,15 @@ std::vector<mrpb_pose2> TebOmplPlanner::bandSource(const mrpb_observation& obs,
   for (std::size_t i = nearestIndex(path_, obs.pose.x, obs.pose.y); i < path_.size(); ++i) {
     source.push_back({path_[i].x, path_[i].y, path_[i].theta});
   }
-  const std::size_t join = nearestIndex(global, path_.back().x, path_.back().y);
-  source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join) + 1, global.end());
+  // The path ends at a global pose, which it replaces; but not at the goal when it ends short
+  // of it (a global path pruned past the path's end is the goal alone, which it would drop).
+  const PathPoint& end = path_.back();
+  std::size_t join = nearestIndex(global, end.x, end.y) + 1;
+  if (join == global.size() &&
+      std::hypot(global.back().x - end.x, global.back().y - end.y) > params.goal_tolerance) {
+    --join;
+  }
+  source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join), global.end());
   return source;
 }
 

@@ -47,6 +47,31 @@ TEST(TebOmpl, WithoutObstaclesTheBandFollowsTheGlobalPathLine) {
   EXPECT_GT(cmd.velocity.vx, 0.0);
 }
 
+// office01add test 2: the robot drove past the end of its OMPL path (which ended at a local goal
+// short of the final one) while the host's global path shrank to the goal alone. The goal was
+// then taken for the pose the path ends at and dropped, and TEB laid its band back to the old
+// path's end behind the robot: it reversed and stalled there.
+TEST(TebOmpl, PastItsPathsEndTheBandStillLeadsToTheGoal) {
+  ompl_test::WallScene scene(false);
+  TebOmplPlanner planner(kRobot, Host(nullptr));
+  planner.reset(3);
+  mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
+  ASSERT_EQ(planner.plan(scene.obs, cmd), MRPB_STATUS_OK);
+  const double path_end = planner.path().back().x;
+  ASSERT_LT(path_end, scene.goal.x - 1.0);  // a local goal at the lookahead, not the goal
+  // The goal closer to the path's end than half the lookahead, which alone asks for no replan.
+  scene.goal = {path_end + 1.2, 0.0, 0.0};
+  scene.path = {scene.goal};
+  scene.moveTo({path_end + 0.3, 0.0, 0.0});
+  scene.obs.local_costmap.origin_x = scene.obs.pose.x - 2.75;  // all free: just re-centred
+  scene.obs.time = 1.0;
+  ASSERT_EQ(planner.plan(scene.obs, cmd), MRPB_STATUS_OK);
+  const Pose2& band_end = planner.band().poses.back();
+  EXPECT_NEAR(band_end.x, scene.goal.x, 0.1);
+  EXPECT_NEAR(band_end.y, scene.goal.y, 0.1);
+  EXPECT_GE(cmd.velocity.vx, 0.0);
+}
+
 TEST(TebOmpl, SchemaHasTebAndOmplEntries) {
   const auto& s = TebOmplPlanner::schema();
   bool has_dt_ref = false, has_planner = false;
