@@ -73,10 +73,14 @@ bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
   return true;
 }
 
+ClearanceChecker TebOmplPlanner::touchChecker(const Scene& scene) const {
+  // The radius alone (TEB keeps its own distance); a robot already closer keeps its clearance.
+  return ClearanceChecker(scene.field(), std::min(robot_.radius, scene.checker().required()));
+}
+
 bool TebOmplPlanner::bandBlocked(const Scene& scene) const {
   const teb::Band& band = teb_.band();
-  // The radius alone (TEB keeps its own distance); a robot already closer keeps its clearance.
-  const ClearanceChecker touch(scene.field(), std::min(robot_.radius, scene.checker().required()));
+  const ClearanceChecker touch = touchChecker(scene);
   return std::any_of(band.poses.begin() + std::min(1, band.size()), band.poses.end(),
                      [&](const Pose2& p) { return !touch.isValid(p.x, p.y); });
 }
@@ -97,7 +101,15 @@ std::vector<mrpb_pose2> TebOmplPlanner::bandSource(const mrpb_observation& obs,
       std::hypot(global.back().x - end.x, global.back().y - end.y) > params.goal_tolerance) {
     --join;
   }
-  source.insert(source.end(), global.begin() + static_cast<std::ptrdiff_t>(join), global.end());
+  // The global path goes on only as far as the robot fits on it in the costmap: beyond an
+  // obstacle the global planner did not know of (partially unknown maps), a band laid on it
+  // would be reset on every call (bandBlocked) and never optimised off the obstacle.
+  const ClearanceChecker touch = touchChecker(scene);
+  for (std::size_t i = join; i < global.size(); ++i) {
+    const mrpb_pose2& p = global[i];
+    if (touch.field().containsPoint(p.x, p.y) && !touch.isValid(p.x, p.y)) break;
+    source.push_back(p);
+  }
   return source;
 }
 

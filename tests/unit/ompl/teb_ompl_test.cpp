@@ -47,6 +47,23 @@ TEST(TebOmpl, WithoutObstaclesTheBandFollowsTheGlobalPathLine) {
   EXPECT_GT(cmd.velocity.vx, 0.0);
 }
 
+// A local goal short of the wall the global path crosses (as in a partially unknown map, where
+// the global planner does not know of it): the band must stop before the wall rather than follow
+// the global path through it (laid through the wall, the band was cleared after every call, or
+// reset before it, and never got off the wall).
+TEST(TebOmpl, TheBandStopsWhereTheGlobalPathRunsIntoAnObstacle) {
+  const ompl_test::WallScene scene;
+  TebOmplPlanner planner(kRobot, Host(nullptr));
+  planner.params.lookahead = 0.6;  // the local goal at x = 0.6, the wall at 1.0
+  planner.reset(3);
+  mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
+  ASSERT_EQ(planner.plan(scene.obs, cmd), MRPB_STATUS_OK);
+  ASSERT_FALSE(planner.path().empty());
+  // TEB clears a band whose centre line crosses a lethal cell after the call (band_reset).
+  ASSERT_GE(planner.band().size(), 3);
+  for (const Pose2& p : planner.band().poses) EXPECT_LT(p.x, 1.0) << p.x;
+}
+
 // office01add test 2: the robot drove past the end of its OMPL path (which ended at a local goal
 // short of the final one) while the host's global path shrank to the goal alone. The goal was
 // then taken for the pose the path ends at and dropped, and TEB laid its band back to the old

@@ -51,6 +51,7 @@ class TebOmplPlanner {
   // Why the OMPL path must be planned again, if it must.
   enum class Replan { kNo, kProgress, kInvalid };
   Replan replanReason(const mrpb_observation& obs, const Scene& scene) const;
+  ClearanceChecker touchChecker(const Scene& scene) const;
   bool bandBlocked(const Scene& scene) const;
   // Plans a new OMPL path; false (old path kept) when the solve found none.
   bool replan(const mrpb_observation& obs, const Scene& scene);
