@@ -88,7 +88,12 @@ INSTANTIATE_TEST_SUITE_P(StaticTests, OmplOnMrpb,
                                            MrpbCase{"ompl_control", "narrow_graph", 0, false},
                                            MrpbCase{"ompl_control", "maze", 0, false},
                                            MrpbCase{"teb_ompl", "room02", 0, true},
-                                           MrpbCase{"teb_ompl", "narrow_graph", 0, false}),
+                                           MrpbCase{"teb_ompl", "narrow_graph", 0, false},
+                                           // stalled at a used-up OMPL path before 2026-12-14
+                                           MrpbCase{"teb_ompl", "office01add", 1, false},
+                                           // its band laid through a wall seen late, likewise
+                                           MrpbCase{"teb_ompl", "office02_partially_unknown", 2,
+                                                    false}),
                          caseName);
 
 // A 12 x 3.6 m hall with a pillar in the middle (x 5..6, y 1.2..2.2). The prior map shows the
