@@ -186,9 +186,10 @@ double Problem::accumulate(const std::vector<E>& edges, const double* z, double*
 
 // The obstacle edges' share of evaluate() without the generic gather and AutoDiff (they are most
 // edges in narrow passages): pose i's (x, y) only, zero beyond ObstacleEdge::reach. The square
-// roots and divisions, most of the cost, come first in loops of their own, which the compiler
-// vectorises. The edges come pose by pose (associateObstacles), and each pose's run is summed in
-// registers and added to the gradient and Hessian once.
+// roots and divisions come first, in loops of their own that the compiler vectorises (inside the
+// edge loop they were one sqrtsd and one divsd per edge). The edges come pose by pose
+// (associateObstacles), and each pose's run is summed in registers and added to the gradient and
+// Hessian once.
 double Problem::accumulateObstacles(const double* z, double* grad, double* hessian_band) const {
   constexpr int kStride = kBandwidth + 1;
   // Locals: the stores into grad and hessian_band cannot alias them, so the compiler keeps the
