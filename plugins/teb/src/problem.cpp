@@ -48,6 +48,9 @@ void Problem::buildMotionEdges(const Twist2& start_velocity) {
 void Problem::buildObstacleEdges(const Band& band, const ProblemInputs& in) {
   const AssociationDef def{cfg_.min_obstacle_dist, cfg_.obstacle_association_force_inclusion_factor,
                            cfg_.obstacle_association_cutoff_factor};
+  obstacle_.terms = ObstacleEdge::TermsDef::of(cfg_);
+  obstacle_.weights = ObstacleEdge{}.weights(ctx_);
+  obstacle_.reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
   std::vector<ObstacleColumns::Run>& runs = obstacle_.runs;
   for (const ObstacleLink& link : associateObstacles(band, in.obstacles, def)) {
     const int v = poseVariable(link.pose);
@@ -194,9 +197,9 @@ double Problem::accumulateObstacles(const double* z, double* grad, double* hessi
   constexpr int kStride = kBandwidth + 1;
   // Locals: the stores into grad and hessian_band cannot alias them, so the compiler keeps the
   // parameters in registers instead of reloading them for every edge.
-  const ObstacleEdge::TermsDef terms_def = ObstacleEdge::TermsDef::of(cfg_);
-  const double reach_sq = std::pow(ObstacleEdge::reach(cfg_), 2) * (1.0 + 1e-9);
-  const ObstacleEdge::Weights w = ObstacleEdge{}.weights(ctx_);
+  const ObstacleEdge::TermsDef terms_def = obstacle_.terms;
+  const double reach_sq = obstacle_.reach_sq;
+  const ObstacleEdge::Weights w = obstacle_.weights;
   const double* const ox = obstacle_.x.data();
   const double* const oy = obstacle_.y.data();
   double* const distance = obstacle_.distance.data();

@@ -89,7 +89,11 @@ class Problem {
       int end;       // its edges are [the previous run's end, end)
     };
     std::vector<Run> runs;
-    std::vector<double> x, y;                                // the obstacle of each edge
+    std::vector<double> x, y;  // the obstacle of each edge
+    // The round's parameters of their terms, decided when the edges are built.
+    ObstacleEdge::TermsDef terms{};
+    ObstacleEdge::Weights weights{};
+    double reach_sq = 0.0;  // both terms vanish beyond sqrt(reach_sq)
     mutable std::vector<double> distance, inverse_distance;  // evaluate()'s scratch
   } obstacle_;
   std::vector<DynamicObstacleEdge> dynamic_obstacle_;
