@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 
 #include "mrpb/episode.hpp"
 #include "mrpb/episode_setup.hpp"
@@ -12,7 +13,10 @@
 #include "mrpb/param_file.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/scenario.hpp"
+#include "mrpb/surface_distance.hpp"
+#include "mrpb/world.hpp"
 #include "mrpb_test_data.hpp"
+#include "pillar_fields.hpp"
 #include "synthetic_grids.hpp"
 #include "test_scenes.hpp"
 
@@ -107,6 +111,33 @@ TEST_F(ClosedLoop, DrivingIntoAWallIsACollision) {
   EXPECT_EQ(r.outcome, mrpb::Outcome::kCollision);
   ASSERT_FALSE(r.collisions.empty());
   EXPECT_EQ(r.collisions.front().kind, mrpb::CollisionEvent::Kind::kStatic);
+}
+
+// The clearance is measured at every world step on the obstacle surface Box2D collides with, so
+// an episode that ends in a collision has d_o at the radius, within Box2D's slop, however far the
+// robot drove between two calls; MRPB's own value (cell centres, at the calls) is never below it.
+TEST_F(ClosedLoop, EveryCollisionEpisodeHasItsClearanceAtTheRadius) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> pos(0.6, 7.4), heading(-3.14159, 3.14159);
+  int collisions = 0;
+  for (unsigned seed = 0; seed < 30; ++seed) {
+    mrpb::EpisodeDef def;
+    def.truth = def.prior = mrpb::testing::pillarField(seed);
+    const mrpb::SurfaceDistance surface(def.truth);
+    do {
+      def.start = {pos(rng), pos(rng), heading(rng)};
+      def.goal = {pos(rng), pos(rng), 0.0};
+    } while (surface.distance({def.start.x, def.start.y}) < 0.25 ||
+             surface.distance({def.goal.x, def.goal.y}) < 0.25);
+    def.time_limit = 60.0;
+    const mrpb::EpisodeResult r = run(def, "forward_cxx", {{"speed", "0.55"}});
+    if (r.outcome != mrpb::Outcome::kCollision) continue;
+    ++collisions;
+    EXPECT_LE(r.metrics.d_o, def.robot.radius + mrpb::kContactSlop) << "seed " << seed;
+    EXPECT_GT(r.metrics.d_o, def.robot.radius - 0.02) << "seed " << seed;
+    EXPECT_LE(r.metrics.d_o, r.metrics.d_o_mrpb) << "seed " << seed;
+  }
+  EXPECT_GE(collisions, 20);
 }
 
 TEST_F(ClosedLoop, APedestrianWalkingIntoTheRobotIsAPedestrianCollision) {

@@ -19,6 +19,7 @@
 #include "mrpb/laser.hpp"
 #include "mrpb/metrics.hpp"
 #include "mrpb/planner_instance.hpp"
+#include "mrpb/reference_path.hpp"
 #include "mrpb/world.hpp"
 
 namespace mrpb {
@@ -83,10 +84,13 @@ struct EpisodeResult {
   std::vector<std::vector<double>> stats;  // one vector per log row
   std::vector<int> call_status;            // mrpb_status of each plan() call
   Metrics metrics;
-  double shortest_path_length = 0.0;  // m, global planner on the truth at the start
-  double time_limit = 0.0;            // s, as applied
-  int no_command_calls = 0;           // plan() returned NO_COMMAND
-  int limit_violations = 0;           // commands beyond velocity or acceleration limits
+  // m, the reference path's length to the goal region (NaN when there is none); the yardstick
+  // of the path-length ratio, SPL and the BARN score.
+  double shortest_path_length = 0.0;
+  ReferencePath reference;   // shortestDiscPath on the truth, start to goal
+  double time_limit = 0.0;   // s, as applied
+  int no_command_calls = 0;  // plan() returned NO_COMMAND
+  int limit_violations = 0;  // commands beyond velocity or acceleration limits
   std::vector<CollisionEvent> collisions;
   double wall_time = 0.0;  // s spent in runEpisode
 };

@@ -18,8 +18,10 @@ struct MetricsDef {
   // m, shortest collision-free path from start to goal; without it, the path-length ratio, SPL
   // and BARN score are NaN.
   std::optional<double> shortest_path_length = std::nullopt;
-  double max_speed = 0.55;     // m/s, BARN's optimal time is shortest_path_length / max_speed
-  double barn_clip_min = 4.0;  // BARN clips the travel time to [min, max] x the optimal time
+  double max_speed = 0.55;  // m/s, BARN's optimal time is shortest_path_length / max_speed
+  // BARN clips the travel time to [min, max] x the optimal time: 2 is the rule since the 2023
+  // BARN Challenge, 4 the ICRA 2022 one (which scores every fast success alike).
+  double barn_clip_min = 2.0;
   double barn_clip_max = 8.0;
 };
 
@@ -27,14 +29,19 @@ struct Metrics {
   std::size_t n = 0;  // log rows
   bool success = false;
   // Paper metrics.
-  double d_o = 0.0;   // m, minimum distance to the closest obstacle
-  double p_o = 0.0;   // %, share of time with d <= safe_distance
+  double d_o = 0.0;   // m, smallest clearance over the whole run (every world step)
+  double p_o = 0.0;   // %, share of time with d <= safe_distance (d at the calls)
   double T = 0.0;     // s, travel time
   double C = 0.0;     // s, mean planning time per call (tables show ms)
   double f_ps = 0.0;  // m^2, path smoothness
   double f_vs = 0.0;  // m/s^2, velocity smoothness (mean |linear acceleration|)
   double S = 0.0;     // m, path length
+  // MRPB's clearance (LogRow::d_mrpb) in the paper's d_o and p_o, for comparison with MRPB's
+  // own metric program; NaN when the log has none.
+  double d_o_mrpb = 0.0;  // m
+  double p_o_mrpb = 0.0;  // %
   // Extras.
+  double travelled = 0.0;          // m, the robot's path at world-step resolution (S: at calls)
   double f_as = 0.0;               // rad/s^2, mean |angular acceleration|
   double jerk = 0.0;               // m/s^3, mean |d(linear acceleration)/dt|
   double angle_over_length = 0.0;  // rad/m, total |heading change| / S
@@ -44,9 +51,9 @@ struct Metrics {
   double compute_p99 = 0.0;
   double compute_max = 0.0;
   std::size_t deadline_misses = 0;         // calls with c > deadline
-  double path_length_ratio = 0.0;          // S / shortest path length
-  double spl = 0.0;                        // success * L / max(S, L)
-  double barn_score = 0.0;                 // success * OT / clip(T, 4 OT, 8 OT)
+  double path_length_ratio = 0.0;          // travelled / shortest path length
+  double spl = 0.0;                        // success * L / max(travelled, L)
+  double barn_score = 0.0;                 // success * OT / clip(T, 2 OT, 8 OT)
   double person_d_min = 0.0;               // m, closest distance to a pedestrian surface
   double personal_space_time_inner = 0.0;  // s with person_d < personal_space_inner
   double personal_space_time_outer = 0.0;  // s with person_d < personal_space_outer

@@ -48,7 +48,9 @@ std::string configId(const std::map<std::string, std::string>& params);
 
 class ResultsDb {
  public:
-  // Opens or creates the database file and its schema. Throws mrpb::Error naming the file.
+  // Opens or creates the database file and its schema, and writes the metric registry into its
+  // metric_info table. Throws mrpb::Error naming the file, also for a file of another schema
+  // version.
   explicit ResultsDb(const std::filesystem::path& file);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
@@ -58,12 +60,16 @@ class ResultsDb {
   std::set<std::string> doneKeys();
   // Stores one episode with its calls in one transaction; a key already present is left as is.
   void insert(const EpisodeRecord& record, const MachineInfo& machine);
-  // Copies every episode of `other` whose key is not here yet; returns how many.
+  // Copies every episode of `other` (of the same schema) whose key is not here yet, with its
+  // calls; returns how many.
   int mergeFrom(const std::filesystem::path& other);
   int episodeCount();
 
  private:
   void exec(const char* sql);
+  void checkSchemaVersion();
+  void writeMetricInfo();
+  std::string columnsOf(const char* table, const char* skip);
   sqlite3* db_ = nullptr;
   std::filesystem::path file_;
 };

@@ -14,6 +14,12 @@
 
 namespace mrpb {
 
+// m: Box2D's linear slop (b2_linearSlop), the depth its contact and time-of-impact solvers let
+// shapes overlap or stay apart by. A contact begins within this of where the robot's disc
+// touches the obstacle squares (their corners are rounded by less: the boxes are shrunk by
+// Box2D's polygon skin, 2 slops, which rounds them by 2 slops x (sqrt 2 - 1)).
+inline constexpr double kContactSlop = 0.005;
+
 // A cell of the ground truth is an obstacle when its occupancy is >= 100; unknown (-1) is free.
 inline bool isObstacleCell(std::int8_t occupancy) { return occupancy >= kOccupancyOccupied; }
 

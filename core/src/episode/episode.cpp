@@ -5,10 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "mrpb/distance_field.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/global_planner.hpp"
+#include "mrpb/reference_path.hpp"
+#include "mrpb/surface_distance.hpp"
 
 namespace mrpb {
 
@@ -72,6 +76,7 @@ class EpisodeRunner {
         world_(worldDef(def)),
         laser_(def.laser, def.truth),
         truth_field_(def.truth),
+        surface_(def.truth),
         local_(def.local_costmap, &def.prior),
         global_(globalCostmapDef(def), &def.prior),
         global_planner_(def.global_planner) {
@@ -81,10 +86,11 @@ class EpisodeRunner {
 
   EpisodeResult run() {
     auto wall0 = std::chrono::steady_clock::now();
-    result_.shortest_path_length = shortestPathLength();
-    result_.time_limit = def_.time_limit > 0.0
-                             ? def_.time_limit
-                             : 4.0 * result_.shortest_path_length / def_.robot.v_max + 30.0;
+    result_.reference =
+        shortestDiscPath(surface_, {def_.start.x, def_.start.y}, {def_.goal.x, def_.goal.y},
+                         {def_.robot.radius, def_.goal_xy_tolerance});
+    result_.shortest_path_length = result_.reference.length;
+    result_.time_limit = def_.time_limit > 0.0 ? def_.time_limit : defaultTimeLimit();
     result_.stat_names = planner_.statNames();
     if (planner_.reset(def_.seed) != MRPB_STATUS_OK) {
       finish(Outcome::kPlannerError, "reset() failed: " + planner_.lastError());
@@ -126,19 +132,13 @@ class EpisodeRunner {
                   std::to_string(p.y) + ") is outside the map");
   }
 
-  // The length of the global planner's path on the inflated truth: the yardstick for timeouts,
-  // SPL and the path-length ratio. Falls back to the straight line when there is none.
-  double shortestPathLength() {
-    CostmapDef d = def_.global_costmap;
-    d.obstacle_layer = false;
-    d.resolution = def_.truth.info.resolution;
-    LayeredCostmap truth_costmap(d, &def_.truth);
-    truth_costmap.update(def_.start, nullptr);
-    std::vector<Pose2> path;
-    GlobalPlanner gp(def_.global_planner);
-    if (gp.makePlan(truth_costmap.grid(), def_.start, def_.goal, path) && path.size() > 1)
-      return pathLength(path);
-    return distance(def_.start, def_.goal);
+  // 4 x the reference path's time at full speed + 30 s; the straight line stands in for a
+  // reference that does not exist.
+  double defaultTimeLimit() const {
+    const double length = std::isnan(result_.reference.length_to_goal)
+                              ? distance(def_.start, def_.goal)
+                              : result_.reference.length_to_goal;
+    return 4.0 * length / def_.robot.v_max + 30.0;
   }
 
   void finish(Outcome outcome, std::string detail) {
@@ -288,7 +288,7 @@ class EpisodeRunner {
     }
     if (beyondLimits(command)) ++result_.limit_violations;
     world_.setCommand(command);
-    world_.advance(def_.control_period);
+    advancePeriod();
     if (!world_.collisions().empty()) {
       const CollisionEvent& c = world_.collisions().front();
       finish(Outcome::kCollision,
@@ -296,6 +296,33 @@ class EpisodeRunner {
                  ? "collision with static geometry"
                  : "collision with pedestrian " + std::to_string(c.pedestrian));
     }
+  }
+
+  // One control period in world steps. The row of the call that started it gets the smallest
+  // clearance and the distance travelled over the steps: a contact between two calls is seen.
+  void advancePeriod() {
+    const int steps = static_cast<int>(std::lround(def_.control_period / def_.sim_step));
+    LogRow& row = result_.log.back();
+    row.d_min = row.d;
+    row.travel = 0.0;
+    Pose2 last = world_.robotPose();
+    for (int k = 0; k < steps; ++k) {
+      world_.step();
+      const Pose2 now = world_.robotPose();
+      row.travel += distance(last, now);
+      row.d_min = std::min(row.d_min, clearance(now).first);
+      last = now;
+    }
+  }
+
+  // The robot centre's distance to the truth's obstacle surface and to the pedestrians' discs
+  // (their minimum, and the pedestrians' alone).
+  std::pair<double, double> clearance(const Pose2& pose) const {
+    double person = kInf;
+    for (const PedestrianState& p : world_.pedestrianStates())
+      person =
+          std::min(person, std::hypot(p.position.x - pose.x, p.position.y - pose.y) - p.radius);
+    return {std::min(surface_.distance({pose.x, pose.y}), person), person};
   }
 
   // Velocity bounds, and the change from the measured velocity over one period.
@@ -311,13 +338,13 @@ class EpisodeRunner {
   void logRow(double t, const Pose2& pose, double seconds, mrpb_status status) {
     const Twist2 vel = world_.robotVelocity();
     LogRow row{t, pose.x, pose.y, pose.theta, vel.v, vel.omega, 0.0, seconds};
-    row.d = truth_field_.distance(pose.x, pose.y);
+    std::tie(row.d, row.person_d) = clearance(pose);
+    row.d_min = row.d;
+    row.travel = 0.0;
+    row.d_mrpb = std::min(truth_field_.distance(pose.x, pose.y), row.person_d);
     const Vec2 robot_v{vel.v * std::cos(pose.theta), vel.v * std::sin(pose.theta)};
     for (const PedestrianState& p : world_.pedestrianStates()) {
       const Vec2 dp{p.position.x - pose.x, p.position.y - pose.y};
-      const double surface = std::hypot(dp.x, dp.y) - p.radius;
-      row.d = std::min(row.d, surface);
-      row.person_d = std::min(row.person_d, surface);
       row.ttc = std::min(row.ttc,
                          timeToCollision(dp, {p.velocity.x - robot_v.x, p.velocity.y - robot_v.y},
                                          p.radius + def_.robot.radius));
@@ -335,7 +362,8 @@ class EpisodeRunner {
   const EpisodeHooks& hooks_;
   World world_;
   Laser laser_;
-  DistanceField truth_field_;
+  DistanceField truth_field_;  // MRPB's clearance, d_mrpb
+  SurfaceDistance surface_;    // the exact clearance d and the reference path
   LayeredCostmap local_;
   LayeredCostmap global_;
   GlobalPlanner global_planner_;

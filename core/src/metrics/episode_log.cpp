@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -12,12 +13,28 @@
 namespace mrpb {
 namespace {
 
+// The CSV's required columns: the ones MRPB's format has too.
 constexpr std::size_t kMrpbColumns = 8;
-constexpr std::array<const char*, 10> kFieldNames = {"t",     "x", "y", "theta",    "v",
-                                                     "omega", "d", "c", "person_d", "ttc"};
-constexpr std::array<double LogRow::*, 10> kFields = {
-    &LogRow::t,     &LogRow::x, &LogRow::y, &LogRow::theta,    &LogRow::v,
-    &LogRow::omega, &LogRow::d, &LogRow::c, &LogRow::person_d, &LogRow::ttc};
+// MRPB's format in its own column order, with its own clearance.
+constexpr std::array<LogField, kMrpbColumns> kMrpbFields = {{{"t", &LogRow::t},
+                                                             {"x", &LogRow::x},
+                                                             {"y", &LogRow::y},
+                                                             {"theta", &LogRow::theta},
+                                                             {"v", &LogRow::v},
+                                                             {"omega", &LogRow::omega},
+                                                             {"d", &LogRow::d_mrpb},
+                                                             {"c", &LogRow::c}}};
+
+std::span<const LogField> fieldsOf(LogFormat format) {
+  if (format == LogFormat::kMrpb) return kMrpbFields;
+  return kLogFields;
+}
+
+// A row for MRPB's file: its d column falls back to ours where MRPB's was not measured.
+LogRow forMrpb(LogRow row) {
+  if (std::isnan(row.d_mrpb)) row.d_mrpb = row.d;
+  return row;
+}
 
 void appendNumber(std::string& out, double v) {
   char buf[64];
@@ -26,20 +43,21 @@ void appendNumber(std::string& out, double v) {
 }
 
 std::string encode(std::span<const LogRow> rows, LogFormat format) {
-  const std::size_t columns = format == LogFormat::kMrpb ? kMrpbColumns : kFields.size();
+  const std::span<const LogField> fields = fieldsOf(format);
   const char sep = format == LogFormat::kMrpb ? ' ' : ',';
   std::string out;
   if (format == LogFormat::kCsv) {
-    for (std::size_t k = 0; k < columns; ++k) {
+    for (std::size_t k = 0; k < fields.size(); ++k) {
       if (k > 0) out += sep;
-      out += kFieldNames[k];
+      out += fields[k].name;
     }
     out += '\n';
   }
-  for (const LogRow& row : rows) {
-    for (std::size_t k = 0; k < columns; ++k) {
+  for (const LogRow& given : rows) {
+    const LogRow row = format == LogFormat::kMrpb ? forMrpb(given) : given;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
       if (k > 0) out += sep;
-      appendNumber(out, row.*kFields[k]);
+      appendNumber(out, row.*fields[k].member);
     }
     out += '\n';
   }
@@ -83,38 +101,35 @@ double parseNumber(std::string_view text, const char* field, const LineRef& at) 
   return v;
 }
 
-// Column k of a row goes to LogRow field columns[k].
-std::vector<std::size_t> csvColumns(const std::vector<std::string_view>& header,
-                                    const LineRef& at) {
-  std::vector<std::size_t> columns;
-  std::array<bool, kFields.size()> seen{};
+// Column k of a row goes to the field columns[k].
+std::vector<LogField> csvColumns(const std::vector<std::string_view>& header, const LineRef& at) {
+  std::vector<LogField> columns;
+  std::array<bool, kLogFields.size()> seen{};
   for (const std::string_view name : header) {
     std::size_t k = 0;
-    while (k < kFieldNames.size() && name != kFieldNames[k]) ++k;
-    if (k == kFieldNames.size()) at.fail("unknown CSV column '" + std::string(name) + "'");
+    while (k < kLogFields.size() && name != kLogFields[k].name) ++k;
+    if (k == kLogFields.size()) at.fail("unknown CSV column '" + std::string(name) + "'");
     if (seen[k]) at.fail("CSV column '" + std::string(name) + "' appears twice");
     seen[k] = true;
-    columns.push_back(k);
+    columns.push_back(kLogFields[k]);
   }
   for (std::size_t k = 0; k < kMrpbColumns; ++k) {
-    if (!seen[k]) at.fail(std::string("CSV header lacks the column '") + kFieldNames[k] + "'");
+    if (!seen[k]) at.fail(std::string("CSV header lacks the column '") + kLogFields[k].name + "'");
   }
   return columns;
 }
 
-LogRow parseRow(const std::vector<std::string_view>& fields,
-                const std::vector<std::size_t>& columns, const LineRef& at) {
+LogRow parseRow(const std::vector<std::string_view>& fields, std::span<const LogField> columns,
+                const LineRef& at) {
   if (fields.size() != columns.size()) {
     std::string names;
-    for (const std::size_t k : columns)
-      names += std::string(names.empty() ? "" : " ") + kFieldNames[k];
+    for (const LogField& f : columns) names += std::string(names.empty() ? "" : " ") + f.name;
     at.fail("expected " + std::to_string(columns.size()) + " fields (" + names + "), found " +
             std::to_string(fields.size()));
   }
   LogRow row;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    row.*kFields[columns[i]] = parseNumber(fields[i], kFieldNames[columns[i]], at);
-  }
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    row.*columns[i].member = parseNumber(fields[i], columns[i].name, at);
   return row;
 }
 
@@ -129,10 +144,8 @@ std::vector<LogRow> readEpisodeLog(const std::filesystem::path& path, LogFormat 
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open the episode log");
   const bool csv = format == LogFormat::kCsv;
-  std::vector<std::size_t> columns;
-  if (!csv) {
-    for (std::size_t k = 0; k < kMrpbColumns; ++k) columns.push_back(k);
-  }
+  std::vector<LogField> columns;
+  if (!csv) columns.assign(kMrpbFields.begin(), kMrpbFields.end());
   std::vector<LogRow> rows;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
@@ -145,6 +158,7 @@ std::vector<LogRow> readEpisodeLog(const std::filesystem::path& path, LogFormat 
       columns = csvColumns(fields, at);
     } else {
       rows.push_back(parseRow(fields, columns, at));
+      if (!csv) rows.back().d = rows.back().d_mrpb;
     }
   }
   if (csv && columns.empty()) throw Error(path.string() + ": missing the CSV header line");

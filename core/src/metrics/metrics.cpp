@@ -35,8 +35,9 @@ double timeWhere(std::span<const LogRow> rows, Pred inside) {
   return total;
 }
 
-double unsafePercent(std::span<const LogRow> rows, double safe_distance, double travel_time) {
-  const auto unsafe = [&](const LogRow& r) { return r.d <= safe_distance; };
+double unsafePercent(std::span<const LogRow> rows, double LogRow::*d, double safe_distance,
+                     double travel_time) {
+  const auto unsafe = [&](const LogRow& r) { return r.*d <= safe_distance; };
   if (travel_time > 0.0) return 100.0 * timeWhere(rows, unsafe) / travel_time;
   // A single sample has no duration: report whether it was unsafe.
   return rows.empty()
@@ -125,29 +126,53 @@ void computeTimes(std::span<const LogRow> rows, const MetricsDef& def, Metrics& 
       std::count_if(c.begin(), c.end(), [&](double v) { return v > def.deadline; }));
 }
 
+// MRPB's clearance where every row has it, else NaN.
+void computeMrpbClearance(std::span<const LogRow> rows, const MetricsDef& def, Metrics& m) {
+  const bool measured =
+      std::none_of(rows.begin(), rows.end(), [](const LogRow& r) { return std::isnan(r.d_mrpb); });
+  if (!measured) {
+    m.d_o_mrpb = m.p_o_mrpb = kNaN;
+    return;
+  }
+  m.d_o_mrpb = kInf;
+  for (const LogRow& r : rows) m.d_o_mrpb = std::min(m.d_o_mrpb, r.d_mrpb);
+  m.p_o_mrpb = unsafePercent(rows, &LogRow::d_mrpb, def.safe_distance, m.T);
+}
+
 void computeClearance(std::span<const LogRow> rows, const MetricsDef& def, Metrics& m) {
   m.d_o = kInf;
   m.person_d_min = kInf;
   m.ttc_min = kInf;
   double sum = 0.0;
   for (const LogRow& r : rows) {
-    m.d_o = std::min(m.d_o, r.d);
+    m.d_o = std::min({m.d_o, r.d, r.d_min});
     m.person_d_min = std::min(m.person_d_min, r.person_d);
     m.ttc_min = std::min(m.ttc_min, r.ttc);
     sum += r.d;
   }
   m.clearance_mean = rows.empty() ? kInf : sum / static_cast<double>(rows.size());
-  m.p_o = unsafePercent(rows, def.safe_distance, m.T);
+  m.p_o = unsafePercent(rows, &LogRow::d, def.safe_distance, m.T);
+  computeMrpbClearance(rows, def, m);
   m.personal_space_time_inner =
       timeWhere(rows, [&](const LogRow& r) { return r.person_d < def.personal_space_inner; });
   m.personal_space_time_outer =
       timeWhere(rows, [&](const LogRow& r) { return r.person_d < def.personal_space_outer; });
 }
 
+// The path at world-step resolution where every row measured its period, else the calls' S.
+double travelledLength(std::span<const LogRow> rows, double S) {
+  double sum = 0.0;
+  for (const LogRow& r : rows) {
+    if (std::isnan(r.travel)) return S;
+    sum += r.travel;
+  }
+  return sum;
+}
+
 // SPL: Anderson et al., "On Evaluation of Embodied Navigation Agents" (2018), per episode
-// S_i l_i / max(p_i, l_i). BARN: the BARN Challenge's navigation metric (Daffan/the-barn-challenge
-// run.py, ICRA 2022 rules): 1_success * OT / clip(AT, 4 OT, 8 OT) with OT = path length / max
-// speed; later editions lowered the clip to 2 OT, hence MetricsDef::barn_clip_min.
+// S_i l_i / max(p_i, l_i). BARN: the BARN Challenge's navigation metric (the-barn-challenge
+// run.py): 1_success * OT / clip(AT, 2 OT, 8 OT) with OT = path length / max speed; the ICRA
+// 2022 rules clipped at 4 OT (MetricsDef::barn_clip_min).
 void computeAgainstShortestPath(const MetricsDef& def, Metrics& m) {
   const double length = def.shortest_path_length.value_or(kNaN);
   if (!(length > 0.0)) {
@@ -155,8 +180,8 @@ void computeAgainstShortestPath(const MetricsDef& def, Metrics& m) {
     return;
   }
   const double won = m.success ? 1.0 : 0.0;
-  m.path_length_ratio = m.S / length;
-  m.spl = won * length / std::max(m.S, length);
+  m.path_length_ratio = m.travelled / length;
+  m.spl = won * length / std::max(m.travelled, length);
   const double optimal_time = length / def.max_speed;
   m.barn_score =
       won * optimal_time /
@@ -172,6 +197,7 @@ Metrics computeMetrics(std::span<const LogRow> rows, const MetricsDef& def, bool
   m.success = success;
   m.T = rows.empty() ? 0.0 : rows.back().t - rows.front().t;
   m.S = pathLength(rows);
+  m.travelled = travelledLength(rows, m.S);
   m.f_ps = pathSmoothness(rows);
   m.f_vs = meanAbs(rates(rows, [](const LogRow& r) { return r.v; }));
   m.f_as = meanAbs(rates(rows, [](const LogRow& r) { return r.omega; }));

@@ -29,14 +29,32 @@ double real(const json& j) {
 }
 
 json rowJson(const LogRow& r) {
-  return json::array({real(r.t), real(r.x), real(r.y), real(r.theta), real(r.v), real(r.omega),
-                      real(r.d), real(r.c), real(r.person_d), real(r.ttc)});
+  json a = json::array();
+  for (const LogField& f : kLogFields) a.push_back(real(r.*f.member));
+  return a;
 }
 
 LogRow rowOf(const json& j) {
   LogRow r;
-  double* fields[] = {&r.t, &r.x, &r.y, &r.theta, &r.v, &r.omega, &r.d, &r.c, &r.person_d, &r.ttc};
-  for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = real(j.at(i));
+  for (std::size_t i = 0; i < kLogFields.size(); ++i) r.*kLogFields[i].member = real(j.at(i));
+  return r;
+}
+
+json referenceJson(const ReferencePath& r) {
+  json points = json::array();
+  for (const Vec2& p : r.points) points.push_back({p.x, p.y});
+  return {{"length", real(r.length)},
+          {"length_to_goal", real(r.length_to_goal)},
+          {"failure", r.failure},
+          {"points", points}};
+}
+
+ReferencePath referenceOf(const json& j) {
+  ReferencePath r;
+  r.length = real(j.at("length"));
+  r.length_to_goal = real(j.at("length_to_goal"));
+  r.failure = j.at("failure");
+  for (const json& p : j.at("points")) r.points.push_back({p.at(0), p.at(1)});
   return r;
 }
 
@@ -79,6 +97,7 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"stats", stats},
             {"call_status", res.call_status},
             {"shortest_path_length", real(res.shortest_path_length)},
+            {"reference", referenceJson(res.reference)},
             {"time_limit", real(res.time_limit)},
             {"no_command_calls", res.no_command_calls},
             {"limit_violations", res.limit_violations},
@@ -113,6 +132,7 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
     }
     res.call_status = j.at("call_status").get<std::vector<int>>();
     res.shortest_path_length = real(j.at("shortest_path_length"));
+    res.reference = referenceOf(j.at("reference"));
     res.time_limit = real(j.at("time_limit"));
     res.no_command_calls = j.at("no_command_calls");
     res.limit_violations = j.at("limit_violations");

@@ -14,7 +14,21 @@ namespace mrpb {
 
 namespace {
 
+// Raised whenever a column's meaning changes, so that results of different definitions never
+// share a file (docs/results-database.md lists what each version changed).
+constexpr int kSchemaVersion = 2;
+
 constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS metric_info (
+  position INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE,
+  unit TEXT NOT NULL,
+  metric_group TEXT NOT NULL,
+  paper INTEGER NOT NULL,
+  better TEXT NOT NULL,
+  description TEXT NOT NULL
+);
 CREATE TABLE IF NOT EXISTS episodes (
   id INTEGER PRIMARY KEY,
   key TEXT NOT NULL UNIQUE,
@@ -33,6 +47,7 @@ CREATE TABLE IF NOT EXISTS episodes (
   d_o REAL, p_o REAL, T REAL, C REAL, f_ps REAL, f_vs REAL, S REAL,
   metrics_json TEXT NOT NULL,
   shortest_path_length REAL,
+  reference_json TEXT NOT NULL,
   time_limit REAL,
   no_command_calls INTEGER,
   limit_violations INTEGER,
@@ -50,7 +65,7 @@ CREATE TABLE IF NOT EXISTS calls (
   episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
   i INTEGER NOT NULL,
   t REAL, x REAL, y REAL, theta REAL, v REAL, omega REAL, d REAL, c REAL,
-  person_d REAL, ttc REAL,
+  person_d REAL, ttc REAL, d_min REAL, d_mrpb REAL, travel REAL,
   status INTEGER,
   stats_json TEXT,
   PRIMARY KEY (episode_id, i)
@@ -86,6 +101,19 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// The reference path as [[x, y], ...], thinned to every k-th point so that a long arc-rich path
+// stays a few kilobytes (its ends are kept).
+std::string referenceJson(const ReferencePath& r) {
+  constexpr std::size_t kMaxPoints = 400;
+  nlohmann::json a = nlohmann::json::array();
+  const std::size_t step = r.points.size() / kMaxPoints + 1;
+  for (std::size_t i = 0; i < r.points.size(); i += step)
+    a.push_back({r.points[i].x, r.points[i].y});
+  if (!r.points.empty() && (r.points.size() - 1) % step != 0)
+    a.push_back({r.points.back().x, r.points.back().y});
+  return a.dump();
+}
+
 nlohmann::json metricsJson(const Metrics& m) {
   nlohmann::json j = nlohmann::json::object();
   for (const MetricField& f : metricFields(m))
@@ -120,7 +148,56 @@ ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {
   }
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+  checkSchemaVersion();
   exec(kSchema);
+  exec(("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', '" +
+        std::to_string(kSchemaVersion) + "')")
+           .c_str());
+  writeMetricInfo();
+}
+
+// A file of another schema holds numbers of other definitions: refuse it, naming both.
+void ResultsDb::checkSchemaVersion() {
+  Statement tables(db_, "SELECT name FROM sqlite_master WHERE type = 'table'", file_);
+  bool has_episodes = false, has_meta = false;
+  while (sqlite3_step(tables.get()) == SQLITE_ROW) {
+    const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 0));
+    has_episodes = has_episodes || name == "episodes";
+    has_meta = has_meta || name == "meta";
+  }
+  if (!has_episodes) return;
+  int version = 1;
+  if (has_meta) {
+    Statement v(db_, "SELECT value FROM meta WHERE key = 'schema_version'", file_);
+    if (sqlite3_step(v.get()) == SQLITE_ROW) version = sqlite3_column_int(v.get(), 0);
+  }
+  if (version != kSchemaVersion)
+    throw Error(file_.string() + ": results database of schema " + std::to_string(version) +
+                ", this mrpb writes schema " + std::to_string(kSchemaVersion) +
+                " (metric definitions changed; docs/results-database.md): use a new --db file");
+}
+
+void ResultsDb::writeMetricInfo() {
+  exec("BEGIN IMMEDIATE; DELETE FROM metric_info;");
+  Statement s(db_,
+              "INSERT INTO metric_info (position, name, unit, metric_group, paper, better,"
+              " description) VALUES (?,?,?,?,?,?,?)",
+              file_);
+  int position = 0;
+  for (const MetricInfo& m : metricRegistry()) {
+    sqlite3_stmt* st = s.get();
+    sqlite3_bind_int(st, 1, position++);
+    for (int k = 0; const char* text : {m.name, m.unit, m.group}) bindText(st, 2 + k++, text);
+    sqlite3_bind_int(st, 5, m.paper ? 1 : 0);
+    bindText(st, 6, m.better == Better::kLower ? "lower" : "higher");
+    bindText(st, 7, m.description);
+    if (sqlite3_step(st) != SQLITE_DONE) {
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
+    }
+    sqlite3_reset(st);
+  }
+  exec("COMMIT");
 }
 
 ResultsDb::~ResultsDb() { sqlite3_close(db_); }
@@ -155,10 +232,10 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
         db_,
         "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
         " params_json, scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o,"
-        " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, time_limit,"
-        " no_command_calls, limit_violations, stat_names_json, wall_time, started, finished,"
-        " mrpb_version, git_revision, hostname, cpu_model, cores) VALUES (?,?,?,?,?,?,?,?,?,"
-        "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+        " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
+        " time_limit, no_command_calls, limit_violations, stat_names_json,"
+        " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores)"
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
         file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
@@ -180,6 +257,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     for (double v : {m.d_o, m.p_o, m.T, m.C, m.f_ps, m.f_vs, m.S}) bindReal(s, i++, v);
     bindText(s, i++, metricsJson(m).dump());
     bindReal(s, i++, res.shortest_path_length);
+    bindText(s, i++, referenceJson(res.reference));
     bindReal(s, i++, res.time_limit);
     sqlite3_bind_int(s, i++, res.no_command_calls);
     sqlite3_bind_int(s, i++, res.limit_violations);
@@ -198,19 +276,18 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
       return;
     }
     const sqlite3_int64 id = sqlite3_last_insert_rowid(db_);
-    Statement c(db_,
-                "INSERT INTO calls (episode_id, i, t, x, y, theta, v, omega, d, c, person_d, ttc,"
-                " status, stats_json) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                file_);
+    std::string columns, marks;
+    for (const LogField& f : kLogFields) columns.append(", ").append(f.name), marks += ",?";
+    const std::string sql = "INSERT INTO calls (episode_id, i" + columns +
+                            ", status, stats_json) VALUES (?,?" + marks + ",?,?)";
+    Statement c(db_, sql.c_str(), file_);
     for (std::size_t k = 0; k < res.log.size(); ++k) {
       const LogRow& row = res.log[k];
       sqlite3_stmt* cs = c.get();
       sqlite3_bind_int64(cs, 1, id);
       sqlite3_bind_int64(cs, 2, static_cast<sqlite3_int64>(k));
       int j = 3;
-      for (double v :
-           {row.t, row.x, row.y, row.theta, row.v, row.omega, row.d, row.c, row.person_d, row.ttc})
-        bindReal(cs, j++, v);
+      for (const LogField& f : kLogFields) bindReal(cs, j++, row.*f.member);
       sqlite3_bind_int(cs, j++, k < res.call_status.size() ? res.call_status[k] : 0);
       if (k < res.stats.size())
         bindText(cs, j++, nlohmann::json(res.stats[k]).dump());
@@ -228,38 +305,58 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
 
 int ResultsDb::mergeFrom(const std::filesystem::path& other) {
   if (!std::filesystem::exists(other)) throw Error(other.string() + ": no such results database");
+  ResultsDb(other).episodeCount();  // refuses a file of another schema, naming it
   const int before = episodeCount();
-  std::string attach = "ATTACH DATABASE '" + other.string() + "' AS other";
-  exec(attach.c_str());
+  {
+    // Bound, never pasted: a file name is data.
+    Statement attach(db_, "ATTACH DATABASE ? AS other", file_);
+    bindText(attach.get(), 1, other.string());
+    if (sqlite3_step(attach.get()) != SQLITE_DONE)
+      throw Error(file_.string() + ": cannot attach " + other.string() + ": " +
+                  sqlite3_errmsg(db_));
+  }
   try {
     exec("BEGIN IMMEDIATE");
-    // Copy new episodes, then their calls, mapping the other file's ids through the unique key.
+    // The episodes new to this file, then exactly their calls (an episode already here keeps
+    // its own calls), mapping the other file's ids through the unique key.
     exec(
-        "INSERT INTO episodes (key, suite, planner_id, planner_version, config_id, params_json,"
-        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, "
-        "f_vs, S,"
-        " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
-        " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
-        " cpu_model, cores) SELECT key, suite, planner_id, planner_version, config_id, params_json,"
-        " scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o, T, C, f_ps, "
-        "f_vs, S,"
-        " metrics_json, shortest_path_length, time_limit, no_command_calls, limit_violations,"
-        " stat_names_json, wall_time, started, finished, mrpb_version, git_revision, hostname,"
-        " cpu_model, cores FROM other.episodes WHERE key NOT IN (SELECT key FROM main.episodes)");
-    exec(
-        "INSERT OR IGNORE INTO calls SELECT me.id, oc.i, oc.t, oc.x, oc.y, oc.theta, oc.v, "
-        "oc.omega,"
-        " oc.d, oc.c, oc.person_d, oc.ttc, oc.status, oc.stats_json FROM other.calls oc"
-        " JOIN other.episodes oe ON oe.id = oc.episode_id JOIN main.episodes me ON me.key = "
-        "oe.key");
-    exec("COMMIT");
+        "CREATE TEMP TABLE new_keys AS SELECT key FROM other.episodes"
+        " WHERE key NOT IN (SELECT key FROM main.episodes)");
+    const std::string episode_columns = columnsOf("episodes", "id");
+    exec(("INSERT INTO episodes (" + episode_columns + ") SELECT " + episode_columns +
+          " FROM other.episodes WHERE key IN (SELECT key FROM new_keys)")
+             .c_str());
+    const std::string call_columns = columnsOf("calls", "episode_id");
+    std::string from_other;
+    for (std::size_t a = 0, b; a < call_columns.size(); a = b + 2) {
+      b = std::min(call_columns.find(", ", a), call_columns.size());
+      from_other += (from_other.empty() ? "oc." : ", oc.") + call_columns.substr(a, b - a);
+    }
+    exec(("INSERT INTO calls (episode_id, " + call_columns + ") SELECT me.id, " + from_other +
+          " FROM other.calls oc JOIN other.episodes oe ON oe.id = oc.episode_id"
+          " JOIN main.episodes me ON me.key = oe.key WHERE oe.key IN (SELECT key FROM new_keys)")
+             .c_str());
+    exec("DROP TABLE new_keys; COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_exec(db_, "DROP TABLE IF EXISTS temp.new_keys", nullptr, nullptr, nullptr);
     sqlite3_exec(db_, "DETACH DATABASE other", nullptr, nullptr, nullptr);
     throw;
   }
   exec("DETACH DATABASE other");
   return episodeCount() - before;
+}
+
+// "a, b, c": the columns of a table of this file's schema, without `skip`.
+std::string ResultsDb::columnsOf(const char* table, const char* skip) {
+  Statement s(db_, (std::string("SELECT name FROM pragma_table_info('") + table + "')").c_str(),
+              file_);
+  std::string out;
+  while (sqlite3_step(s.get()) == SQLITE_ROW) {
+    const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
+    if (name != skip) out += (out.empty() ? "" : ", ") + name;
+  }
+  return out;
 }
 
 }  // namespace mrpb

@@ -30,7 +30,9 @@ void writeAtomically(const std::filesystem::path& file, const std::string& text)
 }
 
 std::string csvWithStats(const EpisodeResult& r) {
-  std::string out = "t,x,y,theta,v,omega,d,c,person_d,ttc,status";
+  std::string out;
+  for (const LogField& f : kLogFields) out.append(f.name).append(",");
+  out += "status";
   for (const auto& n : r.stat_names) out.append(",").append(n);
   out += '\n';
   char buf[64];
@@ -40,8 +42,7 @@ std::string csvWithStats(const EpisodeResult& r) {
   };
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     const LogRow& w = r.log[i];
-    for (double v : {w.t, w.x, w.y, w.theta, w.v, w.omega, w.d, w.c, w.person_d, w.ttc})
-      out.append(num(v)).append(",");
+    for (const LogField& f : kLogFields) out.append(num(w.*f.member)).append(",");
     out += std::to_string(i < r.call_status.size() ? r.call_status[i] : 0);
     if (i < r.stats.size())
       for (double v : r.stats[i]) out.append(",").append(num(v));
@@ -77,6 +78,8 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["no_command_calls"] = r.no_command_calls;
   j["limit_violations"] = r.limit_violations;
   j["shortest_path_length"] = number(r.shortest_path_length);
+  j["reference"] = {{"length_to_goal", number(r.reference.length_to_goal)},
+                    {"failure", r.reference.failure}};
   j["time_limit"] = number(r.time_limit);
   j["wall_time"] = number(r.wall_time);
   j["mrpb"] = {{"version", std::string(version())}, {"git_revision", std::string(gitRevision())}};

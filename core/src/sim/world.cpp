@@ -19,6 +19,9 @@ float b2Timer::GetMilliseconds() const { return 0.0f; }
 
 namespace mrpb {
 
+static_assert(static_cast<float>(kContactSlop) == b2_linearSlop,
+              "world.hpp's kContactSlop must be Box2D's b2_linearSlop");
+
 std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid) {
   const GridInfo& g = grid.info;
   std::vector<std::uint8_t> covered(g.size(), 0);

@@ -50,10 +50,11 @@ class EpisodeLogTest : public ::testing::Test {
 
 std::vector<LogRow> awkwardRows() {
   return {
-      {0.0, 0.1, 1.0 / 3.0, -M_PI, 0.55, -1.0, 0.17, 1.234e-5, kInf, kInf},
+      {0.0, 0.1, 1.0 / 3.0, -M_PI, 0.55, -1.0, 0.17, 1.234e-5, kInf, kInf, 0.1699999, 0.2, 0.11},
       {0.2, -0.0, 5e-324, 1e300, -0.2, 2.0 / 7.0, 12.3456789012345678, 0.19999999999999998, 0.45,
-       3.0000000000000004},
-      {0.4, 123456.789, -7.5e-9, 6.283185307179586, 0.0, 0.0, 0.0, 0.0, 0.0, -kInf},
+       3.0000000000000004, 1e-300, 12.5, 0.0},
+      {0.4, 123456.789, -7.5e-9, 6.283185307179586, 0.0, 0.0, 0.0, 0.0, 0.0, -kInf, kInf,
+       std::nan(""), std::nan("")},
   };
 }
 
@@ -75,23 +76,28 @@ TEST_F(EpisodeLogTest, MrpbRoundTripIsBitExactInItsEightColumns) {
   const auto back = readEpisodeLog(p, LogFormat::kMrpb);
   ASSERT_EQ(back.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    rows[i].person_d = kInf;  // not part of the format
-    rows[i].ttc = kInf;
+    // The d column is MRPB's clearance (ours where it was not measured), read into both.
+    if (std::isnan(rows[i].d_mrpb)) rows[i].d_mrpb = rows[i].d;
+    rows[i].d = rows[i].d_mrpb;
+    rows[i].person_d = rows[i].ttc = rows[i].d_min = kInf;  // not part of the format
+    rows[i].travel = std::nan("");
     EXPECT_TRUE(bitEqual(back[i], rows[i])) << i;
   }
 }
 
 TEST_F(EpisodeLogTest, WritesTheDocumentedLayout) {
-  const std::vector<LogRow> rows = {{0.2, 1.5, -2, 0.25, 0.5, -1, 0.75, 0.0125, 2.5, kInf}};
+  const std::vector<LogRow> rows = {
+      {0.2, 1.5, -2, 0.25, 0.5, -1, 0.75, 0.0125, 2.5, kInf, 0.7, 0.8, 0.11}};
   writeEpisodeLog(dir_ / "a.txt", rows, LogFormat::kMrpb);
   writeEpisodeLog(dir_ / "a.csv", rows, LogFormat::kCsv);
   std::stringstream mrpb;
   mrpb << std::ifstream(dir_ / "a.txt").rdbuf();
-  EXPECT_EQ(mrpb.str(), "0.2 1.5 -2 0.25 0.5 -1 0.75 0.0125\n");
+  EXPECT_EQ(mrpb.str(), "0.2 1.5 -2 0.25 0.5 -1 0.8 0.0125\n") << "MRPB's d is d_mrpb";
   std::stringstream csv;
   csv << std::ifstream(dir_ / "a.csv").rdbuf();
   EXPECT_EQ(csv.str(),
-            "t,x,y,theta,v,omega,d,c,person_d,ttc\n0.2,1.5,-2,0.25,0.5,-1,0.75,0.0125,2.5,inf\n");
+            "t,x,y,theta,v,omega,d,c,person_d,ttc,d_min,d_mrpb,travel\n"
+            "0.2,1.5,-2,0.25,0.5,-1,0.75,0.0125,2.5,inf,0.7,0.8,0.11\n");
   // The temporaries were renamed away.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
 }
@@ -107,14 +113,22 @@ TEST_F(EpisodeLogTest, MrpbReaderSkipsBlankAndCommentLinesAndAcceptsTabsAndCrlf)
   const auto rows =
       readEpisodeLog(write("# t x y ...\n\n1 2\t3 4 5 6 7 8\r\n  \n"), LogFormat::kMrpb);
   ASSERT_EQ(rows.size(), 1U);
-  EXPECT_EQ(rows[0], (LogRow{1, 2, 3, 4, 5, 6, 7, 8, kInf, kInf}));
+  const LogRow& r = rows[0];
+  EXPECT_EQ(r.t, 1);
+  EXPECT_EQ(r.theta, 4);
+  EXPECT_EQ(r.d, 7);
+  EXPECT_EQ(r.d_mrpb, 7);
+  EXPECT_EQ(r.c, 8);
 }
 
-TEST_F(EpisodeLogTest, CsvColumnsMayComeInAnyOrderAndPedestrianColumnsAreOptional) {
+TEST_F(EpisodeLogTest, CsvColumnsMayComeInAnyOrderAndTheLaterColumnsAreOptional) {
   const auto rows =
       readEpisodeLog(write("c,d,omega,v,theta,y,x,t\n8,7,6,5,4,3,2,1\n"), LogFormat::kCsv);
   ASSERT_EQ(rows.size(), 1U);
-  EXPECT_EQ(rows[0], (LogRow{1, 2, 3, 4, 5, 6, 7, 8, kInf, kInf}));
+  LogRow expected{1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_TRUE(bitEqual(rows[0], expected));
+  EXPECT_TRUE(std::isnan(rows[0].d_mrpb) && std::isnan(rows[0].travel));
+  EXPECT_TRUE(std::isinf(rows[0].d_min) && std::isinf(rows[0].person_d));
 }
 
 TEST_F(EpisodeLogTest, MalformedMrpbLinesNameFileLineAndExpectation) {

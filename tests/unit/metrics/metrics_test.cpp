@@ -64,15 +64,52 @@ TEST(ComputeMetrics, ExtrasOfAHandLog) {
 TEST(ComputeMetrics, AgainstAShortestPath) {
   const MetricsDef def{.shortest_path_length = 0.5};
   const Metrics won = computeMetrics(handLog(), def, true);
-  const double s = 0.1 + std::sqrt(0.02) + 0.3;
+  const double s = 0.1 + std::sqrt(0.02) + 0.3;  // S stands for the travelled length here
   EXPECT_DOUBLE_EQ(won.path_length_ratio, s / 0.5);
   EXPECT_DOUBLE_EQ(won.spl, 0.5 / s);
-  // OT = 0.5 / 0.55; T = 0.8 is clipped up to 4 OT, so the score is 1/4.
-  EXPECT_DOUBLE_EQ(won.barn_score, 0.25);
+  // OT = 0.5 / 0.55; T = 0.8 is clipped up to 2 OT, so the score is 1/2 (1/4 with the ICRA
+  // 2022 clip at 4 OT).
+  EXPECT_DOUBLE_EQ(won.barn_score, 0.5);
+  MetricsDef icra2022 = def;
+  icra2022.barn_clip_min = 4.0;
+  EXPECT_DOUBLE_EQ(computeMetrics(handLog(), icra2022, true).barn_score, 0.25);
   const Metrics lost = computeMetrics(handLog(), def, false);
   EXPECT_DOUBLE_EQ(lost.path_length_ratio, s / 0.5);
   EXPECT_EQ(lost.spl, 0.0);
   EXPECT_EQ(lost.barn_score, 0.0);
+}
+
+TEST(ComputeMetrics, ClearanceBetweenCallsCountsForDoButNotForPo) {
+  std::vector<LogRow> rows = handLog();
+  rows[0].d_min = 0.18;  // the robot came closest between the first two calls
+  const Metrics m = computeMetrics(rows, {}, true);
+  EXPECT_DOUBLE_EQ(m.d_o, 0.18);
+  EXPECT_DOUBLE_EQ(m.p_o, 75.0) << "p_o is the paper's: d at the calls";
+  EXPECT_DOUBLE_EQ(m.clearance_mean, (0.5 + 0.3 + 0.2 + 0.6) / 4.0);
+}
+
+TEST(ComputeMetrics, MrpbClearanceGivesItsOwnDoAndPo) {
+  std::vector<LogRow> rows = handLog();
+  EXPECT_TRUE(std::isnan(computeMetrics(rows, {}, true).d_o_mrpb)) << "not measured";
+  const double mrpb[] = {0.55, 0.35, 0.25, 0.65};  // cell centres: farther than the surface
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].d_mrpb = mrpb[i];
+  const Metrics m = computeMetrics(rows, {}, true);
+  EXPECT_DOUBLE_EQ(m.d_o_mrpb, 0.25);
+  EXPECT_DOUBLE_EQ(m.p_o_mrpb, 50.0);  // only [0.4, 0.8) is unsafe
+  EXPECT_DOUBLE_EQ(m.d_o, 0.2);
+}
+
+TEST(ComputeMetrics, TravelledLengthIsTheWorldStepsSumAndTheRatioUsesIt) {
+  std::vector<LogRow> rows = handLog();
+  const double S = 0.1 + std::sqrt(0.02) + 0.3;
+  EXPECT_DOUBLE_EQ(computeMetrics(rows, {}, true).travelled, S) << "without travel: S";
+  const double travel[] = {0.11, 0.15, 0.32, 0.05};  // the last call's period to the arrival
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].travel = travel[i];
+  const Metrics m = computeMetrics(rows, {.shortest_path_length = 0.5}, true);
+  EXPECT_DOUBLE_EQ(m.travelled, 0.63);
+  EXPECT_DOUBLE_EQ(m.path_length_ratio, 0.63 / 0.5);
+  EXPECT_DOUBLE_EQ(m.spl, 0.5 / 0.63);
+  EXPECT_DOUBLE_EQ(m.S, S) << "S stays the paper's";
 }
 
 TEST(ComputeMetrics, BarnScoreBetweenTheClips) {

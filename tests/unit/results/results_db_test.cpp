@@ -4,6 +4,7 @@
 
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
+#include "mrpb/metric_fields.hpp"
 #include "mrpb/record_codec.hpp"
 #include "mrpb/results_db.hpp"
 #include "test_scenes.hpp"
@@ -75,6 +76,58 @@ TEST(ResultsDb, MergeCopiesOnlyNewEpisodesWithTheirCalls) {
   EXPECT_EQ(a.mergeFrom(dir / "b.db"), 0);
   EXPECT_EQ(a.episodeCount(), 2);
   EXPECT_DOUBLE_EQ(scalar(dir / "a.db", "SELECT COUNT(*) FROM calls"), 22.0);
+}
+
+// Calls follow their episode by key: an episode already in the target keeps its own calls, even
+// when the source holds the same key with other calls (a hung episode rerun elsewhere).
+TEST(ResultsDb, MergeNeverAddsCallsToEpisodesAlreadyThere) {
+  auto dir = mrpb::testing::freshDir("db");
+  {
+    mrpb::ResultsDb a(dir / "a.db"), b(dir / "b.db");
+    mrpb::EpisodeRecord hung = record("test1", 5.0);
+    hung.result.outcome = mrpb::Outcome::kHang;
+    hung.result.log.clear();
+    hung.result.call_status.clear();
+    a.insert(hung, mrpb::currentMachine());
+    b.insert(record("test1", 5.0), mrpb::currentMachine());
+    EXPECT_EQ(a.mergeFrom(dir / "b.db"), 0);
+  }
+  EXPECT_DOUBLE_EQ(scalar(dir / "a.db", "SELECT COUNT(*) FROM calls"), 0.0);
+}
+
+// A file name is bound as data: quotes and SQL in it do nothing.
+TEST(ResultsDb, MergeTakesAnyFileNameAsAName) {
+  auto dir = mrpb::testing::freshDir("db");
+  const auto odd = dir / "x.db' AS other; DELETE FROM main.episodes; --";
+  {
+    mrpb::ResultsDb a(dir / "a.db"), b(odd);
+    a.insert(record("test1", 5.0), mrpb::currentMachine());
+    b.insert(record("test2", 5.0), mrpb::currentMachine());
+    EXPECT_EQ(a.mergeFrom(odd), 1);
+    EXPECT_EQ(a.episodeCount(), 2);
+  }
+}
+
+TEST(ResultsDb, CarriesTheMetricRegistryAndRefusesAnotherSchema) {
+  auto dir = mrpb::testing::freshDir("db");
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT COUNT(*) FROM metric_info"),
+                   static_cast<double>(mrpb::metricRegistry().size()));
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db",
+                          "SELECT paper FROM metric_info WHERE name = 'd_o' AND better = 'higher'"),
+                   1.0);
+  // A file of schema 1 (no meta table): refused with both versions named.
+  sqlite3* h = nullptr;
+  sqlite3_open((dir / "old.db").c_str(), &h);
+  sqlite3_exec(h, "CREATE TABLE episodes (id INTEGER PRIMARY KEY)", nullptr, nullptr, nullptr);
+  sqlite3_close(h);
+  try {
+    mrpb::ResultsDb old(dir / "old.db");
+    FAIL() << "an old schema was opened";
+  } catch (const mrpb::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("schema 1, this mrpb writes schema 2"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RecordCodec, RoundTripsEveryFieldExactlyIncludingInfinities) {
