@@ -21,7 +21,6 @@ constexpr double kArcStep = kPi / 2 / 157;  // rad between the points an arc is 
 Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
 Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 
 // ---- step 1: the route over cells ---------------------------------------------------------

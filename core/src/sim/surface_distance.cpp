@@ -214,7 +214,7 @@ std::vector<SurfaceDistance::Corner> SurfaceDistance::convexCornersNear(Vec2 a, 
 SurfaceDistance::Corner SurfaceDistance::cornerAt(int i, int j) const {
   const double h = 0.5 * resolution_;
   Corner c{{origin_x_ + i * resolution_, origin_y_ + j * resolution_}, {0.0, 0.0}};
-  for (const auto [dx, dy] : {std::pair{-1, -1}, {0, -1}, {-1, 0}, {0, 0}}) {
+  for (const auto& [dx, dy] : {std::pair{-1, -1}, {0, -1}, {-1, 0}, {0, 0}}) {
     if (!obstacle(i + dx, j + dy)) continue;
     c.inward.x += dx < 0 ? -h : h;
     c.inward.y += dy < 0 ? -h : h;
