@@ -17,7 +17,7 @@ namespace {
 
 void runEpisodes(benchmark::State& state, const std::shared_ptr<mrpb::PlannerType>& type,
                  const mrpb::EpisodeDef& def) {
-  mrpb::PlannerInstance planner(type, mrpb::toPluginRobot(def.robot, def.control_period));
+  mrpb::PlannerInstance planner(type, mrpb::toPluginRobot(def));
   mrpb::EpisodeResult r;
   for (auto _ : state) r = mrpb::runEpisode(def, planner);
   const mrpb::Metrics& m = r.metrics;

@@ -27,9 +27,8 @@ void addUserFiles(const fs::path& entry, std::vector<Recording>& out) {
 
 void record(const SceneRef& scene, const std::string& recorder, const fs::path& file) {
   const EpisodeDef def = mrpbEpisode(scene);
-  PlannerInstance planner(buildPlugins().get(recorder),
-                          toPluginRobot(def.robot, def.control_period));
-  ObservationLog log(toPluginRobot(def.robot, def.control_period));
+  PlannerInstance planner(buildPlugins().get(recorder), toPluginRobot(def));
+  ObservationLog log(toPluginRobot(def));
   EpisodeHooks hooks;
   hooks.on_call = [&](const CallView& call) { log.add(call); };
   const EpisodeResult result = runEpisode(def, planner, hooks);

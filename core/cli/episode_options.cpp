@@ -12,25 +12,26 @@ namespace {
 
 Pose2 poseOf(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-void fromScenario(const EpisodeOptions& o, PreparedEpisode& e) {
+void fromScenario(const EpisodeOptions& o, const EpisodeSetup& setup, PreparedEpisode& e) {
   const auto files = resolveScenarios(o.scenario, builtinScenarioDir());
   if (files.size() != 1)
     throw Error("--scenario '" + o.scenario + "': expected exactly one scenario");
   const Scenario s = loadScenario(files.front());
   const std::size_t test = findTest(s, o.test);
-  e.def = episodeFromScenario(s, test);
+  e.def = episodeFromScenario(s, test, setup);
   e.info.scenario = s.name;
   e.info.test = s.tests[test].name;
   e.info.map = s.file.string();
 }
 
-void fromMap(const EpisodeOptions& o, PreparedEpisode& e) {
+void fromMap(const EpisodeOptions& o, const EpisodeSetup& setup, PreparedEpisode& e) {
   if (o.map.empty() || o.start.size() != 3 || o.goal.size() != 3)
     throw Error("give --scenario NAME [--test N], or --map M.yaml --start=x,y,yaw --goal=x,y,yaw");
   e.def.truth = loadMap(o.map);
   e.def.prior = o.prior.empty() ? e.def.truth : loadMap(o.prior);
   e.def.start = poseOf(o.start);
   e.def.goal = poseOf(o.goal);
+  applySetup(setup, e.def);
   e.info.map = o.map;
 }
 
@@ -55,8 +56,7 @@ void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o) {
   cmd.add_option("--seed", o.seed, "Episode seed")->capture_default_str();
   cmd.add_option("--time-limit", o.time_limit,
                  "Simulated time limit in s (default: from the shortest path)");
-  cmd.add_flag("--track-pedestrians", o.track_pedestrians,
-               "Give the planner the pedestrians as moving obstacles");
+  addSetupOptions(cmd, o.setup);
 }
 
 std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
@@ -64,15 +64,17 @@ std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
   for (const auto& f : o.plugin_files) e->registry.loadFile(f);
   e->registry.loadDirectories(PluginRegistry::defaultSearchPath());
   auto type = e->registry.get(o.planner);
-  o.scenario.empty() ? fromMap(o, *e) : fromScenario(o, *e);
+  const EpisodeSetup setup = resolveSetup(o.setup);
+  o.scenario.empty() ? fromMap(o, setup, *e) : fromScenario(o, setup, *e);
   e->def.seed = o.seed;
   if (o.time_limit > 0.0) e->def.time_limit = o.time_limit;
-  e->def.track_pedestrians = o.track_pedestrians;
 
-  e->planner =
-      std::make_unique<PlannerInstance>(type, toPluginRobot(e->def.robot, e->def.control_period));
-  ParamList params;
-  if (!o.params_file.empty()) params = loadParamFile(o.params_file);
+  e->planner = std::make_unique<PlannerInstance>(type, toPluginRobot(e->def));
+  ParamList params = presetParams(setup.preset, type->id());
+  if (!o.params_file.empty()) {
+    const ParamList from_file = loadParamFile(o.params_file);
+    params.insert(params.end(), from_file.begin(), from_file.end());
+  }
   for (const auto& p : o.params) params.push_back(parseParamAssignment(p));
   for (const auto& [k, v] : params) e->planner->setParam(k, v);
 
@@ -82,6 +84,8 @@ std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
   e->info.start = e->def.start;
   e->info.goal = e->def.goal;
   e->info.seed = e->def.seed;
+  e->info.preset = setup.preset.name;
+  e->info.setup_json = setup.canonicalJson();
   return e;
 }
 

@@ -12,6 +12,7 @@
 #include "mrpb/episode.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/run_output.hpp"
+#include "setup_options.hpp"
 
 namespace mrpb::cli {
 
@@ -26,7 +27,7 @@ struct EpisodeOptions {
   std::string params_file;
   std::uint64_t seed = 1;
   double time_limit = 0.0;
-  bool track_pedestrians = false;
+  SetupOptions setup;
 };
 
 void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o);

@@ -19,7 +19,7 @@ void addRecordCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "Observation log file to write")->required();
   cmd->callback([o, out] {
     auto e = prepareEpisode(*o);
-    ObservationLog log(toPluginRobot(e->def.robot, e->def.control_period));
+    ObservationLog log(toPluginRobot(e->def));
     EpisodeHooks hooks;
     hooks.on_call = [&](const CallView& call) { log.add(call); };
     const EpisodeResult result = runEpisode(e->def, *e->planner, hooks);

@@ -25,8 +25,7 @@ void addRunnerOptions(CLI::App& cmd, RunnerOptions& o) {
   cmd.add_option("--wall-limit", o.wall_limit,
                  "Wall-clock seconds per episode before it counts as a hang")
       ->capture_default_str();
-  cmd.add_flag("--track-pedestrians", o.track_pedestrians,
-               "Give planners the pedestrians as moving obstacles");
+  addSetupOptions(cmd, o.setup);
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
 
@@ -43,7 +42,7 @@ void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def) {
   def.jobs = o.jobs;
   std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
   def.episode_wall_limit = o.wall_limit;
-  def.track_pedestrians = o.track_pedestrians;
+  def.setup = resolveSetup(o.setup);
   def.progress = !o.quiet;
 }
 

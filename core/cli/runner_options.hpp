@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mrpb/suite.hpp"
+#include "setup_options.hpp"
 
 namespace mrpb::cli {
 
@@ -22,15 +23,15 @@ struct RunnerOptions {
   std::string shard = "1/1";
   int jobs = 1;
   double wall_limit = 600.0;  // s of wall clock per episode
-  bool track_pedestrians = false;
+  SetupOptions setup;
   bool quiet = false;
 };
 
 void addRunnerOptions(CLI::App& cmd, RunnerOptions& o);
 
 // Sets everything of `def` but its planners: name, scenarios, seeds, plugins, database, jobs,
-// shard, wall limit, pedestrian tracking and progress. Throws mrpb::Error on a bad --scenarios
-// or --shard.
+// shard, wall limit, setup and progress. Throws mrpb::Error on a bad --scenarios, --shard or
+// setup option.
 void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def);
 
 // "a,b,c" without empty items.

@@ -9,6 +9,7 @@
 #include "mrpb/episode.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/planner_instance.hpp"
+#include "mrpb/preset.hpp"
 #include "mrpb/results_db.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/suite.hpp"
@@ -41,13 +42,16 @@ SuiteDef suiteDef(const SweepOptions& o, const SweepDesign& design) {
   return def;
 }
 
-// One line per configuration: its stable id (of the full parameter set) and the swept values.
-void printDesign(const std::shared_ptr<PlannerType>& type, const SweepDesign& design) {
+// One line per configuration: its stable id (of the full parameter set, the preset's included)
+// and the swept values.
+void printDesign(const std::shared_ptr<PlannerType>& type, const SweepDesign& design,
+                 const Preset& preset) {
   std::printf("%zu configurations of %s over", design.configs.size(), type->id().c_str());
   for (const auto& k : design.swept) std::printf(" %s", k.c_str());
   std::printf("\n");
   for (const ParamList& config : design.configs) {
-    PlannerInstance probe(type, toPluginRobot(RobotDef{}, 0.2));
+    PlannerInstance probe(type, toPluginRobot(EpisodeDef{}));
+    for (const auto& [k, v] : presetParams(preset, type->id())) probe.setParam(k, v);
     for (const auto& [k, v] : config) probe.setParam(k, v);
     std::printf("  %s", configId(probe.paramValues()).c_str());
     for (std::size_t i = config.size() - design.swept.size(); i < config.size(); ++i)
@@ -85,9 +89,9 @@ void addSweepCommand(CLI::App& app) {
     if (!o->params_file.empty()) d.fixed = loadParamFile(o->params_file);
     for (const auto& p : o->params) d.fixed.push_back(parseParamAssignment(p));
     const SweepDesign design = makeSweepDesign(*type, d);
-    printDesign(type, design);
-    if (o->dry_run) return;
     const SuiteDef def = suiteDef(*o, design);
+    printDesign(type, design, def.setup.preset);
+    if (o->dry_run) return;
     const SuiteSummary s = runSuite(def);
     std::printf(
         "sweep '%s': %zu configurations, %d episodes in this shard, %d already done, %d run: %d "

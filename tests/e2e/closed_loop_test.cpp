@@ -45,12 +45,12 @@ class ClosedLoop : public ::testing::Test {
     registry.loadDirectories({kPlugins});
     registry.loadFile(kTestPlugins / "libtest_two_planners.so");
     registry.loadFile(kTestPlugins / "libtest_nan.so");
+    registry.loadFile(kTestPlugins / "libtest_no_command.so");
   }
   mrpb::EpisodeResult run(const mrpb::EpisodeDef& def, const std::string& planner,
                           const mrpb::ParamList& params = {},
                           const mrpb::EpisodeHooks& hooks = {}) {
-    mrpb::PlannerInstance p(registry.get(planner),
-                            mrpb::toPluginRobot(def.robot, def.control_period));
+    mrpb::PlannerInstance p(registry.get(planner), mrpb::toPluginRobot(def));
     for (const auto& [k, v] : params) p.setParam(k, v);
     return mrpb::runEpisode(def, p, hooks);
   }
@@ -138,6 +138,57 @@ TEST_F(ClosedLoop, EveryCollisionEpisodeHasItsClearanceAtTheRadius) {
     EXPECT_LE(r.metrics.d_o, r.metrics.d_o_mrpb) << "seed " << seed;
   }
   EXPECT_GE(collisions, 20);
+}
+
+// move_base as MRPB ran it: 15 s without a command, then a conservative reset, a full turn in
+// place and an aggressive reset (each after the controller fails again), then the goal is
+// aborted; no plan() call happens while a recovery runs.
+TEST_F(ClosedLoop, SupervisionRunsTheRecoveriesThenAbortsTheGoal) {
+  mrpb::EpisodeDef def = corridor();
+  def.supervision.enabled = true;
+  const mrpb::EpisodeResult r = run(def, "test_no_command");
+  ASSERT_EQ(r.outcome, mrpb::Outcome::kAborted) << r.detail;
+  ASSERT_EQ(r.recoveries.size(), 3u);
+  using R = mrpb::SupervisionDef::Recovery;
+  EXPECT_EQ(r.recoveries[0].recovery, R::kConservativeReset);
+  EXPECT_EQ(r.recoveries[1].recovery, R::kRotate);
+  EXPECT_EQ(r.recoveries[2].recovery, R::kAggressiveReset);
+  // Two calls drive (0.4 s), then the patience runs from the last valid command at 0.2 s.
+  EXPECT_NEAR(r.recoveries[0].time, 15.4, 0.21);
+  const double turn = r.recoveries[2].time - r.recoveries[1].time;
+  EXPECT_GT(turn, 2.0 * 3.14159 / def.robot.omega_max) << "a full turn at most 1 rad/s";
+  EXPECT_LT(turn, 12.0);
+  for (std::size_t i = 1; i < r.log.size(); ++i) {
+    const bool spans_the_turn =
+        r.log[i - 1].t < r.recoveries[1].time && r.log[i].t > r.recoveries[1].time;
+    if (spans_the_turn) EXPECT_GT(r.log[i].t - r.log[i - 1].t, 6.0);
+  }
+  def.supervision.enabled = false;
+  EXPECT_EQ(run(def, "test_no_command").outcome, mrpb::Outcome::kNoProgress);
+}
+
+// Noise is part of the episode's definition: the same seed gives the same trajectory, another
+// seed another one, and zero noise the noiseless episode.
+TEST_F(ClosedLoop, NoiseIsSeeded) {
+  mrpb::EpisodeDef def = corridor();
+  const mrpb::EpisodeResult clean = run(def, "pure_pursuit_c");
+  def.noise = {.laser_range = 0.02, .pose_xy = 0.03, .pose_yaw = 0.02};
+  const mrpb::EpisodeResult a = run(def, "pure_pursuit_c");
+  const mrpb::EpisodeResult b = run(def, "pure_pursuit_c");
+  def.seed = 2;
+  const mrpb::EpisodeResult c = run(def, "pure_pursuit_c");
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t i = 0; i < a.log.size(); ++i) ASSERT_EQ(a.log[i].x, b.log[i].x) << i;
+  const auto differ = [](const mrpb::EpisodeResult& p, const mrpb::EpisodeResult& q) {
+    for (std::size_t i = 0; i < std::min(p.log.size(), q.log.size()); ++i)
+      if (p.log[i].y != q.log[i].y) return true;
+    return p.log.size() != q.log.size();
+  };
+  EXPECT_TRUE(differ(a, c));
+  EXPECT_TRUE(differ(a, clean));
+  def.noise = {};
+  const mrpb::EpisodeResult quiet = run(def, "pure_pursuit_c");
+  EXPECT_FALSE(differ(quiet, clean));
 }
 
 TEST_F(ClosedLoop, APedestrianWalkingIntoTheRobotIsAPedestrianCollision) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <thread>
 
+#include "mrpb/preset.hpp"
 #include "mrpb/results_db.hpp"
 #include "mrpb/suite.hpp"
 #include "test_scenes.hpp"
@@ -71,6 +72,33 @@ TEST(Suite, CrashHangAndNanFailOnlyTheirOwnEpisodes) {
   EXPECT_EQ(outcomes.at("test_crash"), "crash");
   EXPECT_EQ(outcomes.at("test_hang"), "hang");
   EXPECT_EQ(outcomes.at("test_nan"), "invalid_command");
+}
+
+// Every episode records its preset and setup; another setup is another episode, never a rerun
+// skipped as done, and the preset's parameters are in the recorded parameter set.
+TEST(Suite, EpisodesRecordTheirPresetAndAnotherSetupIsAnotherEpisode) {
+  auto dir = mrpb::testing::freshDir("suite");
+  mrpb::SuiteDef def = corridorSuite(dir, 1);
+  def.planners = {{"dwa", {}}};
+  def.setup.preset = mrpb::loadPreset("paper");
+  EXPECT_EQ(mrpb::runSuite(def).ran, 1);
+  EXPECT_EQ(mrpb::runSuite(def).skipped, 1);
+  def.setup.supervision = false;
+  EXPECT_EQ(mrpb::runSuite(def).ran, 1);
+  def.setup.preset = mrpb::loadPreset("mrpb-files");
+  EXPECT_EQ(mrpb::runSuite(def).ran, 1);
+  EXPECT_EQ(count(def.db, "SELECT COUNT(DISTINCT setup_id) FROM episodes"), 3);
+  EXPECT_EQ(count(def.db,
+                  "SELECT COUNT(*) FROM episodes WHERE preset = 'paper' AND "
+                  "json_extract(params_json, '$.min_vel_x') = '-0.2' AND "
+                  "json_extract(setup_json, '$.costmaps.local_resolution') = 0.1"),
+            2);
+  EXPECT_EQ(count(def.db,
+                  "SELECT COUNT(*) FROM episodes WHERE preset = 'mrpb-files' AND "
+                  "json_extract(params_json, '$.min_vel_x') = '0.0'"),
+            1);
+  EXPECT_EQ(count(def.db, "SELECT COUNT(*) FROM episodes WHERE key LIKE '%/' || setup_id || '/%'"),
+            3);
 }
 
 TEST(Suite, ShardsPartitionTheEpisodesAndMergeBack) {

@@ -14,6 +14,7 @@ mrpb_test_plugin(test_duplicate_id DUPLICATE_ID pure_pursuit_c)
 mrpb_test_plugin(test_crash CRASH test_crash)
 mrpb_test_plugin(test_hang HANG test_hang)
 mrpb_test_plugin(test_nan NAN_COMMAND test_nan)
+mrpb_test_plugin(test_no_command NO_COMMAND test_no_command)
 
 add_library(test_two_planners MODULE two_planners.cpp)
 target_link_libraries(test_two_planners PRIVATE mrpb::planner_api)

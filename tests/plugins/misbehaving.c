@@ -7,6 +7,7 @@
  *   CRASH         dereferences NULL in plan() on the third call
  *   HANG          loops forever in plan() on the third call
  *   NAN_COMMAND   returns a NaN velocity on the third call
+ *   NO_COMMAND    finds no command from the third call on (what move_base's patience counts)
  * Otherwise they drive straight ahead at 0.3 m/s, so an episode runs until the fault.
  */
 #include <math.h>
@@ -52,6 +53,7 @@ static mrpb_status t_plan(mrpb_planner* p, const mrpb_observation* obs, mrpb_com
       cmd->velocity.vx = NAN;
       return MRPB_STATUS_OK;
     }
+    if (BEHAVIOUR_IS(NO_COMMAND)) return MRPB_STATUS_NO_COMMAND;
   }
   cmd->velocity.vx = 0.3;
   return MRPB_STATUS_OK;

@@ -84,6 +84,10 @@ class LayeredCostmap {
   // clears the footprint, and recomputes the changed box of the master grid.
   void update(const Pose2& robot, const LaserScan* scan);
 
+  // move_base's costmap reset: the obstacle layer forgets what it marked outside the side x side
+  // square around the robot, and the next update recomputes the whole grid.
+  void clearObstaclesOutside(const Pose2& robot, double side);
+
   const CostGrid& grid() const { return master_; }
   double inscribedRadius() const { return inscribed_radius_; }
   // The cells the last update reset and recomputed (inflation may also raise cells around it).
@@ -96,6 +100,7 @@ class LayeredCostmap {
   CostGrid master_;
   double inscribed_radius_ = 0.0;
   CellBox last_box_;
+  bool full_update_ = false;  // the next update covers every cell
   std::unique_ptr<Layers> layers_;
 };
 

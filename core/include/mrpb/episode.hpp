@@ -33,13 +33,52 @@ enum class Outcome {
   kInvalidCommand,  // a NaN or infinite command; the robot was stopped
   kCrash,           // the worker process died (set by the suite, never by runEpisode)
   kHang,            // the worker exceeded its wall-clock limit (set by the suite)
+  kAborted,         // supervision ran out of recovery behaviours (move_base aborted the goal)
 };
 
 // "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash",
-// "hang": the names results and reports use.
+// "hang", "aborted": the names results and reports use.
 std::string_view outcomeName(Outcome outcome);
 // The inverse; throws mrpb::Error for an unknown name.
 Outcome outcomeFromName(std::string_view name);
+
+// move_base's supervision as MRPB's move_base_benchmark.launch ran it: a planner that finds no
+// command for controller_patience, or a global planner that finds no plan for planner_patience
+// while planning, sets off the next recovery behaviour; a valid command resets the sequence; when
+// none is left, the goal is aborted. The host's progress rule stays the outer limit, with its
+// own timeout (no_progress_timeout), long enough for the recoveries to run.
+struct SupervisionDef {
+  enum class Recovery { kConservativeReset, kRotate, kAggressiveReset };
+  bool enabled = false;
+  double controller_patience = 15.0;  // s
+  double planner_patience = 5.0;      // s
+  std::vector<Recovery> recoveries = {Recovery::kConservativeReset, Recovery::kRotate,
+                                      Recovery::kAggressiveReset};
+  // m, side of the square around the robot whose laser obstacles a reset keeps; an aggressive
+  // reset of 0 keeps 4 x the robot's radius (move_base's 4 x circumscribed radius).
+  double conservative_reset_distance = 3.0;
+  double aggressive_reset_distance = 0.0;
+  double rotate_min_velocity = 0.4;   // rad/s, rotate_recovery's min_in_place_rotational_vel
+  double no_progress_timeout = 60.0;  // s, the outer limit while supervised
+};
+
+// "conservative_reset", "rotate", "aggressive_reset".
+std::string_view recoveryName(SupervisionDef::Recovery recovery);
+SupervisionDef::Recovery recoveryFromName(std::string_view name);  // throws mrpb::Error
+
+// White Gaussian noise, seeded by the episode seed, on what the planner stack sees: each laser
+// range, and the pose and velocity of each control period (localisation and odometry); the
+// world itself is exact. All zero (the default): no noise, and no random numbers drawn.
+struct NoiseDef {
+  double laser_range = 0.0;  // m, sigma per beam (ranges stay within the laser's limits)
+  double pose_xy = 0.0;      // m, sigma per axis
+  double pose_yaw = 0.0;     // rad
+  double velocity = 0.0;     // m/s, on v
+  double omega = 0.0;        // rad/s
+  bool any() const {
+    return laser_range > 0.0 || pose_xy > 0.0 || pose_yaw > 0.0 || velocity > 0.0 || omega > 0.0;
+  }
+};
 
 struct EpisodeDef {
   OccupancyGrid truth;  // ground-truth geometry (obstacle: occupancy >= 100)
@@ -49,6 +88,9 @@ struct EpisodeDef {
   Pose2 goal;
 
   RobotDef robot;
+  // m, the disc the planner stack plans with: the costmaps' footprint and the planners'
+  // mrpb_robot.radius (MRPB's files plan with 0.25 m for a 0.17 m robot); 0 = robot.radius.
+  double footprint_radius = 0.0;
   LaserDef laser;
   CostmapDef local_costmap = CostmapDef::local();
   CostmapDef global_costmap = CostmapDef::global();  // at the prior's resolution
@@ -66,6 +108,8 @@ struct EpisodeDef {
   // Hand the planner the pedestrians' true discs and velocities as moving obstacles. Off by
   // default, as in MRPB, where planners saw pedestrians only through the laser.
   bool track_pedestrians = false;
+  SupervisionDef supervision;
+  NoiseDef noise;
   std::uint64_t seed = 1;
 };
 
@@ -91,6 +135,11 @@ struct EpisodeResult {
   double time_limit = 0.0;   // s, as applied
   int no_command_calls = 0;  // plan() returned NO_COMMAND
   int limit_violations = 0;  // commands beyond velocity or acceleration limits
+  struct RecoveryEvent {
+    double time;  // s, when it began
+    SupervisionDef::Recovery recovery;
+  };
+  std::vector<RecoveryEvent> recoveries;  // supervision's recovery behaviours, in order
   std::vector<CollisionEvent> collisions;
   double wall_time = 0.0;  // s spent in runEpisode
 };
@@ -104,7 +153,7 @@ struct EpisodeHooks {
 EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner,
                          const EpisodeHooks& hooks = {});
 
-// The plugin-facing robot description of a RobotDef and control period.
-mrpb_robot toPluginRobot(const RobotDef& robot, double control_period);
+// The plugin-facing robot description of an episode: its limits, control period and footprint.
+mrpb_robot toPluginRobot(const EpisodeDef& def);
 
 }  // namespace mrpb

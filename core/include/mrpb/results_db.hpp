@@ -24,11 +24,12 @@ namespace mrpb {
 struct EpisodeKey {
   std::string planner_id;
   std::string config_id;  // stable hash of the full parameter set
+  std::string setup_id;   // EpisodeSetup::id(): preset, supervision, noise, tracking
   std::string scenario;
   std::string test;
   std::uint64_t seed = 1;
 
-  std::string text() const;  // "planner/config/scenario/test/seed"
+  std::string text() const;  // "planner/config/setup/scenario/test/seed"
 };
 
 struct EpisodeRecord {
@@ -36,6 +37,8 @@ struct EpisodeRecord {
   std::string suite;
   std::string planner_version;
   std::map<std::string, std::string> params;  // full parameter set, defaults included
+  std::string preset;                         // its name ("none" for no preset)
+  std::string setup_json;                     // EpisodeSetup::canonicalJson()
   std::string scenario_file;
   std::string family;             // static | partially_unknown | dynamic
   std::string started, finished;  // ISO 8601

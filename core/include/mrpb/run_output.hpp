@@ -21,6 +21,8 @@ struct RunInfo {
   Pose2 start;
   Pose2 goal;
   std::uint64_t seed = 1;
+  std::string preset;      // its name
+  std::string setup_json;  // EpisodeSetup::canonicalJson()
 };
 
 // summary.json's text: outcome, every metric under its paper name and unit, the extras, the

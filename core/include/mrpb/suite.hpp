@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mrpb/episode_setup.hpp"
 #include "mrpb/param_file.hpp"
 
 namespace mrpb {
@@ -17,7 +18,7 @@ namespace mrpb {
 // One planner with one parameter set (the sweep engine makes many of these).
 struct PlannerConfig {
   std::string planner_id;
-  ParamList params;  // only the overrides; the database records the full set
+  ParamList params;  // over the preset's; the database records the full set
 };
 
 struct SuiteDef {
@@ -31,7 +32,7 @@ struct SuiteDef {
   int shard_index = 1;                // K of --shard K/N, 1-based
   int shard_count = 1;                // N
   double episode_wall_limit = 600.0;  // s of wall-clock per episode before it counts as a hang
-  bool track_pedestrians = false;
+  EpisodeSetup setup;    // preset (its planner parameters come first), supervision, noise, tracking
   bool progress = true;  // draw a progress bar on stderr when it is a terminal
 };
 

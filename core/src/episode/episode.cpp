@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <tuple>
 #include <utility>
 
@@ -13,15 +14,19 @@
 #include "mrpb/global_planner.hpp"
 #include "mrpb/reference_path.hpp"
 #include "mrpb/surface_distance.hpp"
+#include "sensor_noise.hpp"
+#include "supervisor.hpp"
 
 namespace mrpb {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::array<std::string_view, 8> kOutcomeNames = {
-    "success",       "collision",       "timeout", "no_progress",
-    "planner_error", "invalid_command", "crash",   "hang"};
+constexpr std::array<std::string_view, 9> kOutcomeNames = {
+    "success",         "collision", "timeout", "no_progress", "planner_error",
+    "invalid_command", "crash",     "hang",    "aborted"};
+constexpr std::array<std::string_view, 3> kRecoveryNames = {"conservative_reset", "rotate",
+                                                            "aggressive_reset"};
 
 // Progress must beat the best remaining length by this much to count (m).
 constexpr double kProgressMargin = 0.05;
@@ -79,7 +84,9 @@ class EpisodeRunner {
         surface_(def.truth),
         local_(def.local_costmap, &def.prior),
         global_(globalCostmapDef(def), &def.prior),
-        global_planner_(def.global_planner) {
+        global_planner_(def.global_planner),
+        supervisor_(def.supervision),
+        noise_(def.noise, def.seed) {
     requireOnMap(def.start, "start");
     requireOnMap(def.goal, "goal");
   }
@@ -155,34 +162,51 @@ class EpisodeRunner {
 
   void tick() {
     const double t = world_.time();
-    const Pose2 pose = world_.robotPose();
-    if (atGoal(pose)) return finish(Outcome::kSuccess, "goal reached");
+    const Pose2 truth = world_.robotPose();
+    if (atGoal(truth)) return finish(Outcome::kSuccess, "goal reached");
     if (t >= result_.time_limit) return finish(Outcome::kTimeout, "time limit reached");
-    laser_.scan(pose, world_.pedestrianStates(), scan_);
+    const Pose2 pose = sense(t, truth);
+    if (supervisor_.clearing()) return recover(t, pose);
+    bool new_path = false;
+    if (t >= next_replan_ || supervisor_.planning()) {
+      next_replan_ = t + def_.replan_period - 1e-9;
+      new_path = replan(t, pose);
+      if (done_) return;
+    }
+    prunePath(pose);
+    trackProgress(t);
+    const double patience =
+        supervisor_.enabled() ? def_.supervision.no_progress_timeout : def_.no_progress_timeout;
+    if (t - last_progress_time_ >= patience)
+      return finish(Outcome::kNoProgress,
+                    "no progress toward the goal for " + std::to_string(patience) + " s");
+    if (supervisor_.planning() || supervisor_.clearing()) return drive({});  // move_base waits
+    callPlanner(t, pose, new_path);
+  }
+
+  // The scan at the true pose, the costmaps at the pose the stack believes (with noise the scan
+  // is placed there too); returns that pose.
+  Pose2 sense(double t, const Pose2& truth) {
+    const Pose2 pose = noise_.pose(truth);
+    laser_.scan(truth, world_.pedestrianStates(), scan_);
+    noise_.scan(scan_);
+    scan_.origin = pose;
     local_.update(pose, &scan_);
     if (t >= next_global_update_) {
       next_global_update_ = t + def_.global_costmap_period - 1e-9;
       global_.update(pose, &scan_);
     }
-    bool new_path = false;
-    if (t >= next_replan_) {
-      next_replan_ = t + def_.replan_period - 1e-9;
-      new_path = replan(pose);
-      if (done_) return;
-    }
-    prunePath(pose);
-    trackProgress(t);
-    if (t - last_progress_time_ >= def_.no_progress_timeout)
-      return finish(Outcome::kNoProgress, "no progress toward the goal for " +
-                                              std::to_string(def_.no_progress_timeout) + " s");
-    callPlanner(t, pose, new_path);
+    return pose;
   }
 
   // Returns whether a new path was handed to the planner.
-  bool replan(const Pose2& pose) {
+  bool replan(double t, const Pose2& pose) {
     std::vector<Pose2> path;
-    if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty())
+    if (!global_planner_.makePlan(global_.grid(), pose, def_.goal, path) || path.empty()) {
+      supervisor_.planFailed(t);
       return false;
+    }
+    supervisor_.planFound();
     const double before = remainingLength();
     plan_ = std::move(path);
     nearest_ = 0;
@@ -194,6 +218,72 @@ class EpisodeRunner {
       return false;
     }
     return true;
+  }
+
+  double footprintRadius() const {
+    return def_.footprint_radius > 0.0 ? def_.footprint_radius : def_.robot.radius;
+  }
+
+  // The supervision's next recovery behaviour, or the end of the goal when none is left.
+  void recover(double t, const Pose2& pose) {
+    const auto recovery = supervisor_.nextRecovery(t);
+    if (!recovery)
+      return finish(Outcome::kAborted, "no valid command or plan even after every recovery");
+    result_.recoveries.push_back({t, *recovery});
+    const SupervisionDef& s = def_.supervision;
+    switch (*recovery) {
+      case SupervisionDef::Recovery::kConservativeReset:
+        return clearObstaclesOutside(pose, s.conservative_reset_distance);
+      case SupervisionDef::Recovery::kAggressiveReset:
+        return clearObstaclesOutside(pose, s.aggressive_reset_distance > 0.0
+                                               ? s.aggressive_reset_distance
+                                               : 4.0 * footprintRadius());
+      case SupervisionDef::Recovery::kRotate:
+        return rotateInPlace(pose);
+    }
+  }
+
+  void clearObstaclesOutside(const Pose2& pose, double side) {
+    local_.clearObstaclesOutside(pose, side);
+    global_.clearObstaclesOutside(pose, side);
+  }
+
+  // rotate_recovery: one full turn counter-clockwise, at sqrt(2 a d) for the angle d still to
+  // turn, between its minimum and the robot's maximum; it stops where the local costmap shows a
+  // lethal or unknown cell on the footprint. The costmaps keep updating, which is the point of it.
+  void rotateInPlace(Pose2 pose) {
+    constexpr double kTolerance = 0.10;  // rad, rotate_recovery's tolerance
+    const double start = pose.theta;
+    bool got_180 = false;
+    while (!done_ && world_.time() < result_.time_limit) {
+      const double to_180 = std::abs(normalizeAngle(pose.theta - (start + std::numbers::pi)));
+      got_180 = got_180 || to_180 < kTolerance;
+      const double left =
+          got_180 ? std::abs(normalizeAngle(pose.theta - start)) : std::numbers::pi + to_180;
+      if ((got_180 && left <= kTolerance) || footprintBlocked(pose)) break;
+      const double omega = std::clamp(std::sqrt(2.0 * def_.robot.acc_angular * left),
+                                      def_.supervision.rotate_min_velocity, def_.robot.omega_max);
+      drive({0.0, omega});
+      pose = sense(world_.time(), world_.robotPose());
+    }
+    if (!done_) drive({});
+  }
+
+  // costmap_model's footprint check for a disc: a lethal or unknown cell on its outline in the
+  // local costmap.
+  bool footprintBlocked(const Pose2& pose) const {
+    const CostGrid& g = local_.grid();
+    const double r = footprintRadius();
+    const int reach = static_cast<int>(std::ceil(r / g.info.resolution)) + 1;
+    const int cx = g.info.worldToMapX(pose.x), cy = g.info.worldToMapY(pose.y);
+    for (int y = cy - reach; y <= cy + reach; ++y) {
+      for (int x = cx - reach; x <= cx + reach; ++x) {
+        if (!g.info.contains(x, y) || g.at(x, y) < kCostLethal) continue;  // lethal or unknown
+        const double d = std::hypot(g.info.mapToWorldX(x) - pose.x, g.info.mapToWorldY(y) - pose.y);
+        if (std::abs(d - r) <= 0.5 * g.info.resolution) return true;
+      }
+    }
+    return false;
   }
 
   // A new plan that makes the route longer (a wall seen in unknown space, a pedestrian in the
@@ -248,7 +338,7 @@ class EpisodeRunner {
   mrpb_observation observation(double t, const Pose2& pose) {
     fillPrunedView();
     fillMovingObstacles();
-    const Twist2 vel = world_.robotVelocity();
+    const Twist2 vel = noise_.velocity(world_.robotVelocity());
     mrpb_observation obs{};
     obs.struct_size = sizeof(mrpb_observation);
     obs.time = t;
@@ -281,12 +371,20 @@ class EpisodeRunner {
     if (status != MRPB_STATUS_OK) {
       ++result_.no_command_calls;
       command = {};
+      supervisor_.commandMissing(t);
     } else if (!std::isfinite(command.v) || !std::isfinite(command.omega) ||
                !std::isfinite(cmd.velocity.vy)) {
       world_.setCommand({});
       return finish(Outcome::kInvalidCommand, "plan() returned a NaN or infinite velocity");
+    } else {
+      supervisor_.commandValid(t);
     }
     if (beyondLimits(command)) ++result_.limit_violations;
+    drive(command);
+  }
+
+  // One control period under `command`, in world steps; a contact ends the episode.
+  void drive(const Twist2& command) {
     world_.setCommand(command);
     advancePeriod();
     if (!world_.collisions().empty()) {
@@ -298,19 +396,20 @@ class EpisodeRunner {
     }
   }
 
-  // One control period in world steps. The row of the call that started it gets the smallest
-  // clearance and the distance travelled over the steps: a contact between two calls is seen.
+  // One control period in world steps. The row of the last call gets the smallest clearance and
+  // the distance travelled over the steps, up to the next call (a recovery's or a wait's steps
+  // too): a contact between two calls is seen.
   void advancePeriod() {
     const int steps = static_cast<int>(std::lround(def_.control_period / def_.sim_step));
-    LogRow& row = result_.log.back();
-    row.d_min = row.d;
-    row.travel = 0.0;
     Pose2 last = world_.robotPose();
     for (int k = 0; k < steps; ++k) {
       world_.step();
       const Pose2 now = world_.robotPose();
-      row.travel += distance(last, now);
-      row.d_min = std::min(row.d_min, clearance(now).first);
+      if (!result_.log.empty()) {
+        LogRow& row = result_.log.back();
+        row.travel += distance(last, now);
+        row.d_min = std::min(row.d_min, clearance(now).first);
+      }
       last = now;
     }
   }
@@ -367,6 +466,8 @@ class EpisodeRunner {
   LayeredCostmap local_;
   LayeredCostmap global_;
   GlobalPlanner global_planner_;
+  Supervisor supervisor_;
+  SensorNoise noise_;
 
   LaserScan scan_;
   std::vector<Pose2> plan_;
@@ -392,15 +493,26 @@ Outcome outcomeFromName(std::string_view name) {
   throw Error("unknown outcome '" + std::string(name) + "'");
 }
 
-mrpb_robot toPluginRobot(const RobotDef& r, double control_period) {
+std::string_view recoveryName(SupervisionDef::Recovery recovery) {
+  return kRecoveryNames[static_cast<int>(recovery)];
+}
+
+SupervisionDef::Recovery recoveryFromName(std::string_view name) {
+  for (std::size_t i = 0; i < kRecoveryNames.size(); ++i)
+    if (kRecoveryNames[i] == name) return static_cast<SupervisionDef::Recovery>(i);
+  throw Error("unknown recovery behaviour '" + std::string(name) + "'");
+}
+
+mrpb_robot toPluginRobot(const EpisodeDef& def) {
+  const RobotDef& r = def.robot;
   mrpb_robot robot = mrpb_robot_default();
-  robot.radius = r.radius;
+  robot.radius = def.footprint_radius > 0.0 ? def.footprint_radius : r.radius;
   robot.max_vx = r.v_max;
   robot.min_vx = r.v_min;
   robot.max_omega = r.omega_max;
   robot.acc_vx = r.acc_linear;
   robot.acc_omega = r.acc_angular;
-  robot.control_period = control_period;
+  robot.control_period = def.control_period;
   return robot;
 }
 

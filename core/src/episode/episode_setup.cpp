@@ -1,6 +1,8 @@
 #include "mrpb/episode_setup.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "mrpb/error.hpp"
 
@@ -24,9 +26,49 @@ void applyLaser(const LaserOverrides& o, LaserDef& l) {
   if (o.range_max) l.range_max = *o.range_max;
 }
 
+// Defaults, preset, then the scenario's robot: the footprint the stack plans with follows the
+// robot unless the preset sets the costmaps' own.
+void applyAll(const EpisodeSetup& setup, const RobotOverrides& scenario_robot, EpisodeDef& def) {
+  const Preset& p = setup.preset;
+  applyRobot(p.robot, def.robot);
+  applyRobot(scenario_robot, def.robot);
+  def.footprint_radius = p.costmap_robot_radius.value_or(def.robot.radius);
+  def.local_costmap.robot_radius = def.global_costmap.robot_radius = def.footprint_radius;
+  if (p.local_costmap_resolution) def.local_costmap.resolution = *p.local_costmap_resolution;
+  if (p.inflation_radius) def.global_costmap.inflation_radius = *p.inflation_radius;
+  if (p.cost_scaling_factor) def.global_costmap.cost_scaling_factor = *p.cost_scaling_factor;
+  if (p.safe_distance) def.metrics.safe_distance = *p.safe_distance;
+  if (p.supervision) def.supervision = *p.supervision;
+  if (setup.supervision) def.supervision.enabled = *setup.supervision;
+  def.noise = setup.noise;
+  def.track_pedestrians = setup.track_pedestrians;
+}
+
 }  // namespace
 
-EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test) {
+std::string EpisodeSetup::canonicalJson() const {
+  nlohmann::json j = nlohmann::json::parse(preset.canonicalJson());
+  j["supervision_override"] = supervision ? nlohmann::json(*supervision) : nlohmann::json(nullptr);
+  j["noise"] = {{"laser_range", noise.laser_range},
+                {"pose_xy", noise.pose_xy},
+                {"pose_yaw", noise.pose_yaw},
+                {"velocity", noise.velocity},
+                {"omega", noise.omega}};
+  j["track_pedestrians"] = track_pedestrians;
+  return j.dump();
+}
+
+std::string EpisodeSetup::id() const {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : canonicalJson()) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return std::string(buf, 12);
+}
+
+void applySetup(const EpisodeSetup& setup, EpisodeDef& def) { applyAll(setup, {}, def); }
+
+EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test, const EpisodeSetup& setup) {
   if (test >= s.tests.size())
     throw Error(s.file.string() + ": scenario '" + s.name + "' has no test " +
                 std::to_string(test + 1));
@@ -37,10 +79,8 @@ EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test) {
   def.pedestrians = s.pedestrians;
   def.start = t.start;
   def.goal = t.goal;
-  applyRobot(s.robot, def.robot);
+  applyAll(setup, s.robot, def);
   applyLaser(s.laser, def.laser);
-  def.local_costmap.robot_radius = def.robot.radius;
-  def.global_costmap.robot_radius = def.robot.radius;
   if (t.time_limit)
     def.time_limit = *t.time_limit;
   else if (s.time_limit)

@@ -139,6 +139,12 @@ LayeredCostmap::~LayeredCostmap() = default;
 LayeredCostmap::LayeredCostmap(LayeredCostmap&&) noexcept = default;
 LayeredCostmap& LayeredCostmap::operator=(LayeredCostmap&&) noexcept = default;
 
+void LayeredCostmap::clearObstaclesOutside(const Pose2& robot, double side) {
+  if (!layers_->obstacle_layer) return;
+  layers_->obstacle_layer->clearOutside(robot, side);
+  full_update_ = true;
+}
+
 void LayeredCostmap::update(const Pose2& robot, const LaserScan* scan) {
   const std::uint8_t unknown = def_.track_unknown_space ? kCostUnknown : kCostFree;
   if (def_.rolling_window) {
@@ -150,6 +156,12 @@ void LayeredCostmap::update(const Pose2& robot, const LaserScan* scan) {
   if (l.static_layer) l.static_layer->updateBounds(def_.rolling_window, bounds);
   if (l.obstacle_layer) l.obstacle_layer->updateBounds(robot, scan, bounds);
   if (l.inflation_layer) l.inflation_layer->updateBounds(bounds);
+  if (full_update_) {
+    bounds.touch(master_.info.origin_x, master_.info.origin_y);
+    bounds.touch(master_.info.origin_x + master_.info.sizeX(),
+                 master_.info.origin_y + master_.info.sizeY());
+    full_update_ = false;
+  }
 
   last_box_ = costmap::boundsToCells(master_.info, bounds);
   if (last_box_.empty()) return;

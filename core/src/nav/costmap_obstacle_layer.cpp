@@ -48,6 +48,23 @@ void ObstacleLayer::rememberHitsIn(std::vector<std::uint8_t> cells) {
   hits_.assign(remembers_.size(), Vec2{});
 }
 
+void ObstacleLayer::clearOutside(const Pose2& robot, double side) {
+  const GridInfo& g = grid_.info;
+  // The kept square in cells, exclusive at both ends as costmap_2d's clearArea.
+  const double x0 = (robot.x - side / 2 - g.origin_x) / g.resolution;
+  const double x1 = (robot.x + side / 2 - g.origin_x) / g.resolution;
+  const double y0 = (robot.y - side / 2 - g.origin_y) / g.resolution;
+  const double y1 = (robot.y + side / 2 - g.origin_y) / g.resolution;
+  const int start_x = static_cast<int>(std::floor(x0)), end_x = static_cast<int>(std::floor(x1));
+  const int start_y = static_cast<int>(std::floor(y0)), end_y = static_cast<int>(std::floor(y1));
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (x > start_x && x < end_x && y > start_y && y < end_y) continue;
+      grid_.at(x, y) = default_value_;
+    }
+  }
+}
+
 void ObstacleLayer::updateBounds(const Pose2& robot, const LaserScan* scan, WorldBounds& bounds) {
   if (def_.rolling_window) {
     scrollTo(grid_, robot.x - rollingSizeX(grid_.info) / 2, robot.y - rollingSizeY(grid_.info) / 2,

@@ -21,6 +21,9 @@ class ObstacleLayer {
   void rememberHitsIn(std::vector<std::uint8_t> cells);
 
   void updateBounds(const Pose2& robot, const LaserScan* scan, WorldBounds& bounds);
+  // clear_costmap_recovery's clearMap: every cell outside the side x side square around the
+  // robot back to the default value (what the laser marked there is forgotten).
+  void clearOutside(const Pose2& robot, double side);
   void updateCosts(CostGrid& master, const CellBox& box);
 
  private:

@@ -59,11 +59,8 @@ ReferencePath referenceOf(const json& j) {
 }
 
 json keyJson(const EpisodeKey& k) {
-  return {{"planner_id", k.planner_id},
-          {"config_id", k.config_id},
-          {"scenario", k.scenario},
-          {"test", k.test},
-          {"seed", k.seed}};
+  return {{"planner_id", k.planner_id}, {"config_id", k.config_id}, {"setup_id", k.setup_id},
+          {"scenario", k.scenario},     {"test", k.test},           {"seed", k.seed}};
 }
 
 }  // namespace
@@ -82,10 +79,15 @@ std::string encodeRecord(const EpisodeRecord& r) {
   for (const CollisionEvent& c : res.collisions)
     collisions.push_back({real(c.time), c.kind == CollisionEvent::Kind::kStatic ? 0 : 1,
                           c.pedestrian, real(c.point.x), real(c.point.y)});
+  json recoveries = json::array();
+  for (const auto& e : res.recoveries)
+    recoveries.push_back({real(e.time), std::string(recoveryName(e.recovery))});
   json j = {{"key", keyJson(r.key)},
             {"suite", r.suite},
             {"planner_version", r.planner_version},
             {"params", r.params},
+            {"preset", r.preset},
+            {"setup_json", r.setup_json},
             {"scenario_file", r.scenario_file},
             {"family", r.family},
             {"started", r.started},
@@ -102,6 +104,7 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"no_command_calls", res.no_command_calls},
             {"limit_violations", res.limit_violations},
             {"collisions", collisions},
+            {"recoveries", recoveries},
             {"wall_time", real(res.wall_time)},
             {"max_speed", r.max_speed}};
   return j.dump();
@@ -112,10 +115,13 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
     const json j = json::parse(text);
     EpisodeRecord r;
     const json& k = j.at("key");
-    r.key = {k.at("planner_id"), k.at("config_id"), k.at("scenario"), k.at("test"), k.at("seed")};
+    r.key = {k.at("planner_id"), k.at("config_id"), k.at("setup_id"),
+             k.at("scenario"),   k.at("test"),      k.at("seed")};
     r.suite = j.at("suite");
     r.planner_version = j.at("planner_version");
     r.params = j.at("params").get<std::map<std::string, std::string>>();
+    r.preset = j.at("preset");
+    r.setup_json = j.at("setup_json");
     r.scenario_file = j.at("scenario_file");
     r.family = j.at("family");
     r.started = j.at("started");
@@ -142,6 +148,8 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
                                                         : CollisionEvent::Kind::kPedestrian,
                                 c.at(2).get<int>(),
                                 {real(c.at(3)), real(c.at(4))}});
+    for (const json& e : j.at("recoveries"))
+      res.recoveries.push_back({real(e.at(0)), recoveryFromName(e.at(1).get<std::string>())});
     res.wall_time = real(j.at("wall_time"));
     MetricsDef md = metrics_def;
     md.shortest_path_length = res.shortest_path_length;

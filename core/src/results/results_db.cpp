@@ -37,6 +37,9 @@ CREATE TABLE IF NOT EXISTS episodes (
   planner_version TEXT NOT NULL,
   config_id TEXT NOT NULL,
   params_json TEXT NOT NULL,
+  preset TEXT NOT NULL,
+  setup_id TEXT NOT NULL,
+  setup_json TEXT NOT NULL,
   scenario TEXT NOT NULL,
   scenario_file TEXT NOT NULL,
   family TEXT NOT NULL,
@@ -51,6 +54,7 @@ CREATE TABLE IF NOT EXISTS episodes (
   time_limit REAL,
   no_command_calls INTEGER,
   limit_violations INTEGER,
+  recoveries INTEGER,
   stat_names_json TEXT NOT NULL,
   wall_time REAL,
   started TEXT NOT NULL,
@@ -124,7 +128,8 @@ nlohmann::json metricsJson(const Metrics& m) {
 }  // namespace
 
 std::string EpisodeKey::text() const {
-  return planner_id + "/" + config_id + "/" + scenario + "/" + test + "/" + std::to_string(seed);
+  return planner_id + "/" + config_id + "/" + setup_id + "/" + scenario + "/" + test + "/" +
+         std::to_string(seed);
 }
 
 std::string configId(const std::map<std::string, std::string>& params) {
@@ -231,11 +236,12 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     Statement e(
         db_,
         "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
-        " params_json, scenario, scenario_file, family, test, seed, outcome, detail, d_o, p_o,"
+        " params_json, preset, setup_id, setup_json, scenario, scenario_file, family, test, seed, "
+        "outcome, detail, d_o, p_o,"
         " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
-        " time_limit, no_command_calls, limit_violations, stat_names_json,"
+        " time_limit, no_command_calls, limit_violations, recoveries, stat_names_json,"
         " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
         file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
@@ -247,6 +253,9 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     bindText(s, i++, r.planner_version);
     bindText(s, i++, r.key.config_id);
     bindText(s, i++, nlohmann::json(r.params).dump());
+    bindText(s, i++, r.preset);
+    bindText(s, i++, r.key.setup_id);
+    bindText(s, i++, r.setup_json);
     bindText(s, i++, r.key.scenario);
     bindText(s, i++, r.scenario_file);
     bindText(s, i++, r.family);
@@ -261,6 +270,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     bindReal(s, i++, res.time_limit);
     sqlite3_bind_int(s, i++, res.no_command_calls);
     sqlite3_bind_int(s, i++, res.limit_violations);
+    sqlite3_bind_int(s, i++, static_cast<int>(res.recoveries.size()));
     bindText(s, i++, nlohmann::json(res.stat_names).dump());
     bindReal(s, i++, res.wall_time);
     bindText(s, i++, r.started);

@@ -74,6 +74,12 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
                    {"start", {info.start.x, info.start.y, info.start.theta}},
                    {"goal", {info.goal.x, info.goal.y, info.goal.theta}}};
   j["seed"] = info.seed;
+  j["preset"] = info.preset;
+  j["setup"] = ordered_json::parse(info.setup_json.empty() ? "null" : info.setup_json);
+  ordered_json recoveries = ordered_json::array();
+  for (const auto& e : r.recoveries)
+    recoveries.push_back({{"time", e.time}, {"recovery", std::string(recoveryName(e.recovery))}});
+  j["recoveries"] = recoveries;
   j["calls"] = r.log.size();
   j["no_command_calls"] = r.no_command_calls;
   j["limit_violations"] = r.limit_violations;

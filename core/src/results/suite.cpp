@@ -40,13 +40,16 @@ struct ResolvedConfig {
   std::map<std::string, std::string> full;  // every parameter's value
 };
 
-// Validates each planner and its parameters by creating an instance, before anything runs.
+// Validates each planner and its parameters (the preset's, then the configuration's) by creating
+// an instance, before anything runs.
 std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, PluginRegistry& registry) {
   std::vector<ResolvedConfig> out;
   for (const PlannerConfig& c : def.planners) {
-    ResolvedConfig r{registry.get(c.planner_id), c.params, {}};
-    PlannerInstance probe(r.type, toPluginRobot(RobotDef{}, 0.2));
-    for (const auto& [k, v] : c.params) probe.setParam(k, v);
+    ParamList params = presetParams(def.setup.preset, c.planner_id);
+    params.insert(params.end(), c.params.begin(), c.params.end());
+    ResolvedConfig r{registry.get(c.planner_id), std::move(params), {}};
+    PlannerInstance probe(r.type, toPluginRobot(EpisodeDef{}));
+    for (const auto& [k, v] : r.params) probe.setParam(k, v);
     r.full = probe.paramValues();
     out.push_back(std::move(r));
   }
@@ -55,17 +58,18 @@ std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, PluginRegistry&
 
 std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedConfig>& configs) {
   std::vector<Job> jobs;
+  const std::string setup_id = def.setup.id();
   for (const auto& file : def.scenarios) {
     const Scenario s = loadScenario(file);
     for (std::size_t c = 0; c < configs.size(); ++c)
       for (std::size_t t = 0; t < s.tests.size(); ++t)
         for (std::uint64_t seed : def.seeds)
-          jobs.push_back(
-              {c,
-               file,
-               std::string(toString(s.family)),
-               t,
-               {configs[c].type->id(), configId(configs[c].full), s.name, s.tests[t].name, seed}});
+          jobs.push_back({c,
+                          file,
+                          std::string(toString(s.family)),
+                          t,
+                          {configs[c].type->id(), configId(configs[c].full), setup_id, s.name,
+                           s.tests[t].name, seed}});
   }
   std::sort(jobs.begin(), jobs.end(),
             [](const Job& a, const Job& b) { return a.key.text() < b.key.text(); });
@@ -79,6 +83,8 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   r.suite = def.name;
   r.planner_version = config.type->version();
   r.params = config.full;
+  r.preset = def.setup.preset.name;
+  r.setup_json = def.setup.canonicalJson();
   r.scenario_file = job.scenario_file.string();
   r.family = job.family;
   r.started = timestampNow();
@@ -88,10 +94,9 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
 EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
   EpisodeRecord r = jobRecord(def, config, job);
   const Scenario s = loadScenario(job.scenario_file);
-  EpisodeDef ed = episodeFromScenario(s, job.test);
+  EpisodeDef ed = episodeFromScenario(s, job.test, def.setup);
   ed.seed = job.key.seed;
-  ed.track_pedestrians = def.track_pedestrians;
-  PlannerInstance planner(config.type, toPluginRobot(ed.robot, ed.control_period));
+  PlannerInstance planner(config.type, toPluginRobot(ed));
   for (const auto& [k, v] : config.params) planner.setParam(k, v);
   r.result = runEpisode(ed, planner);
   r.max_speed = ed.robot.v_max;

@@ -111,20 +111,6 @@ Pedestrian pedestrianOf(const YamlFields& f, const YAML::Node& node, std::size_t
   return p;
 }
 
-RobotOverrides robotOf(const YamlFields& f, const YAML::Node& node) {
-  f.requireMap(node, "robot");
-  f.allowOnly(node, "robot", "radius,max_vx,min_vx,max_omega,acc_vx,acc_omega");
-  RobotOverrides r;
-  r.radius = f.optionalNumber(node, "radius", "robot");
-  r.max_vx = f.optionalNumber(node, "max_vx", "robot");
-  r.min_vx = f.optionalNumber(node, "min_vx", "robot");
-  r.max_omega = f.optionalNumber(node, "max_omega", "robot");
-  r.acc_vx = f.optionalNumber(node, "acc_vx", "robot");
-  r.acc_omega = f.optionalNumber(node, "acc_omega", "robot");
-  if (r.radius && !(*r.radius > 0.0)) f.fail(node["radius"], "robot.radius", "a positive number");
-  return r;
-}
-
 LaserOverrides laserOf(const YamlFields& f, const YAML::Node& node) {
   f.requireMap(node, "laser");
   f.allowOnly(node, "laser", "beams,fov,range_min,range_max");
@@ -226,15 +212,7 @@ std::string_view toString(ScenarioFamily family) {
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw Error(file.string() + ": cannot read the scenario file");
-  } catch (const YAML::ParserException& e) {
-    throw Error(file.string() + ":" + std::to_string(e.mark.line + 1) +
-                ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = YamlFields::load(file, "scenario file");
   const YamlFields f(file);
   f.requireMap(root, "(top level)");
   f.allowOnly(root, "",
@@ -254,7 +232,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < peds.size(); ++i)
       s.pedestrians.push_back(pedestrianOf(f, peds[i], i));
   }
-  if (root["robot"]) s.robot = robotOf(f, root["robot"]);
+  if (root["robot"]) s.robot = f.robot(root["robot"], "robot");
   if (root["laser"]) s.laser = laserOf(f, root["laser"]);
   if (root["time_limit"]) s.time_limit = f.positive(root["time_limit"], "time_limit");
   s.truth = loadTruth(s.sources);

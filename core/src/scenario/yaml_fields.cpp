@@ -7,6 +7,31 @@
 
 namespace mrpb::scenario {
 
+YAML::Node YamlFields::load(const std::filesystem::path& file, const std::string& what) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw Error(file.string() + ": cannot read the " + what);
+  } catch (const YAML::ParserException& e) {
+    throw Error(file.string() + ":" + std::to_string(e.mark.line + 1) +
+                ": not valid YAML: " + e.msg);
+  }
+}
+
+RobotOverrides YamlFields::robot(const YAML::Node& node, const std::string& field) const {
+  requireMap(node, field);
+  allowOnly(node, field, "radius,max_vx,min_vx,max_omega,acc_vx,acc_omega");
+  RobotOverrides r;
+  r.radius = optionalNumber(node, "radius", field);
+  r.max_vx = optionalNumber(node, "max_vx", field);
+  r.min_vx = optionalNumber(node, "min_vx", field);
+  r.max_omega = optionalNumber(node, "max_omega", field);
+  r.acc_vx = optionalNumber(node, "acc_vx", field);
+  r.acc_omega = optionalNumber(node, "acc_omega", field);
+  if (r.radius && !(*r.radius > 0.0)) fail(node["radius"], field + ".radius", "a positive number");
+  return r;
+}
+
 void YamlFields::fail(const YAML::Node& node, const std::string& field,
                       const std::string& expected) const {
   std::ostringstream msg;

@@ -8,11 +8,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "mrpb/scenario.hpp"
+
 namespace mrpb::scenario {
 
 class YamlFields {
  public:
   explicit YamlFields(std::filesystem::path file) : file_(std::move(file)) {}
+
+  // The file's YAML; throws mrpb::Error "<file>: cannot read the <what>" or
+  // "<file>:<line>: not valid YAML: ...".
+  static YAML::Node load(const std::filesystem::path& file, const std::string& what);
 
   // Throws mrpb::Error "<file>:<line>: <field>: expected <what>" (line from node, else from
   // the nearest parent that has one).
@@ -39,6 +45,8 @@ class YamlFields {
 
   std::optional<double> optionalNumber(const YAML::Node& map, const std::string& key,
                                        const std::string& field) const;
+  // A robot block {radius, max_vx, min_vx, max_omega, acc_vx, acc_omega}, each optional.
+  RobotOverrides robot(const YAML::Node& node, const std::string& field) const;
   const std::filesystem::path& file() const { return file_; }
 
  private:

@@ -23,8 +23,7 @@ const std::filesystem::path kPlugins = MRPB_PLUGIN_BUILD_DIR;
 mrpb::EpisodeResult run(const mrpb::EpisodeDef& def, const std::string& planner) {
   mrpb::PluginRegistry registry;
   registry.loadDirectories({kPlugins});
-  mrpb::PlannerInstance p(registry.get(planner),
-                          mrpb::toPluginRobot(def.robot, def.control_period));
+  mrpb::PlannerInstance p(registry.get(planner), mrpb::toPluginRobot(def));
   return mrpb::runEpisode(def, p);
 }
 

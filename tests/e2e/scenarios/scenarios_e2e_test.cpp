@@ -73,7 +73,7 @@ class ScenarioEpisodes : public ::testing::Test {
   }
   static EpisodeResult run(const EpisodeDef& def, const std::string& planner,
                            const ParamList& params = {}, const EpisodeHooks& hooks = {}) {
-    PlannerInstance p(registry_.get(planner), toPluginRobot(def.robot, def.control_period));
+    PlannerInstance p(registry_.get(planner), toPluginRobot(def));
     for (const auto& [k, v] : params) p.setParam(k, v);
     return runEpisode(def, p, hooks);
   }

@@ -55,8 +55,7 @@ TEST_P(TebOnMrpb, ReachesTheGoalWithoutCollisionInPlausibleTime) {
 
   mrpb::PluginRegistry registry;
   registry.loadDirectories({MRPB_PLUGIN_BUILD_DIR});
-  mrpb::PlannerInstance planner(registry.get(c.planner),
-                                mrpb::toPluginRobot(def.robot, def.control_period));
+  mrpb::PlannerInstance planner(registry.get(c.planner), mrpb::toPluginRobot(def));
   const mrpb::EpisodeResult r = mrpb::runEpisode(def, planner);
 
   ASSERT_EQ(r.outcome, mrpb::Outcome::kSuccess) << r.detail;

@@ -31,7 +31,7 @@ mrpb::EpisodeRecord record(const std::string& planner,
                            const std::string& scenario, const std::string& test, std::uint64_t seed,
                            mrpb::Outcome outcome, std::vector<mrpb::LogRow> log, Paper m) {
   mrpb::EpisodeRecord r;
-  r.key = {planner, mrpb::configId(params), scenario, test, seed};
+  r.key = {planner, mrpb::configId(params), "setup0", scenario, test, seed};
   r.suite = "unit";
   r.planner_version = "1.0";
   r.params = params;

@@ -13,7 +13,7 @@ namespace {
 
 mrpb::EpisodeRecord record(const std::string& test, double t_end) {
   mrpb::EpisodeRecord r;
-  r.key = {"dwa", mrpb::configId({{"a", "1"}}), "corridor", test, 7};
+  r.key = {"dwa", mrpb::configId({{"a", "1"}}), "setup0", "corridor", test, 7};
   r.suite = "unit";
   r.planner_version = "1.0";
   r.params = {{"a", "1"}};

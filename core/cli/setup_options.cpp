@@ -1,0 +1,71 @@
+#include "setup_options.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "mrpb/error.hpp"
+#include "runner_options.hpp"
+
+namespace mrpb::cli {
+
+namespace {
+
+// --noise default: a Hokuyo-class laser (1 cm), AMCL-class localisation (2 cm, 0.01 rad) and
+// wheel odometry of a few percent at MRPB's speeds.
+constexpr NoiseDef kDefaultNoise{
+    .laser_range = 0.01, .pose_xy = 0.02, .pose_yaw = 0.01, .velocity = 0.02, .omega = 0.02};
+
+}  // namespace
+
+void addSetupOptions(CLI::App& cmd, SetupOptions& o) {
+  cmd.add_option("--preset", o.preset,
+                 "Setup: paper (the MRPB paper's), mrpb-files (MRPB's parameter files), none, "
+                 "or a preset FILE (docs/presets.md)")
+      ->capture_default_str();
+  cmd.add_option("--supervision", o.supervision,
+                 "move_base's patience and recovery behaviours: on or off (default: the "
+                 "preset's)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd.add_option("--noise", o.noise,
+                 "Seeded sensor noise: default, or laser=,pose=,yaw=,v=,omega= sigmas");
+  cmd.add_flag("--track-pedestrians", o.track_pedestrians,
+               "Give planners the pedestrians as moving obstacles");
+}
+
+NoiseDef parseNoise(const std::string& text) {
+  if (text.empty()) return {};
+  if (text == "default") return kDefaultNoise;
+  NoiseDef n;
+  for (const std::string& item : splitList(text)) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    double value = -1.0;
+    if (eq != std::string::npos) {
+      const char* end = item.data() + item.size();
+      const auto r = std::from_chars(item.data() + eq + 1, end, value);
+      if (r.ec != std::errc() || r.ptr != end) value = -1.0;
+    }
+    double* field = key == "laser"   ? &n.laser_range
+                    : key == "pose"  ? &n.pose_xy
+                    : key == "yaw"   ? &n.pose_yaw
+                    : key == "v"     ? &n.velocity
+                    : key == "omega" ? &n.omega
+                                     : nullptr;
+    if (field == nullptr || !(value >= 0.0) || !std::isfinite(value))
+      throw Error("--noise '" + text + "': '" + item +
+                  "': expected default, or laser=, pose=, yaw=, v=, omega= with a sigma >= 0");
+    *field = value;
+  }
+  return n;
+}
+
+EpisodeSetup resolveSetup(const SetupOptions& o) {
+  EpisodeSetup s;
+  s.preset = loadPreset(o.preset);
+  if (!o.supervision.empty()) s.supervision = o.supervision == "on";
+  s.noise = parseNoise(o.noise);
+  s.track_pedestrians = o.track_pedestrians;
+  return s;
+}
+
+}  // namespace mrpb::cli
