@@ -13,6 +13,7 @@ void addReportCommand(CLI::App& app);
 void addSuiteCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
 void addScenariosCommand(CLI::App& app);
+void addPresetsCommand(CLI::App& app);
 void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
                "mrpb"};
   app.require_subcommand(1);
   mrpb::cli::addScenariosCommand(app);
+  mrpb::cli::addPresetsCommand(app);
   mrpb::cli::addImportMrpbCommand(app);
   mrpb::cli::addGenerateCommand(app);
   mrpb::cli::addPluginsCommand(app);

@@ -169,7 +169,10 @@ std::string Preset::canonicalJson() const {
   } else {
     j["supervision"] = nullptr;
   }
-  j["planners"] = planner_params;
+  nlohmann::json planners = nlohmann::json::object();
+  for (const auto& [id, params] : planner_params)
+    for (const auto& [k, v] : params) planners[id][k] = v;
+  j["planners"] = planners;
   return j.dump();  // nlohmann orders object keys; numbers print exactly
 }
 
