@@ -125,7 +125,11 @@ std::vector<std::string> builtinPresetNames() {
 
 Preset loadPreset(std::string_view name_or_file) {
   const std::string spec(name_or_file);
-  if (spec == "none") return Preset{.name = "none", .description = "no preset: mrpb's defaults"};
+  if (spec == "none") {
+    Preset none;
+    none.description = "no preset: mrpb's defaults";
+    return none;
+  }
   if (spec.find('/') != std::string::npos || spec.ends_with(".yaml")) {
     if (!fs::exists(spec)) throw Error("--preset " + spec + ": no such preset file");
     return readPresetFile(spec);

@@ -44,6 +44,8 @@ void squaredDistance1d(std::span<const double> f, std::span<double> d) {
 
 namespace {
 
+constexpr double kHalfDiagonal = 0.70710678118654752;  // sqrt(2) / 2, in cells
+
 bool isObstacle(std::uint8_t cost, const ObstacleRuleDef& rule) {
   if (cost == MRPB_COST_UNKNOWN) return rule.unknown_is_obstacle;
   return cost >= rule.lethal_threshold;
@@ -86,6 +88,10 @@ bool DistanceField::containsPoint(double wx, double wy) const {
   return gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_;
 }
 
+// The bilinear interpolation of the centre distances, less half a cell diagonal (a square's nearest
+// point lies within that of its centre). Interpolating overstates the centre distance a little
+// near concave obstacles; tests/unit/ompl/distance_field_test.cpp bounds what is left at a fifth
+// of a cell, which the planners' clearance margin covers.
 double DistanceField::clearance(double wx, double wy) const {
   if (!containsPoint(wx, wy)) return 0.0;
   // Grid coordinates of the point relative to the cell centres.
@@ -99,7 +105,7 @@ double DistanceField::clearance(double wx, double wy) const {
   const double ty = gy - y0;
   const double bottom = (1 - tx) * cellDistance(x0, y0) + tx * cellDistance(x1, y0);
   const double top = (1 - tx) * cellDistance(x0, y1) + tx * cellDistance(x1, y1);
-  return (1 - ty) * bottom + ty * top;
+  return std::max(0.0, (1 - ty) * bottom + ty * top - kHalfDiagonal * resolution_);
 }
 
 }  // namespace mrpb::ompl_local

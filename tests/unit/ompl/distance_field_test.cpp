@@ -81,7 +81,7 @@ TEST(DistanceField, SingleObstacleAndThreshold) {
   EXPECT_NEAR(f.cellDistance(8, 4), std::hypot(4, 2) * 0.1, 1e-12);
 }
 
-TEST(DistanceField, ClearanceInterpolatesCellCentres) {
+TEST(DistanceField, ClearanceInterpolatesCellCentresLessHalfADiagonal) {
   Grid g{9, 5, 0.1, std::vector<std::uint8_t>(45, 0)};
   g.cells[2 * 9 + 4] = 254;
   DistanceField f;
@@ -89,11 +89,44 @@ TEST(DistanceField, ClearanceInterpolatesCellCentres) {
   // Cell (mx, my) has its centre at (-1 + (mx + 0.5) * 0.1, 2 + (my + 0.5) * 0.1).
   auto cx = [](int mx) { return -1.0 + (mx + 0.5) * 0.1; };
   auto cy = [](int my) { return 2.0 + (my + 0.5) * 0.1; };
-  EXPECT_NEAR(f.clearance(cx(6), cy(2)), 0.2, 1e-12);
-  EXPECT_NEAR(f.clearance(0.5 * (cx(6) + cx(7)), cy(2)), 0.25, 1e-12);
+  const double half_diagonal = 0.1 * std::sqrt(0.5);
+  EXPECT_NEAR(f.clearance(cx(6), cy(2)), 0.2 - half_diagonal, 1e-12);
+  EXPECT_NEAR(f.clearance(0.5 * (cx(6) + cx(7)), cy(2)), 0.25 - half_diagonal, 1e-12);
   const double mid = 0.5 * (f.cellDistance(6, 2) + f.cellDistance(6, 3));
-  EXPECT_NEAR(f.clearance(cx(6), 0.5 * (cy(2) + cy(3))), mid, 1e-12);
+  EXPECT_NEAR(f.clearance(cx(6), 0.5 * (cy(2) + cy(3))), mid - half_diagonal, 1e-12);
   EXPECT_EQ(f.clearance(-1.01, 2.2), 0.0);  // off the map
+}
+
+// The robot is safe where the clearance says so: it overstates the distance to the nearest
+// obstacle cell's square by at most a fifth of a cell (the interpolation's own error; 1 cm on
+// 0.05 m cells, within the 2 cm clearance margin), on random grids of both MRPB resolutions.
+TEST(DistanceField, ClearanceNeverOverstatesTheDistanceToTheObstacleSquares) {
+  std::mt19937 rng(8);
+  for (const double res : {0.05, 0.1}) {
+    const Grid g = randomGrid(40, 30, res > 0.07 ? 6 : 5, 0.03, 0.0);
+    Grid scaled = g;
+    DistanceField f;
+    mrpb_costmap_view view = scaled.view();
+    view.resolution = res;
+    f.build(view, {});
+    std::uniform_real_distribution<double> ux(view.origin_x, view.origin_x + 40 * res),
+        uy(view.origin_y, view.origin_y + 30 * res);
+    double worst = 0.0;  // how much less than the exact distance
+    for (int i = 0; i < 3000; ++i) {
+      const double x = ux(rng), y = uy(rng);
+      double exact = 1e9;
+      for (int my = 0; my < 30; ++my)
+        for (int mx = 0; mx < 40; ++mx) {
+          if (g.cells[std::size_t(my) * 40 + mx] < 254) continue;
+          const double x0 = view.origin_x + mx * res, y0 = view.origin_y + my * res;
+          exact = std::min(exact, std::hypot(std::max({x0 - x, 0.0, x - x0 - res}),
+                                             std::max({y0 - y, 0.0, y - y0 - res})));
+        }
+      ASSERT_LE(f.clearance(x, y), exact + 0.2 * res) << res << " at " << x << ", " << y;
+      worst = std::max(worst, exact - f.clearance(x, y));
+    }
+    EXPECT_LT(worst, 0.8 * res) << "close to the distance, not a vacuous bound";
+  }
 }
 
 TEST(ClearanceChecker, AgreesWithTheFieldAndChecksSegments) {

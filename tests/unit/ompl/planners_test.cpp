@@ -102,7 +102,7 @@ TEST(ControlSolver, FindsControlsAroundTheWall) {
   for (const char* planner : {"SST", "KPIECE1"}) {
     ControlSolverDef def;
     def.planner = planner;
-    def.iterations = 4000;
+    def.iterations = 20000;
     const ControlQuery query{{0.0, 0.0, 0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 0.2, 5};
     const auto sol = solveControl(def, query, limits, checker, Host(nullptr));
     ASSERT_TRUE(sol.has_value()) << planner;

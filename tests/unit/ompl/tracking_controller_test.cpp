@@ -68,16 +68,17 @@ TEST(TrackingController, ReachesTheGoalAndAlignsItsHeading) {
   EXPECT_NEAR(measured.vx, 0.0, 1e-9);
 }
 
-// A block fills the inside of the L's corner, its own corner 0.22 m from both legs of the path
-// (so the path keeps the checker's 0.19 m). Pursuing a lookahead point beyond the corner cuts
-// it; the pursuit arc check keeps the robot on valid ground all the way.
+// A block fills the inside of the L's corner, its own corner 0.25 m from both legs of the path
+// (so the path keeps the checker's 0.19 m, clearance being measured to the cells' squares).
+// Pursuing a lookahead point beyond the corner cuts it; the pursuit arc check keeps the robot on
+// valid ground all the way.
 TEST(TrackingController, DoesNotCutACornerIntoAnObstacle) {
   constexpr int kCells = 100;
   std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
   for (int my = 0; my < kCells; ++my) {
     for (int mx = 0; mx < kCells; ++mx) {
       const double x = -0.5 + (mx + 0.5) * 0.05, y = -2.0 + (my + 0.5) * 0.05;
-      if (x >= 1.0 && x <= 1.78 && y >= 0.22 && y <= 2.5) costs[my * kCells + mx] = 254;
+      if (x >= 1.0 && x <= 1.75 && y >= 0.25 && y <= 2.5) costs[my * kCells + mx] = 254;
     }
   }
   DistanceField field;

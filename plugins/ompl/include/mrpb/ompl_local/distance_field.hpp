@@ -39,7 +39,10 @@ class DistanceField {
   double cellDistance(int mx, int my) const {
     return distance_[static_cast<std::size_t>(my) * width_ + mx];
   }
-  // Bilinear interpolation of the cell-centre distances at a world point, m; 0 off the map.
+  // The distance from a world point to the nearest obstacle cell's square, m (0 off the map),
+  // from the centre distances: interpolated, less half a cell diagonal, so that it overstates the
+  // true distance by at most a fifth of a cell. The centre distance alone overstated it by up to
+  // half a diagonal, 7 cm on 0.1 m cells, which let the robot touch walls.
   double clearance(double wx, double wy) const;
 
  private:

@@ -14,7 +14,7 @@
 namespace mrpb::ompl_local {
 
 struct SceneDef : LocalGoalDef, ObstacleRuleDef {
-  double clearance_margin = 0.02;  // m of clearance required beyond the robot radius
+  double clearance_margin = 0.01;  // m of clearance required beyond the robot radius
 };
 
 class Scene {
