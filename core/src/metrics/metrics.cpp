@@ -8,6 +8,7 @@
 
 #include "mrpb/error.hpp"
 #include "mrpb/geometry.hpp"
+#include "mrpb/statistics.hpp"
 
 namespace mrpb {
 namespace {
@@ -102,13 +103,9 @@ double angleOverLength(std::span<const LogRow> rows, double length) {
   return turned > 0.0 ? kInf : 0.0;
 }
 
-// Linear interpolation between order statistics (numpy's default, Hyndman-Fan type 7).
+// Type 7, as numpy; an empty log has percentiles 0 (docs/metrics.md, short logs).
 double percentile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return 0.0;
-  const double h = p * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+  return sorted.empty() ? 0.0 : quantileSorted(sorted, p);
 }
 
 void computeTimes(std::span<const LogRow> rows, const MetricsDef& def, Metrics& m) {

@@ -1,0 +1,1 @@
+mrpb_add_test(mrpb_analysis_tests SOURCES statistics_test.cpp)
