@@ -1,0 +1,113 @@
+// Reads a results database for the analysis: metric_info and one row per episode.
+#include <sqlite3.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "mrpb/analysis.hpp"
+#include "mrpb/error.hpp"
+
+namespace mrpb {
+
+namespace {
+
+using Db = std::unique_ptr<sqlite3, decltype(&sqlite3_close)>;
+using Query = std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)>;
+
+Db openReadOnly(const std::filesystem::path& file) {
+  sqlite3* h = nullptr;
+  const int rc = sqlite3_open_v2(file.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
+  Db db(h, &sqlite3_close);
+  if (rc != SQLITE_OK) throw Error(file.string() + ": cannot open results database");
+  return db;
+}
+
+Query prepare(sqlite3* db, const std::string& sql, const std::filesystem::path& file) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
+    throw Error(file.string() + ": not an mrpb results database (" + sqlite3_errmsg(db) + ")");
+  return Query(s, &sqlite3_finalize);
+}
+
+std::string text(sqlite3_stmt* s, int column) {
+  const auto* t = sqlite3_column_text(s, column);
+  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
+}
+
+bool hasColumn(sqlite3* db, const char* table, const char* column,
+               const std::filesystem::path& file) {
+  Query q = prepare(db, std::string("SELECT name FROM pragma_table_info('") + table + "')", file);
+  while (sqlite3_step(q.get()) == SQLITE_ROW)
+    if (text(q.get(), 0) == column) return true;
+  return false;
+}
+
+// One `Row` per result row of `sql`, filled by fill(statement, row).
+template <class Row, class Fill>
+std::vector<Row> readRows(sqlite3* db, const std::string& sql, const std::filesystem::path& file,
+                          Fill fill) {
+  Query q = prepare(db, sql, file);
+  std::vector<Row> out;
+  while (sqlite3_step(q.get()) == SQLITE_ROW) fill(q.get(), out.emplace_back());
+  return out;
+}
+
+std::vector<MetricSpec> readMetricInfo(sqlite3* db, const std::filesystem::path& file) {
+  const char* sql =
+      "SELECT name, unit, metric_group, description, paper, better FROM metric_info"
+      " ORDER BY position";
+  return readRows<MetricSpec>(db, sql, file, [](sqlite3_stmt* s, MetricSpec& m) {
+    m.name = text(s, 0), m.unit = text(s, 1), m.group = text(s, 2), m.description = text(s, 3);
+    m.paper = sqlite3_column_int(s, 4) != 0;
+    m.better = text(s, 5) == "higher" ? Better::kHigher : Better::kLower;
+  });
+}
+
+std::map<std::string, double> parseMetrics(const std::string& json) {
+  std::map<std::string, double> out;
+  const auto parsed = nlohmann::json::parse(json);  // named: items() does not keep it alive
+  for (const auto& [name, value] : parsed.items())
+    out[name] = value.is_number() ? value.get<double>() : kNotANumber;
+  return out;
+}
+
+std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& file) {
+  // Databases written before the preset column hold one preset, "".
+  const char* preset = hasColumn(db, "episodes", "preset", file) ? "preset" : "''";
+  const std::string sql = std::string("SELECT id, planner_id, config_id, ") + preset +
+                          ", scenario, test, family, outcome, seed, metrics_json FROM episodes"
+                          " ORDER BY id";
+  return readRows<EpisodeRow>(db, sql, file, [](sqlite3_stmt* s, EpisodeRow& e) {
+    e.id = sqlite3_column_int64(s, 0);
+    std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.scenario,
+                            &e.test,       &e.family,    &e.outcome};
+    for (int i = 0; i < 7; ++i) *texts[i] = text(s, i + 1);
+    e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 8));
+    e.metrics = parseMetrics(text(s, 9));
+  });
+}
+
+}  // namespace
+
+MetricSpec::MetricSpec(const MetricInfo& m)
+    : name(m.name),
+      unit(m.unit),
+      group(m.group),
+      description(m.description),
+      paper(m.paper),
+      better(m.better) {}
+
+double EpisodeRow::metric(const std::string& name) const {
+  const auto it = metrics.find(name);
+  return it != metrics.end() ? it->second : kNotANumber;
+}
+
+Results readResults(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such results database");
+  Db db = openReadOnly(file);
+  Results r{readMetricInfo(db.get(), file), readEpisodes(db.get(), file)};
+  assignLabels(r.episodes);
+  return r;
+}
+
+}  // namespace mrpb

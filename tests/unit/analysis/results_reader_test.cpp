@@ -1,0 +1,133 @@
+// Reading a results database written by ResultsDb: metric_info, episodes, presets, nulls, and
+// analysis.json.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "mrpb/analysis.hpp"
+#include "mrpb/error.hpp"
+#include "mrpb/machine_info.hpp"
+#include "mrpb/results_db.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+mrpb::EpisodeRecord record(const std::string& planner, const std::string& test,
+                           mrpb::Outcome outcome) {
+  mrpb::EpisodeRecord r;
+  r.key = {planner, mrpb::configId({{"p", planner}}), "corridor", test, 1};
+  r.suite = "unit";
+  r.planner_version = "1";
+  r.family = "static";
+  r.started = r.finished = "2026-01-01T00:00:00+0000";
+  r.result.outcome = outcome;
+  for (int i = 0; i <= 10; ++i)
+    r.result.log.push_back({0.5 * i, 0.1 * i, 0.0, 0.0, 0.2, 0.0, 0.5, 0.001});
+  r.result.metrics = mrpb::computeMetrics(r.result.log, {}, outcome == mrpb::Outcome::kSuccess);
+  return r;
+}
+
+fs::path twoPlannerDb(const fs::path& dir) {
+  const fs::path file = dir / "r.db";
+  mrpb::ResultsDb db(file);
+  db.insert(record("dwa", "test1", mrpb::Outcome::kSuccess), mrpb::currentMachine());
+  db.insert(record("teb", "test1", mrpb::Outcome::kSuccess), mrpb::currentMachine());
+  db.insert(record("teb", "test2", mrpb::Outcome::kCollision), mrpb::currentMachine());
+  return file;
+}
+
+void exec(const fs::path& file, const std::string& sql) {
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &h), SQLITE_OK);
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << err;
+  sqlite3_free(err);
+  sqlite3_close(h);
+}
+
+TEST(ReadResults, ReadsTheRegistryAndEveryEpisode) {
+  const auto dir = mrpb::testing::freshDir("analysis");
+  const mrpb::Results r = mrpb::readResults(twoPlannerDb(dir));
+  const auto registry = mrpb::metricRegistry();
+  ASSERT_EQ(r.metrics.size(), registry.size());
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    EXPECT_EQ(r.metrics[i].name, registry[i].name);
+    EXPECT_EQ(r.metrics[i].unit, registry[i].unit);
+    EXPECT_EQ(r.metrics[i].better, registry[i].better);
+    EXPECT_EQ(r.metrics[i].paper, registry[i].paper);
+  }
+  ASSERT_EQ(r.episodes.size(), 3u);
+  const mrpb::EpisodeRow& e = r.episodes[0];
+  EXPECT_EQ(e.label, "dwa");
+  EXPECT_EQ(e.preset, "");
+  EXPECT_EQ(e.scenario, "corridor");
+  EXPECT_EQ(e.test, "test1");
+  EXPECT_EQ(e.family, "static");
+  EXPECT_EQ(e.seed, 1u);
+  EXPECT_TRUE(e.succeeded());
+  EXPECT_DOUBLE_EQ(e.metric("T"), 5.0);
+  EXPECT_DOUBLE_EQ(e.metric("C"), 1.0);      // ms, as metric_info says
+  EXPECT_TRUE(std::isnan(e.metric("spl")));  // no shortest path: stored as null
+  EXPECT_TRUE(std::isnan(e.metric("no_such_metric")));
+  EXPECT_EQ(r.episodes[2].outcome, "collision");
+}
+
+TEST(ReadResults, LabelsByPresetWhereTheDatabaseHoldsSeveral) {
+  const auto dir = mrpb::testing::freshDir("analysis");
+  const fs::path file = twoPlannerDb(dir);
+  // Databases from before the preset column have none; add it where it is missing.
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &h), SQLITE_OK);
+  const bool column =
+      sqlite3_table_column_metadata(h, nullptr, "episodes", "preset", nullptr, nullptr, nullptr,
+                                    nullptr, nullptr) == SQLITE_OK;
+  sqlite3_close(h);
+  if (!column) exec(file, "ALTER TABLE episodes ADD COLUMN preset TEXT NOT NULL DEFAULT ''");
+  exec(file,
+       "UPDATE episodes SET preset = CASE planner_id WHEN 'dwa' THEN 'paper' ELSE 'none' END");
+  const auto labels = mrpb::labelsOf(mrpb::readResults(file).episodes);
+  EXPECT_EQ(labels, (std::vector<std::string>{"dwa[paper]", "teb[none]"}));
+}
+
+TEST(ReadResults, RefusesWhatIsNotAResultsDatabase) {
+  const auto dir = mrpb::testing::freshDir("analysis");
+  EXPECT_THROW(mrpb::readResults(dir / "missing.db"), mrpb::Error);
+  exec(dir / "other.db", "CREATE TABLE t (x)");
+  EXPECT_THROW(mrpb::readResults(dir / "other.db"), mrpb::Error);
+}
+
+TEST(AnalysisJson, HoldsRegistryLabelsFamiliesAndEveryOrderedPair) {
+  const auto dir = mrpb::testing::freshDir("analysis");
+  const fs::path db = twoPlannerDb(dir);
+  mrpb::writeAnalysisJson(db, dir / "out" / "analysis.json");
+  std::ifstream in(dir / "out" / "analysis.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("format"), 1);
+  EXPECT_EQ(j.at("definitions").at("bootstrap").at("seed"), mrpb::kReportSeed);
+  EXPECT_EQ(j.at("metrics").size(), mrpb::metricRegistry().size());
+  EXPECT_EQ(j.at("metrics")[0].at("name"), "d_o");
+  EXPECT_EQ(j.at("metrics")[0].at("better"), "higher");
+  ASSERT_EQ(j.at("labels").size(), 2u);
+  EXPECT_EQ(j.at("labels")[1].at("label"), "teb");
+  EXPECT_EQ(j.at("labels")[1].at("episodes"), 2);
+  EXPECT_EQ(j.at("episode_labels").size(), 3u);
+  ASSERT_EQ(j.at("families").size(), 2u);  // static, all
+  const auto& teb = j.at("families")[0].at("labels")[1];
+  EXPECT_EQ(teb.at("successes"), 1);
+  EXPECT_DOUBLE_EQ(teb.at("success_rate").get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(teb.at("metrics").at("T").at("median").get<double>(), 5.0);
+  EXPECT_TRUE(teb.at("metrics").at("spl").at("median").is_null());
+  ASSERT_EQ(j.at("paired").size(), 2u);
+  const auto& p = j.at("paired")[0];
+  EXPECT_EQ(p.at("a"), "dwa");
+  EXPECT_EQ(p.at("common"), 1);
+  EXPECT_EQ(p.at("metrics").at("T").at("ties"), 1);  // the same log: equal T
+  EXPECT_DOUBLE_EQ(p.at("metrics").at("T").at("median").get<double>(), 0.0);
+}
+
+}  // namespace
