@@ -1,59 +1,50 @@
 #!/usr/bin/env python3
-"""Turns an mrpb results database into the MRPB 1.0 paper's tables and plots.
+"""Renders an mrpb results database and its analysis as a report, read top down.
 
-Usage: report.py DB --out DIR [--maps MAPSDIR]
+Usage: report.py DB --out DIR [--analysis DIR/analysis.json] [--maps MAPSDIR] [--no-plots]
 
-Writes into DIR: tables/*.md and *.tex (paper tables II static, III partially unknown, IV
-dynamic; a summary table; an extras table), csv/episodes.csv and csv/calls.csv, plots/*.png
-(trajectories over the map per test, v and omega over time, metric box plots, compute-time
-distributions) and index.html, which shows it all without a server.
+`mrpb report` computes the statistics (analysis.json: labels, success rates with Wilson
+intervals, medians and quartiles, paired comparisons with bootstrap intervals) and exports each
+scenario's map into MAPSDIR, then calls this script, which computes no statistic: it lays out
+what analysis.json holds and what the database holds per episode. docs/report.md says how to
+read each part. Every metric's name, unit, direction and description come from the database's
+metric_info table; the only thing kept here is the paper's display precision.
 
-`mrpb report` calls this after exporting each scenario's ground-truth map into MAPSDIR as
-<scenario>.pgm + <scenario>.json (resolution, origin). Plots need matplotlib; tables do not.
-
-Paper tables: one row per (scenario, test) in natural test order (test2 before test10), each
-planner's lowest seed, "-" where the episode did not succeed, and in bold the best value of each
-metric in the row as shown (ties at the shown precision are all bold). C is shown in ms; the CSV
-keeps the database's C in s and adds C_ms. tests/e2e/report checks every cell against the database.
+Writes into DIR: index.html and report.md (the whole report), tables/*.md and *.tex (one file per
+table), csv/ (episodes, calls, per-episode metrics, family summaries, paired comparisons) and
+plots/*.png. Parts: 1 headline (success, paired comparisons, the paper's claims when the database
+has a claims table), 2 per-family summaries, 3 the paper's per-test tables (II-IV), 4 plots.
 """
 import argparse
 import csv
-import html
 import json
-import math
 import os
 import re
 import sqlite3
 import sys
 
-PAPER = [  # (column, header, unit, best, digits in the paper tables)
-    ("d_o", "d_o", "m", max, 3),
-    ("p_o", "p_o", "%", min, 2),
-    ("T", "T", "s", min, 2),
-    ("C_ms", "C", "ms", min, 2),  # the database keeps C in s
-    ("f_ps", "f_ps", "m^2", min, 3),
-    ("f_vs", "f_vs", "m/s^2", min, 3),
-    ("S", "S", "m", min, 2),
-]
-FAMILIES = [
-    ("static", "Table II: static scenarios"),
-    ("partially_unknown", "Table III: partially unknown scenarios"),
-    ("dynamic", "Table IV: dynamic scenarios"),
-]
-EXTRAS = ["f_as", "jerk", "angle_over_length", "mean_clearance", "C_p95", "C_max", "deadline_misses",
-          "path_length_ratio", "spl", "barn_score", "closest_person", "personal_space_time_045",
-          "personal_space_time_12", "min_ttc"]
+from report_tables import Details, Part, Table, bold, fmt, write_index, write_markdown, write_table_files
+
+PAPER_DIGITS = {"d_o": 3, "p_o": 2, "T": 2, "C": 2, "f_ps": 3, "f_vs": 3, "S": 2}  # as the paper prints them
+FAMILY_TITLES = {"static": "static scenarios", "partially_unknown": "partially unknown scenarios",
+                 "dynamic": "dynamic scenarios", "all": "all scenarios"}
+PAPER_TABLES = {"static": "Table II", "partially_unknown": "Table III", "dynamic": "Table IV"}
+# A table shows at most this many value columns (metrics x labels), so it fits a page.
+MAX_VALUE_COLUMNS = 8
 
 
 def load(db):
+    """The database, its episodes (metrics_json parsed into "metrics") in report order, and its
+    metric_info rows in registry order."""
     con = sqlite3.connect(db)
     con.row_factory = sqlite3.Row
+    metrics = [dict(r) for r in con.execute('SELECT name, unit, metric_group AS "group", paper, better, description'
+                                            " FROM metric_info ORDER BY position")]
     episodes = [dict(r) for r in con.execute("SELECT * FROM episodes")]
     for e in episodes:
         e["metrics"] = json.loads(e["metrics_json"])
-        e["C_ms"] = None if e["C"] is None else e["C"] * 1000.0  # reported in ms, as the paper
     episodes.sort(key=lambda e: (e["scenario"], natural_key(e["test"]), e["planner_id"], e["config_id"], e["seed"]))
-    return con, episodes
+    return con, episodes, metrics
 
 
 def natural_key(text):
@@ -61,98 +52,18 @@ def natural_key(text):
     return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", text)]
 
 
-def planner_label(e, multi_config):
-    return f'{e["planner_id"]}@{e["config_id"][:6]}' if multi_config.get(e["planner_id"]) else e["planner_id"]
+def digits(m):
+    return PAPER_DIGITS.get(m["name"], 3)
 
 
-def fmt(v, digits=3):
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return "-"
-    return f"{v:.{digits}f}"
+def heading(m):
+    return f'{m["name"]} ({m["unit"]})' if m["unit"] else m["name"]
 
 
-def family_rows(episodes, family, labels):
-    """Rows (scenario, test) -> {label: episode} for the family, lowest seed per cell, in
-    scenario and natural test order (episodes come sorted so)."""
-    rows = {}
-    for e in episodes:
-        if e["family"] != family:
-            continue
-        cell = rows.setdefault((e["scenario"], e["test"]), {})
-        cell.setdefault(labels[id(e)], e)
-    return rows
-
-
-def paper_cell(e, col, digits):
-    """The paper's cell: the value as shown, "-" where the planner did not reach the goal."""
-    if e is None or e["outcome"] != "success" or e[col] is None:
-        return "-"
-    return fmt(e[col], digits)
-
-
-def paper_table(rows, planners, bold):
-    """Header and body cells of one paper table; `bold` wraps the best value of each metric in a
-    row, compared as shown (values equal at the shown precision are all best)."""
-    header = ["scenario", "test"] + [f"{p} {h} ({u})" for p in planners for _, h, u, _, _ in PAPER]
-    body = []
-    for (scenario, test), cell in rows.items():
-        texts = {(p, col): paper_cell(cell.get(p), col, digits) for p in planners for col, _, _, _, digits in PAPER}
-        best = {}
-        for col, _, _, pick, _ in PAPER:
-            shown = [float(texts[p, col]) for p in planners if texts[p, col] != "-"]
-            best[col] = pick(shown) if shown else None
-        line = [scenario, test]
-        for p in planners:
-            for col, _, _, _, _ in PAPER:
-                text = texts[p, col]
-                line.append(bold(text) if len(planners) > 1 and text != "-" and float(text) == best[col] else text)
-        body.append(line)
-    return header, body
-
-
-def markdown(header, body):
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(r) + " |" for r in body]
-    return "\n".join(out) + "\n"
-
-
-def latex(header, body, caption):
-    esc = lambda s: s.replace("_", r"\_").replace("%", r"\%").replace("^2", r"$^2$")
-    out = [r"\begin{table}[t]", r"\centering", r"\caption{" + esc(caption) + "}",
-           r"\begin{tabular}{" + "l" * 2 + "r" * (len(header) - 2) + "}", r"\hline",
-           " & ".join(esc(h) for h in header) + r" \\", r"\hline"]
-    out += [" & ".join(esc(c) for c in r) + r" \\" for r in body]
-    out += [r"\hline", r"\end{tabular}", r"\end{table}"]
-    return "\n".join(out) + "\n"
-
-
-def summary_table(episodes, planners, labels):
-    header = ["planner", "episodes", "success %"] + [f"mean {h} ({u})" for _, h, u, _, _ in PAPER]
-    body = []
-    for p in planners:
-        eps = [e for e in episodes if labels[id(e)] == p]
-        ok = [e for e in eps if e["outcome"] == "success"]
-        line = [p, str(len(eps)), fmt(100.0 * len(ok) / len(eps) if eps else None, 1)]
-        for col, _, _, _, _ in PAPER:
-            vals = [e[col] for e in ok if e[col] is not None]
-            line.append(fmt(sum(vals) / len(vals) if vals else None))
-        body.append(line)
-    return header, body
-
-
-def outcome_table(episodes, planners, labels):
-    outcomes = sorted({e["outcome"] for e in episodes})
-    header = ["planner"] + outcomes
-    body = [[p] + [str(sum(1 for e in episodes if labels[id(e)] == p and e["outcome"] == o)) for o in outcomes]
-            for p in planners]
-    return header, body
-
-
-def extras_table(episodes, labels):
-    header = ["planner", "scenario", "test", "outcome"] + EXTRAS
-    body = [[labels[id(e)], e["scenario"], e["test"], e["outcome"]] + [fmt(e["metrics"].get(k)) for k in EXTRAS]
-            for e in episodes]
-    return header, body
+def legend(metrics):
+    """One sentence per metric: unit, direction and the registry's description (which says which
+    clearance a d_o is and where the BARN score clips)."""
+    return [f'{heading(m)}, {m["better"]} is better: {m["description"]}.' for m in metrics]
 
 
 def write_csv(path, header, rows):
@@ -162,184 +73,274 @@ def write_csv(path, header, rows):
         w.writerows(rows)
 
 
-def write_tables(out, episodes, planners, labels):
-    os.makedirs(os.path.join(out, "tables"), exist_ok=True)
-    sections = []
-    for family, caption in FAMILIES:
-        rows = family_rows(episodes, family, labels)
+def slug(text):
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text)
+
+
+def percent_interval(ci):
+    return "-" if ci[0] is None else f"[{100 * ci[0]:.1f}, {100 * ci[1]:.1f}]"
+
+
+# Part 1: the headline.
+
+def success_table(analysis):
+    """Per label over every episode: what it is, success with its Wilson interval, outcomes."""
+    summary = {s["label"]: s for s in analysis["families"][-1]["labels"]}
+    outcomes = sorted({o for s in summary.values() for o in s["outcomes"]})
+    header = ["label", "planner", "config", "preset", "episodes", "success %", "95 % Wilson (%)"] + outcomes
+    body = []
+    for lab in analysis["labels"]:
+        s = summary[lab["label"]]
+        body.append([lab["label"], lab["planner_id"], lab["config_id"], lab["preset"] or "-", str(s["episodes"]),
+                     fmt(100 * s["success_rate"], 1), percent_interval(s["success_ci"])] +
+                    [str(s["outcomes"].get(o, 0)) for o in outcomes])
+    return Table("success", "Success per label, all episodes", header, body,
+                 ["success % = successes / episodes; the interval is the 95 % Wilson score interval. "
+                  "Outcome columns count episodes."])
+
+
+def favours(p, m, s):
+    """The label a paired interval lies on the better side for, "" when it holds 0."""
+    lo, hi = s["ci"]
+    if lo is None or lo <= 0 <= hi:
+        return ""
+    a_better = (lo > 0) == (m["better"] == "higher")
+    return p["a"] if a_better else p["b"]
+
+
+def paired_rows(p, metrics):
+    rows = []
+    for m in metrics:
+        s = p["metrics"][m["name"]]
+        d = digits(m)
+        ci = "-" if s["ci"][0] is None else f'[{fmt(s["ci"][0], d)}, {fmt(s["ci"][1], d)}]'
+        rows.append([m["name"], m["unit"] or "-", m["better"], str(s["n"]), fmt(s["median"], d), ci,
+                     f'{s["wins"]}/{s["ties"]}/{s["losses"]}', favours(p, m, s)])
+    return rows
+
+
+def paired_tables(analysis):
+    """One table per pair of labels (each pair once, in label order), the paper's metrics shown
+    and the others behind a fold."""
+    metrics = analysis["metrics"]
+    paper = [m for m in metrics if m["paper"]]
+    others = [m for m in metrics if not m["paper"]]
+    items = []
+    for p in analysis["paired"]:
+        if p["a"] > p["b"]:
+            continue  # the reverse pair says the same with the sign flipped
+        a, b = p["a"], p["b"]
+        header = ["metric", "unit", "better", "n", f"median {a} - {b}", "95 % CI", f"W/T/L for {a}", "CI favours"]
+        name = f"paired_{slug(a)}_vs_{slug(b)}"
+        caption = f"{a} vs {b}: {p['common']} (scenario, test, seed) both succeeded in"
+        items.append(Table(name, caption, header, paired_rows(p, paper),
+                           [f"Paired on the episodes both succeeded in; n leaves out pairs where a value is not finite. "
+                            f"Median of the differences {a} - {b} with its 95 % percentile bootstrap interval; "
+                            f"W/T/L: episodes where {a} is better, tied (within 1e-9 relative), worse."]))
+        items.append(Details(f"{a} vs {b}: the other metrics",
+                             [Table(name + "_extras", f"{a} vs {b}: other metrics", header, paired_rows(p, others),
+                                    legend(others))]))
+    return items
+
+
+def claims_table(con):
+    """The database's claims table as it is, every column in order; None when it has none."""
+    if not con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'claims'").fetchone():
+        return None
+    cur = con.execute("SELECT * FROM claims")
+    header = [d[0] for d in cur.description]
+    body = [["-" if v is None else f"{v:.4g}" if isinstance(v, float) else str(v) for v in r] for r in cur]
+    return Table("claims", "Claims of the paper", header, body,
+                 ["The database's claims table, every column in its order (docs/results-database.md)."])
+
+
+def headline(analysis, con):
+    items = [success_table(analysis)] + paired_tables(analysis)
+    claims = claims_table(con)
+    return Part("Headline", "Success per label, then each pair of labels compared on the episodes both succeeded in.",
+                items + ([claims] if claims else []))
+
+
+# Part 2: per family.
+
+def spread_cell(s, successes, d):
+    """median [q1, q3], with n where some successes had no finite value."""
+    if s["median"] is None:
+        return "-"
+    n = "" if s["n"] == successes else f' n={s["n"]}'
+    return f'{fmt(s["median"], d)} [{fmt(s["q1"], d)}, {fmt(s["q3"], d)}]{n}'
+
+
+def family_tables(family, metrics):
+    name = f'family_{family["family"]}'
+    title = FAMILY_TITLES.get(family["family"], family["family"])
+    rows = family["labels"]
+    success = Table(name + "_success", f"{title}: success", ["label", "episodes", "successes", "success %",
+                                                            "95 % Wilson (%)"],
+                    [[s["label"], str(s["episodes"]), str(s["successes"]), fmt(100 * s["success_rate"], 1),
+                      percent_interval(s["success_ci"])] for s in rows])
+    tables = [success]
+    for group in dict.fromkeys(m["group"] for m in metrics):
+        ms = [m for m in metrics if m["group"] == group]
+        body = [[s["label"], str(s["successes"])] + [spread_cell(s["metrics"][m["name"]], s["successes"], digits(m))
+                                                     for m in ms] for s in rows]
+        if all(c == "-" for r in body for c in r[2:]):
+            continue  # e.g. pedestrians' metrics where there are none
+        tables.append(Table(f"{name}_{group}", f"{title}: {group}", ["label", "successes"] + [heading(m) for m in ms],
+                            body, ["Median [first quartile, third quartile] over the label's successful episodes "
+                                   "(n= where fewer had a finite value)."] + legend(ms)))
+    return tables
+
+
+def families(analysis):
+    items = []
+    for f in analysis["families"]:
+        items += family_tables(f, analysis["metrics"])
+    return Part("Per family", "Per family of scenarios and over all: success with its Wilson interval, and each "
+                              "metric's median and quartiles over the label's own successes (not paired).", items)
+
+
+# Part 3: the paper's per-test tables.
+
+def family_rows(episodes, family):
+    """(scenario, test) -> {label: episode} for the family, lowest seed per cell, in scenario and
+    natural test order (episodes come sorted so)."""
+    rows = {}
+    for e in episodes:
+        if e["family"] == family:
+            rows.setdefault((e["scenario"], e["test"]), {}).setdefault(e["label"], e)
+    return rows
+
+
+def paper_cell(e, m):
+    """The paper's cell: the value as shown, "-" where the planner did not reach the goal."""
+    if e is None or e["outcome"] != "success":
+        return "-"
+    return fmt(e["metrics"].get(m["name"]), digits(m))
+
+
+def best_shown(texts, m):
+    shown = [float(t) for t in texts if t != "-"]
+    if not shown:
+        return None
+    return max(shown) if m["better"] == "higher" else min(shown)
+
+
+def column_chunks(metrics, labels):
+    """Lists of (metric, label) columns, metrics kept whole and in order, at most
+    MAX_VALUE_COLUMNS per list (a metric with more labels than that is split by label)."""
+    chunks, current = [], []
+    for m in metrics:
+        cols = [(m, lab) for lab in labels]
+        if current and len(current) + len(cols) > MAX_VALUE_COLUMNS:
+            chunks.append(current)
+            current = []
+        while len(cols) > MAX_VALUE_COLUMNS:
+            chunks.append(cols[:MAX_VALUE_COLUMNS])
+            cols = cols[MAX_VALUE_COLUMNS:]
+        current += cols
+    return chunks + ([current] if current else [])
+
+
+def paper_table(name, caption, rows, labels, columns):
+    """Rows of one paper table; in bold the best value of a metric in the row among all labels
+    (not only those of this table), compared as shown, ties all bold."""
+    metrics = list(dict.fromkeys(m["name"] for m, _ in columns))
+    by_name = {m["name"]: m for m, _ in columns}
+    body = []
+    for (scenario, test), cell in rows.items():
+        line = [scenario, test]
+        best = {n: best_shown([paper_cell(cell.get(lab), by_name[n]) for lab in labels], by_name[n]) for n in metrics}
+        for m, lab in columns:
+            text = paper_cell(cell.get(lab), m)
+            line.append(bold(text) if len(labels) > 1 and text != "-" and float(text) == best[m["name"]] else text)
+        body.append(line)
+    header = ["scenario", "test"] + [f"{lab} {heading(m)}" for m, lab in columns]
+    legend_lines = ['Each label\'s lowest seed; "-" where it did not reach the goal; best of the row in bold.']
+    return Table(name, caption, header, body, legend_lines + legend([by_name[n] for n in metrics]))
+
+
+def paper_tables(episodes, labels, metrics):
+    paper = [m for m in metrics if m["paper"]]
+    items = []
+    for family, paper_table_name in PAPER_TABLES.items():
+        rows = family_rows(episodes, family)
         if not rows:
             continue
-        md_h, md_b = paper_table(rows, planners, lambda s: f"**{s}**")
-        tex_h, tex_b = paper_table(rows, planners, lambda s: r"\textbf{" + s + "}")
-        name = f"table_{family}"
-        open(os.path.join(out, "tables", name + ".md"), "w").write(f"## {caption}\n\n" + markdown(md_h, md_b))
-        open(os.path.join(out, "tables", name + ".tex"), "w").write(latex(tex_h, tex_b, caption))
-        sections.append((caption, md_h, md_b))
-    for name, caption, (h, b) in [("summary", "Summary: success rate and means over successful episodes",
-                                   summary_table(episodes, planners, labels)),
-                                  ("outcomes", "Outcomes per planner", outcome_table(episodes, planners, labels)),
-                                  ("extras", "Extra metrics per episode", extras_table(episodes, labels))]:
-        open(os.path.join(out, "tables", name + ".md"), "w").write(f"## {caption}\n\n" + markdown(h, b))
-        open(os.path.join(out, "tables", name + ".tex"), "w").write(latex(h, b, caption))
-        sections.append((caption, h, b))
-    return sections
+        for k, columns in enumerate(column_chunks(paper, labels), 1):
+            groups = ", ".join(dict.fromkeys(m["group"] for m, _ in columns))
+            caption = f"{paper_table_name}, {FAMILY_TITLES[family]}: {groups}"
+            items.append(paper_table(f"table_{family}_{k}", caption, rows, labels, columns))
+    return Part("Per test", "The paper's Tables II-IV: one value per planner and test, as the paper prints them.", items)
 
 
-def write_csvs(out, con, episodes, labels):
-    os.makedirs(os.path.join(out, "csv"), exist_ok=True)
-    cols = [k for k in episodes[0].keys() if k != "metrics"] if episodes else []
-    write_csv(os.path.join(out, "csv", "episodes.csv"), cols + ["label"],
-              [[e[k] for k in cols] + [labels[id(e)]] for e in episodes])
+# CSV exports.
+
+def write_csvs(out, con, episodes, analysis):
+    d = os.path.join(out, "csv")
+    os.makedirs(d, exist_ok=True)
+    cols = [k for k in episodes[0] if k != "metrics"]
+    write_csv(os.path.join(d, "episodes.csv"), cols + ["label"], [[e[k] for k in cols] + [e["label"]] for e in episodes])
     cur = con.execute("SELECT e.key, c.* FROM calls c JOIN episodes e ON e.id = c.episode_id ORDER BY c.episode_id, c.i")
-    write_csv(os.path.join(out, "csv", "calls.csv"), [d[0] for d in cur.description], cur.fetchall())
-
-
-def calls_of(con, episode_id):
-    return con.execute("SELECT t, x, y, v, omega, c FROM calls WHERE episode_id = ? ORDER BY i", (episode_id,)).fetchall()
-
-
-def read_map(maps, scenario):
-    from pgm import read_pgm  # needs numpy, as the plots do
-    meta_file = os.path.join(maps, scenario + ".json")
-    if not maps or not os.path.exists(meta_file):
-        return None
-    meta = json.load(open(meta_file))
-    img = read_pgm(os.path.join(maps, scenario + ".pgm"))
-    h, w = img.shape
-    extent = [meta["origin_x"], meta["origin_x"] + w * meta["resolution"],
-              meta["origin_y"], meta["origin_y"] + h * meta["resolution"]]
-    return img, extent
-
-
-def write_plots(out, con, episodes, planners, labels, maps):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("report: matplotlib not found, skipping plots", file=sys.stderr)
-        return []
-    pdir = os.path.join(out, "plots")
-    os.makedirs(pdir, exist_ok=True)
-    colors = {p: plt.cm.tab10(i % 10) for i, p in enumerate(planners)}
-    figures = []
-    tests = {}
-    for e in episodes:
-        tests.setdefault((e["scenario"], e["test"]), []).append(e)
-    for (scenario, test), eps in tests.items():
-        base = f"{scenario}__{test}".replace("/", "_").replace(" ", "_")
-        fig, ax = plt.subplots(figsize=(6, 6))
-        m = read_map(maps, scenario)
-        if m is not None:
-            ax.imshow(m[0], cmap="gray", extent=m[1], origin="upper", vmin=0, vmax=255)
-        for e in eps:
-            rows = calls_of(con, e["id"])
-            if rows:
-                ax.plot([r[1] for r in rows], [r[2] for r in rows], color=colors[labels[id(e)]], lw=1.2,
-                        label=f'{labels[id(e)]} ({e["outcome"]})')
-                ax.plot(rows[0][1], rows[0][2], "go", ms=5)
-        ax.set_title(f"{scenario} / {test}")
-        ax.set_aspect("equal")
-        ax.legend(fontsize=7, loc="best")
-        fig.tight_layout()
-        fig.savefig(os.path.join(pdir, base + "_trajectories.png"), dpi=110)
-        plt.close(fig)
-        fig, axes = plt.subplots(2, 1, figsize=(7, 4.5), sharex=True)
-        for e in eps:
-            rows = calls_of(con, e["id"])
-            t0 = rows[0][0] if rows else 0.0
-            axes[0].plot([r[0] - t0 for r in rows], [r[3] for r in rows], color=colors[labels[id(e)]], label=labels[id(e)])
-            axes[1].plot([r[0] - t0 for r in rows], [r[4] for r in rows], color=colors[labels[id(e)]])
-        axes[0].set_ylabel("v (m/s)")
-        axes[1].set_ylabel("omega (rad/s)")
-        axes[1].set_xlabel("t (s)")
-        axes[0].legend(fontsize=7)
-        axes[0].set_title(f"{scenario} / {test}: velocities")
-        fig.tight_layout()
-        fig.savefig(os.path.join(pdir, base + "_velocities.png"), dpi=110)
-        plt.close(fig)
-        figures.append((f"{scenario} / {test}", [base + "_trajectories.png", base + "_velocities.png"]))
-    fig, axes = plt.subplots(2, 4, figsize=(14, 6))
-    for ax, (col, h, u, _, _) in zip(axes.flat, PAPER):
-        data = [[e[col] for e in episodes if labels[id(e)] == p and e["outcome"] == "success" and e[col] is not None]
-                for p in planners]
-        ax.boxplot(data, labels=planners)
-        ax.set_title(f"{h} ({u})")
-        ax.tick_params(axis="x", labelrotation=30, labelsize=7)
-    ok = [[e for e in episodes if labels[id(e)] == p] for p in planners]
-    axes.flat[7].bar(planners, [100.0 * sum(e["outcome"] == "success" for e in es) / max(1, len(es)) for es in ok],
-                     color=[colors[p] for p in planners])
-    axes.flat[7].set_title("success (%)")
-    axes.flat[7].tick_params(axis="x", labelrotation=30, labelsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(pdir, "metrics.png"), dpi=110)
-    plt.close(fig)
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for p in planners:
-        cs = [r[0] * 1000.0 for e in episodes if labels[id(e)] == p
-              for r in con.execute("SELECT c FROM calls WHERE episode_id = ?", (e["id"],))]
-        if cs:
-            ax.hist(cs, bins=60, histtype="step", color=colors[p], label=p)
-    ax.set_xlabel("compute time per plan() call (ms)")
-    ax.set_ylabel("calls")
-    ax.set_yscale("log")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(pdir, "compute_time.png"), dpi=110)
-    plt.close(fig)
-    return [("Metrics per planner", ["metrics.png"]), ("Compute time", ["compute_time.png"])] + figures
-
-
-def write_index(out, sections, figures, db):
-    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>mrpb report</title>",
-             "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;font-size:12px}"
-             "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}img{max-width:48%;margin:4px}</style>",
-             "</head><body>", f"<h1>mrpb report</h1><p>database: {html.escape(db)}</p>"]
-    for caption, header, body in sections:
-        parts.append(f"<h2>{html.escape(caption)}</h2><table><tr>" +
-                     "".join(f"<th>{html.escape(h)}</th>" for h in header) + "</tr>")
-        for r in body:
-            cells = []
-            for c in r:
-                text = html.escape(c)
-                if text.startswith("**") and text.endswith("**"):
-                    text = f"<b>{text[2:-2]}</b>"
-                cells.append(f"<td>{text}</td>")
-            parts.append("<tr>" + "".join(cells) + "</tr>")
-        parts.append("</table>")
-    for caption, images in figures:
-        parts.append(f"<h2>{html.escape(caption)}</h2>" + "".join(f"<img src='plots/{i}'>" for i in images))
-    parts.append("</body></html>")
-    open(os.path.join(out, "index.html"), "w").write("\n".join(parts))
+    write_csv(os.path.join(d, "calls.csv"), [c[0] for c in cur.description], cur.fetchall())
+    names = [m["name"] for m in analysis["metrics"]]
+    write_csv(os.path.join(d, "metrics.csv"), ["id", "label", "scenario", "test", "seed", "outcome"] + names,
+              [[e["id"], e["label"], e["scenario"], e["test"], e["seed"], e["outcome"]] +
+               [e["metrics"].get(n) for n in names] for e in episodes])
+    write_csv(os.path.join(d, "family_summary.csv"),
+              ["family", "label", "episodes", "successes", "success_rate", "wilson_lo", "wilson_hi", "metric", "n",
+               "median", "q1", "q3"],
+              [[f["family"], s["label"], s["episodes"], s["successes"], s["success_rate"], *s["success_ci"], n,
+                s["metrics"][n]["n"], s["metrics"][n]["median"], s["metrics"][n]["q1"], s["metrics"][n]["q3"]]
+               for f in analysis["families"] for s in f["labels"] for n in names])
+    write_csv(os.path.join(d, "paired.csv"),
+              ["a", "b", "common", "metric", "n", "median", "ci_lo", "ci_hi", "wins", "ties", "losses"],
+              [[p["a"], p["b"], p["common"], n, s["n"], s["median"], *s["ci"], s["wins"], s["ties"], s["losses"]]
+               for p in analysis["paired"] for n, s in p["metrics"].items()])
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("db")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--analysis", default="", help="analysis.json written by mrpb report (default: OUT/analysis.json)")
     ap.add_argument("--maps", default="")
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--objectives", default="success,T,p_o,C", help="of the sweep's Pareto front")
     ap.add_argument("--bench-json", default="", help="Google Benchmark JSON of the param_scaling benchmarks")
     a = ap.parse_args()
-    con, episodes = load(a.db)
+    analysis_file = a.analysis or os.path.join(a.out, "analysis.json")
+    if not os.path.exists(analysis_file):
+        sys.exit(f"report: {analysis_file} not found: run `mrpb report`, which computes it")
+    analysis = json.load(open(analysis_file))
+    con, episodes, metrics = load(a.db)
     if not episodes:
         sys.exit(f"report: {a.db}: no episodes")
-    configs = {}
+    if [m["name"] for m in metrics] != [m["name"] for m in analysis["metrics"]] or \
+            len(episodes) != len(analysis["episode_labels"]):
+        sys.exit(f"report: {analysis_file} was not made from {a.db}: run `mrpb report` again")
     for e in episodes:
-        configs.setdefault(e["planner_id"], set()).add(e["config_id"])
-    multi = {p: len(c) > 1 for p, c in configs.items()}
-    labels = {id(e): planner_label(e, multi) for e in episodes}
-    planners = sorted(set(labels.values()))
+        e["label"] = analysis["episode_labels"][str(e["id"])]
+    labels = [lab["label"] for lab in analysis["labels"]]
     os.makedirs(a.out, exist_ok=True)
-    sections = write_tables(a.out, episodes, planners, labels)
-    write_csvs(a.out, con, episodes, labels)
-    figures = [] if a.no_plots else write_plots(a.out, con, episodes, planners, labels, a.maps)
+    parts = [headline(analysis, con), families(analysis), paper_tables(episodes, labels, metrics)]
+    write_csvs(a.out, con, episodes, analysis)
+    figures = []
+    if not a.no_plots:
+        import report_plots
+        figures = report_plots.write(a.out, con, episodes, labels, metrics, a.maps)
+    parts.append(Part("Plots", "Metric distributions, compute time, then trajectories and velocities per test.",
+                      figures))
     import sweep_report  # imports this module's helpers, so not at the top
     if sweep_report.sweep_planners(episodes) or a.bench_json:
-        s, f = sweep_report.write(a.out, episodes, a.objectives.split(","), a.bench_json, not a.no_plots)
-        sections, figures = sections + s, figures + f
-    write_index(a.out, sections, figures, a.db)
+        tables, sweep_figures = sweep_report.write(a.out, episodes, metrics, a.objectives.split(","), a.bench_json,
+                                                   not a.no_plots)
+        parts.append(Part("Sweeps", "Configurations of a planner compared (means over each one's successes).",
+                          tables + sweep_figures))
+    write_table_files(a.out, parts)
+    title = "mrpb report"
+    write_markdown(a.out, parts, title)
+    write_index(a.out, parts, title, f"database: {a.db}; statistics: {os.path.basename(analysis_file)}")
 
 
 if __name__ == "__main__":

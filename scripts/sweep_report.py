@@ -22,16 +22,24 @@ import os
 import re
 import sys
 
-from report import PAPER, fmt, load, markdown, write_csv
+from report import load, write_csv
+from report_tables import Figure, Part, Table, fmt, markdown, write_table_files
 
 DEFAULT_OBJECTIVES = ["success", "T", "p_o", "C"]
-MAXIMISED = {"success", "d_o", "mean_clearance", "spl", "barn_score", "closest_person", "min_ttc"}
-UNITS = {col: unit for col, _, unit, *_ in PAPER} | {"success": "%"}
+
+
+class Directions:
+    """Units and which way is better, from the database's metric_info; "success" (the share of
+    successful episodes, %) is the sweep's own objective."""
+
+    def __init__(self, metrics):
+        self.units = {m["name"]: m["unit"] for m in metrics} | {"success": "%"}
+        self.maximised = {m["name"] for m in metrics if m["better"] == "higher"} | {"success"}
 
 
 def metric_of(e, name):
-    """A metric of one episode: a paper column, or a key of its metrics_json."""
-    v = e[name] if name in e and name != "metrics" else e["metrics"].get(name)
+    """A metric of one episode, from its metrics_json (units of metric_info)."""
+    v = e["metrics"].get(name)
     return v if isinstance(v, (int, float)) and math.isfinite(v) else None
 
 
@@ -63,17 +71,17 @@ def swept_keys(configs):
     return [k for k in keys if len({c["params"].get(k) for c in configs}) > 1]
 
 
-def cost(c, objective):
+def cost(c, objective, directions):
     """What the front minimises: maximised objectives negated, a missing value worst."""
     v = c.get(objective)
     if v is None:
         return math.inf
-    return -v if objective in MAXIMISED else v
+    return -v if objective in directions.maximised else v
 
 
-def pareto_front(configs, objectives):
+def pareto_front(configs, objectives, directions):
     """The configurations no other one dominates (as good in every objective, better in one)."""
-    costs = [[cost(c, o) for o in objectives] for c in configs]
+    costs = [[cost(c, o, directions) for o in objectives] for c in configs]
 
     def dominates(a, b):
         return all(x <= y for x, y in zip(a, b)) and any(x < y for x, y in zip(a, b))
@@ -81,10 +89,10 @@ def pareto_front(configs, objectives):
     return [c for c, k in zip(configs, costs) if not any(dominates(o, k) for o in costs if o is not k)]
 
 
-def best_per_objective(configs, objectives):
+def best_per_objective(configs, objectives, directions):
     best = {}
     for o in objectives:
-        ranked = sorted((c for c in configs if c.get(o) is not None), key=lambda c: (cost(c, o), c["id"]))
+        ranked = sorted((c for c in configs if c.get(o) is not None), key=lambda c: (cost(c, o, directions), c["id"]))
         if ranked:
             best[o] = ranked[0]
     return best
@@ -115,7 +123,7 @@ def save_figure(plt, fig, out, name, title, fontsize):
     plt.close(fig)
 
 
-def sensitivity_plots(plt, out, planner, configs, keys, metrics):
+def sensitivity_plots(plt, out, planner, configs, keys, metrics, units):
     """One figure per swept parameter: each metric's configuration means against its values."""
     names = []
     for key in keys:
@@ -136,7 +144,7 @@ def sensitivity_plots(plt, out, planner, configs, keys, metrics):
             ax.plot([x for x, y in zip(lx, marginal) if y is not None], [y for y in marginal if y is not None], "-o",
                     color="C3", ms=3, label="mean per value")
             ax.set_xlabel(key)
-            ax.set_title(f"{m} ({UNITS.get(m, '')})", fontsize=9)
+            ax.set_title(f"{m} ({units.get(m, '')})", fontsize=9)
             if not numeric:
                 ax.set_xticks(range(len(levels)), levels, rotation=30, fontsize=7)
         axes[0][0].legend(fontsize=7)
@@ -146,7 +154,7 @@ def sensitivity_plots(plt, out, planner, configs, keys, metrics):
     return names
 
 
-def front_plot(plt, out, planner, configs, front, objectives):
+def front_plot(plt, out, planner, configs, front, objectives, units):
     """Every pair of objectives, the front's configurations highlighted."""
     pairs = list(itertools.combinations(objectives, 2))
     cols = min(3, len(pairs))
@@ -158,8 +166,8 @@ def front_plot(plt, out, planner, configs, front, objectives):
             pts = [(c[a], c[b]) for c in configs
                    if (c["id"] in on_front) == group and c.get(a) is not None and c.get(b) is not None]
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], label="front" if group else "others", **style)
-        ax.set_xlabel(f"{a} ({UNITS.get(a, '')})")
-        ax.set_ylabel(f"{b} ({UNITS.get(b, '')})")
+        ax.set_xlabel(f"{a} ({units.get(a, '')})")
+        ax.set_ylabel(f"{b} ({units.get(b, '')})")
     for ax in list(axes.flat)[len(pairs):]:
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
@@ -168,7 +176,7 @@ def front_plot(plt, out, planner, configs, front, objectives):
     return name
 
 
-def sweep_tables(out, planner, configs, keys, metrics, objectives, front):
+def sweep_tables(out, planner, configs, keys, metrics, objectives, front, directions):
     files = {c["id"]: params_file(out, planner, c) for c in configs}
     on_front = {c["id"] for c in front}
     header = ["config"] + keys + ["episodes", "success %"] + [f"mean {m}" for m in metrics if m != "success"] + \
@@ -177,17 +185,20 @@ def sweep_tables(out, planner, configs, keys, metrics, objectives, front):
             [fmt(c.get(m)) for m in metrics if m != "success"] + ["yes" if c["id"] in on_front else "", files[c["id"]]]
             for c in configs]
     front_body = [r for r in body if r[-2] == "yes"]
-    best = best_per_objective(configs, objectives)
+    best = best_per_objective(configs, objectives, directions)
     best_header = ["objective", "best", "value"] + keys + ["params file"]
     best_body = [[o, c["id"], fmt(c.get(o))] + [str(c["params"].get(k)) for k in keys] + [files[c["id"]]]
                  for o, c in best.items()]
     write_csv(os.path.join(out, "csv", f"sweep_{planner}.csv"), header, body)
-    sections = [(f"Sweep of {planner}: {len(configs)} configurations (means over successful episodes)", header, body),
-                (f"Sweep of {planner}: Pareto front over {', '.join(objectives)}", header, front_body),
-                (f"Sweep of {planner}: best configuration per objective", best_header, best_body)]
-    with open(os.path.join(out, "tables", f"sweep_{planner}.md"), "w") as f:
-        for caption, h, b in sections:
-            f.write(f"## {caption}\n\n" + markdown(h, b) + "\n")
+    name = f"sweep_{planner}"
+    sections = [Table(name + "_configs", f"Sweep of {planner}: {len(configs)} configurations "
+                                         "(means over successful episodes)", header, body),
+                Table(name + "_front", f"Sweep of {planner}: Pareto front over {', '.join(objectives)}", header,
+                      front_body),
+                Table(name + "_best", f"Sweep of {planner}: best configuration per objective", best_header, best_body)]
+    with open(os.path.join(out, "tables", name + ".md"), "w") as f:
+        for t in sections:
+            f.write(f"## {t.caption}\n\n" + markdown(t.header, t.body) + "\n")
     return sections
 
 
@@ -220,11 +231,8 @@ def scaling_section(plt, out, bench_json):
     points = bench_points(bench_json)
     header = ["planner", "parameter", "value", "plan() mean ms", "plan() p50 ms", "plan() p95 ms"]
     body = [[p, k, f"{v:g}", fmt(ms), fmt(p50), fmt(p95)] for (p, k), pts in points.items() for v, ms, p50, p95 in pts]
-    caption = "Compute-time scaling: plan() time per cost-driving parameter"
-    sections = [(caption, header, body)]
+    sections = [Table("param_scaling", "Compute-time scaling: plan() time per cost-driving parameter", header, body)]
     write_csv(os.path.join(out, "csv", "param_scaling.csv"), header, body)
-    with open(os.path.join(out, "tables", "param_scaling.md"), "w") as f:
-        f.write(f"## {caption}\n\n" + markdown(header, body))
     if plt is None or not points:
         return sections, []
     planners = list(dict.fromkeys(p for p, _ in points))  # as the benchmark file lists them
@@ -255,7 +263,7 @@ def scaling_section(plt, out, bench_json):
         ax.axis("off")
     save_figure(plt, fig, out, "param_scaling.png",
                 "Compute-time scaling: plan() time against each cost-driving parameter", 11)
-    return sections, [("Compute-time scaling", ["param_scaling.png"])]
+    return sections, [Figure("Compute-time scaling", ["param_scaling.png"])]
 
 
 def sweep_planners(episodes):
@@ -265,12 +273,13 @@ def sweep_planners(episodes):
     return sorted(p for p, c in ids.items() if len(c) > 1)
 
 
-def write(out, episodes, objectives=None, bench_json=None, plots=True):
-    """Tables, parameter files and plots of every sweep in `episodes`; returns (sections, figures)."""
-    # The paper's C is in ms: report.load keeps it as C_ms beside the database's C in s.
-    objectives = [("C_ms" if o == "C" else o) for o in (objectives or DEFAULT_OBJECTIVES)]
-    check_objectives(episodes, objectives)
-    metrics = ["success"] + [col for col, *_ in PAPER]
+def write(out, episodes, metric_info, objectives=None, bench_json=None, plots=True):
+    """Parameter files, CSV, sweep_<planner>.md and plots of every sweep in `episodes`; returns
+    (Tables, Figures) for the report, which writes each table's own files."""
+    objectives = objectives or DEFAULT_OBJECTIVES
+    check_objectives(metric_info, objectives)
+    directions = Directions(metric_info)
+    metrics = ["success"] + [m["name"] for m in metric_info if m["paper"]]
     metrics += [o for o in objectives if o not in metrics]
     plt = None
     if plots:
@@ -283,12 +292,12 @@ def write(out, episodes, objectives=None, bench_json=None, plots=True):
     for planner in sweep_planners(episodes):
         configs = configurations(episodes, planner, metrics)
         keys = swept_keys(configs)
-        front = pareto_front(configs, objectives)
-        sections += sweep_tables(out, planner, configs, keys, metrics, objectives, front)
+        front = pareto_front(configs, objectives, directions)
+        sections += sweep_tables(out, planner, configs, keys, metrics, objectives, front, directions)
         if plt is not None:
-            images = sensitivity_plots(plt, out, planner, configs, keys, metrics)
-            images.append(front_plot(plt, out, planner, configs, front, objectives))
-            figures.append((f"Sweep of {planner}: sensitivity and Pareto front", images))
+            images = sensitivity_plots(plt, out, planner, configs, keys, metrics, directions.units)
+            images.append(front_plot(plt, out, planner, configs, front, objectives, directions.units))
+            figures.append(Figure(f"Sweep of {planner}: sensitivity and Pareto front", images))
     if bench_json:
         s, f = scaling_section(plt, out, bench_json)
         sections += s
@@ -296,8 +305,8 @@ def write(out, episodes, objectives=None, bench_json=None, plots=True):
     return sections, figures
 
 
-def check_objectives(episodes, objectives):
-    known = {"success"} | {col for col, *_ in PAPER} | {k for e in episodes for k in e["metrics"]}
+def check_objectives(metric_info, objectives):
+    known = {"success"} | {m["name"] for m in metric_info}
     for o in objectives:
         if o not in known:
             sys.exit(f"sweep_report: objective '{o}' is not a metric; known: {', '.join(sorted(known))}")
@@ -311,12 +320,13 @@ def main():
     ap.add_argument("--bench-json", default="")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args()
-    _, episodes = load(a.db)
+    _, episodes, metric_info = load(a.db)
     if not sweep_planners(episodes) and not a.bench_json:
         sys.exit(f"sweep_report: {a.db}: no planner has several configurations")
-    sections, _ = write(a.out, episodes, a.objectives.split(","), a.bench_json, not a.no_plots)
-    for caption, _, body in sections:
-        print(f"{caption}: {len(body)} rows")
+    tables, _ = write(a.out, episodes, metric_info, a.objectives.split(","), a.bench_json, not a.no_plots)
+    write_table_files(a.out, [Part("Sweeps", "", tables)])
+    for t in tables:
+        print(f"{t.caption}: {len(t.body)} rows")
 
 
 if __name__ == "__main__":

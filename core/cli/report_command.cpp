@@ -1,6 +1,6 @@
-// `mrpb report`: the paper's tables and plots from a results database. The maps of the
-// scenarios are exported here (the script need not read scenario files); tables, CSV, plots and
-// index.html are made by scripts/report.py.
+// `mrpb report`: the paper's tables and plots from a results database. The statistics
+// (analysis.json) are computed here and the maps of the scenarios exported, so that
+// scripts/report.py only renders: tables, CSV, plots and index.html.
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/scenario.hpp"
@@ -107,9 +108,11 @@ void addReportCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->callback([db, out, no_plots, objectives, bench_json] {
     const std::filesystem::path maps = std::filesystem::path(*out) / "maps";
+    const std::filesystem::path analysis = std::filesystem::path(*out) / "analysis.json";
     exportMaps(scenarioFiles(*db), maps);
-    std::vector<std::string> args = {python(), reportScript(), *db,          "--out",
-                                     *out,     "--maps",       maps.string()};
+    writeAnalysisJson(*db, analysis);
+    std::vector<std::string> args = {python(), reportScript(), *db,          "--out",          *out,
+                                     "--maps", maps.string(),  "--analysis", analysis.string()};
     if (*no_plots) args.push_back("--no-plots");
     args.insert(args.end(), {"--objectives", *objectives});
     if (!bench_json->empty()) args.insert(args.end(), {"--bench-json", *bench_json});

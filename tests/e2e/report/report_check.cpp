@@ -5,48 +5,100 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
-#include <optional>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <tuple>
 
+#include "report_check_internal.hpp"
+
 namespace mrpb::testing {
 
-namespace {
+namespace report {
 
 namespace fs = std::filesystem;
 
-struct Metric {
-  const char* column;  // in the database
-  const char* header;  // in the tables
-  bool higher_is_better;
-  int digits;
-  double scale;  // database unit to table unit
-};
-constexpr Metric kPaper[] = {
-    {"d_o", "d_o (m)", true, 3, 1.0},      {"p_o", "p_o (%)", false, 2, 1.0},
-    {"T", "T (s)", false, 2, 1.0},         {"C", "C (ms)", false, 2, 1000.0},
-    {"f_ps", "f_ps (m^2)", false, 3, 1.0}, {"f_vs", "f_vs (m/s^2)", false, 3, 1.0},
-    {"S", "S (m)", false, 2, 1.0}};
+namespace {
 
-struct Episode {
-  std::string key, planner_id, config_id, scenario, test, family, outcome, label;
-  long seed = 0;
-  std::vector<std::optional<double>> paper;  // in table units, kPaper order
-  int calls = 0;
-};
+// The paper's precision (Tables II-IV), which the report keeps for its seven metrics.
+const std::map<std::string, int> kPaperDigits = {{"d_o", 3},  {"p_o", 2},  {"T", 2}, {"C", 2},
+                                                 {"f_ps", 3}, {"f_vs", 3}, {"S", 2}};
+constexpr std::size_t kMaxValueColumns = 8;
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
+std::string column(sqlite3_stmt* s, int i) {
+  const auto* t = sqlite3_column_text(s, i);
+  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
 }
 
-// "test2" < "test10", as the report orders tests.
+// Runs `sql` and calls `row` for each result row.
+template <class Row>
+void query(sqlite3* h, const std::string& sql, Row row) {
+  sqlite3_stmt* s = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
+  while (sqlite3_step(s) == SQLITE_ROW) row(s);
+  sqlite3_finalize(s);
+}
+
+std::vector<MetricRow> readMetricInfo(sqlite3* h) {
+  std::vector<MetricRow> out;
+  query(h, "SELECT name, unit, metric_group, paper, better FROM metric_info ORDER BY position",
+        [&](sqlite3_stmt* s) {
+          MetricRow m{column(s, 0), column(s, 1), column(s, 2), sqlite3_column_int(s, 3) != 0,
+                      column(s, 4) == "higher"};
+          if (m.paper) m.digits = kPaperDigits.at(m.name);
+          out.push_back(m);
+        });
+  return out;
+}
+
+std::vector<Episode> readEpisodes(sqlite3* h) {
+  bool has_preset = false;
+  query(h, "SELECT name FROM pragma_table_info('episodes')",
+        [&](sqlite3_stmt* s) { has_preset = has_preset || column(s, 0) == "preset"; });
+  std::vector<Episode> out;
+  query(h,
+        std::string("SELECT id, seed, key, planner_id, config_id, ") +
+            (has_preset ? "preset" : "''") +
+            ", scenario, test, family, outcome, metrics_json, reference_json,"
+            " (SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id) FROM episodes",
+        [&](sqlite3_stmt* s) {
+          Episode e;
+          e.id = sqlite3_column_int64(s, 0);
+          e.seed = sqlite3_column_int64(s, 1);
+          std::string* texts[] = {&e.key,      &e.planner_id, &e.config_id, &e.preset,
+                                  &e.scenario, &e.test,       &e.family,    &e.outcome};
+          for (int i = 0; i < 8; ++i) *texts[i] = column(s, i + 2);
+          const auto metrics = nlohmann::json::parse(column(s, 10));
+          for (const auto& [k, v] : metrics.items())
+            e.metrics[k] = v.is_number() ? v.get<double>() : NAN;
+          e.reference = column(s, 11);
+          e.calls = sqlite3_column_int(s, 12);
+          out.push_back(e);
+        });
+  return out;
+}
+
+// planner_id; "@" + 6 hex where the planner has several configurations (12 where 6 collide);
+// "[preset]" where there are several presets.
+void label(std::vector<Episode>& episodes) {
+  std::map<std::string, std::set<std::string>> configs;
+  std::set<std::string> presets;
+  for (const Episode& e : episodes)
+    configs[e.planner_id].insert(e.config_id), presets.insert(e.preset);
+  for (Episode& e : episodes) {
+    const auto& ids = configs[e.planner_id];
+    std::set<std::string> six;
+    for (const auto& c : ids) six.insert(c.substr(0, 6));
+    e.label = e.planner_id;
+    if (ids.size() > 1)
+      e.label.append("@").append(e.config_id, 0, six.size() == ids.size() ? 6 : 12);
+    if (presets.size() > 1) e.label.append("[").append(e.preset).append("]");
+  }
+}
+
 std::vector<std::string> naturalParts(const std::string& s) {
   std::vector<std::string> parts;
   for (char c : s) {
@@ -58,166 +110,65 @@ std::vector<std::string> naturalParts(const std::string& s) {
   return parts;
 }
 
-bool naturalLess(const std::string& a, const std::string& b) {
-  const auto pa = naturalParts(a), pb = naturalParts(b);
-  return std::lexicographical_compare(pa.begin(), pa.end(), pb.begin(), pb.end(),
-                                      [](const auto& x, const auto& y) {
-                                        if (std::isdigit(static_cast<unsigned char>(x[0])) &&
-                                            std::isdigit(static_cast<unsigned char>(y[0])))
-                                          return std::stoll(x) < std::stoll(y);
-                                        return x < y;
-                                      });
+using Cell = std::map<std::string, const Episode*>;  // label -> its lowest seed's episode
+
+std::string paperCell(const Episode* e, const MetricRow& m) {
+  if (e == nullptr || !e->success()) return "-";
+  return fixed(e->metric(m.name), m.digits);
 }
 
-// Doubles read as doubles: SQLite's text of a REAL has only 15 digits.
-std::vector<Episode> readEpisodes(const fs::path& db) {
-  std::string sql =
-      "SELECT key, planner_id, config_id, scenario, test, family, outcome, seed, "
-      "(SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id)";
-  for (const Metric& m : kPaper) sql += std::string(", ") + m.column;
-  sqlite3* h = nullptr;
-  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << db;
-  sqlite3_stmt* s = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(h, (sql + " FROM episodes").c_str(), -1, &s, nullptr), SQLITE_OK)
-      << sqlite3_errmsg(h);
-  std::vector<Episode> out;
-  while (s != nullptr && sqlite3_step(s) == SQLITE_ROW) {
-    Episode e;
-    std::string* texts[] = {&e.key,  &e.planner_id, &e.config_id, &e.scenario,
-                            &e.test, &e.family,     &e.outcome};
-    for (int i = 0; i < 7; ++i)
-      *texts[i] = reinterpret_cast<const char*>(sqlite3_column_text(s, i));
-    e.seed = sqlite3_column_int64(s, 7);
-    e.calls = sqlite3_column_int(s, 8);
-    for (std::size_t i = 0; i < std::size(kPaper); ++i) {
-      const int col = 9 + static_cast<int>(i);
-      e.paper.push_back(sqlite3_column_type(s, col) == SQLITE_NULL
-                            ? std::nullopt
-                            : std::optional(sqlite3_column_double(s, col) * kPaper[i].scale));
-    }
-    out.push_back(e);
+// The text of (label, metric) in a row: bold where it is the best shown among all labels.
+std::string expectedPaperCell(const Cell& cell, const std::string& label, const MetricRow& m,
+                              const std::vector<std::string>& labels) {
+  auto of = [&](const std::string& l) { return cell.count(l) ? cell.at(l) : nullptr; };
+  const std::string text = paperCell(of(label), m);
+  bool best = text != "-" && labels.size() > 1;
+  for (const auto& other : labels) {
+    const std::string o = paperCell(of(other), m);
+    if (best && o != "-")
+      best = m.higher ? std::stod(o) <= std::stod(text) : std::stod(o) >= std::stod(text);
   }
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  // The report's order, so that its sums add up in the same order as ours.
-  std::sort(out.begin(), out.end(), [](const Episode& a, const Episode& b) {
-    if (a.scenario != b.scenario) return a.scenario < b.scenario;
-    if (a.test != b.test) return naturalLess(a.test, b.test);
-    return std::tie(a.planner_id, a.config_id, a.seed) <
-           std::tie(b.planner_id, b.config_id, b.seed);
-  });
-  std::map<std::string, std::set<std::string>> configs;
-  for (const Episode& e : out) configs[e.planner_id].insert(e.config_id);
-  for (Episode& e : out)
-    e.label = configs[e.planner_id].size() > 1 ? e.planner_id + "@" + e.config_id.substr(0, 6)
-                                               : e.planner_id;
-  return out;
+  return best ? "**" + text + "**" : text;
 }
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  EXPECT_TRUE(in.good()) << file << " is missing";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> body;
-};
-
-Table readMarkdownTable(const fs::path& file) {
-  Table t;
-  std::stringstream in(readText(file));
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("|", 0) != 0 || line.rfind("|---", 0) == 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line.substr(1));
-    for (std::string cell; std::getline(ss, cell, '|');) {
-      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    (line_no++ == 0 ? t.header : t.body.emplace_back()) = cells;
-  }
-  return t;
-}
-
-std::vector<std::string> labelsOf(const std::vector<Episode>& eps) {
-  std::set<std::string> s;
-  for (const Episode& e : eps) s.insert(e.label);
-  return {s.begin(), s.end()};
-}
-
-std::string paperCell(const Episode* e, std::size_t metric) {
-  if (e == nullptr || e->outcome != "success" || !e->paper[metric]) return "-";
-  return fixed(*e->paper[metric], kPaper[metric].digits);
-}
-
-void expectPaperTable(const fs::path& file, const std::string& family,
-                      const std::vector<Episode>& all) {
-  const auto labels = labelsOf(all);
-  // (scenario, test) in report order -> label -> the episode with the lowest seed.
+void expectPaperTables(const fs::path& report, const std::string& family, const Db& db) {
   std::vector<std::pair<std::string, std::string>> order;
-  std::map<std::pair<std::string, std::string>, std::map<std::string, const Episode*>> rows;
-  for (const Episode& e : all) {
+  std::map<std::pair<std::string, std::string>, Cell> rows;
+  for (const Episode& e : db.episodes) {
     if (e.family != family) continue;
     auto& cell = rows[{e.scenario, e.test}];
     if (cell.empty()) order.emplace_back(e.scenario, e.test);
     if (!cell.count(e.label) || cell[e.label]->seed > e.seed) cell[e.label] = &e;
   }
-  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : naturalLess(a.second, b.second);
-  });
-  const Table t = readMarkdownTable(file);
-  std::vector<std::string> header = {"scenario", "test"};
-  for (const auto& l : labels)
-    for (const Metric& m : kPaper) header.push_back(l + " " + m.header);
-  EXPECT_EQ(t.header, header) << file;
-  ASSERT_EQ(t.body.size(), order.size()) << file;
-  for (std::size_t r = 0; r < order.size(); ++r) {
-    const auto& cell = rows[order[r]];
-    std::vector<std::string> expected = {order[r].first, order[r].second};
-    for (const auto& l : labels)
-      for (std::size_t m = 0; m < std::size(kPaper); ++m) {
-        const Episode* e = cell.count(l) ? cell.at(l) : nullptr;
-        std::string text = paperCell(e, m);
-        bool best = text != "-" && labels.size() > 1;
-        for (const auto& other : labels) {
-          const std::string o = paperCell(cell.count(other) ? cell.at(other) : nullptr, m);
-          if (best && o != "-")
-            best = kPaper[m].higher_is_better ? std::stod(o) <= std::stod(text)
-                                              : std::stod(o) >= std::stod(text);
-        }
-        expected.push_back(best ? "**" + text + "**" : text);
+  if (order.empty()) return;
+  std::map<std::string, std::pair<std::string, const MetricRow*>> column_of;  // header -> cell
+  for (const auto& l : db.labels)
+    for (const MetricRow& m : db.metrics)
+      if (m.paper) column_of[l + " " + heading(m)] = {l, &m};
+  std::set<std::string> seen;
+  for (int k = 1;
+       fs::exists(report / "tables" / ("table_" + family + "_" + std::to_string(k) + ".md")); ++k) {
+    const fs::path file = report / "tables" / ("table_" + family + "_" + std::to_string(k) + ".md");
+    const Table t = readMarkdownTable(file);
+    ASSERT_GE(t.header.size(), 3u) << file;
+    EXPECT_LE(t.header.size() - 2, kMaxValueColumns) << file << " is wider than the page";
+    EXPECT_EQ(t.header[0], "scenario");
+    EXPECT_EQ(t.header[1], "test");
+    ASSERT_EQ(t.body.size(), order.size()) << file;
+    for (std::size_t c = 2; c < t.header.size(); ++c) {
+      ASSERT_TRUE(column_of.count(t.header[c])) << file << ": unknown column " << t.header[c];
+      EXPECT_TRUE(seen.insert(t.header[c]).second) << file << ": column twice: " << t.header[c];
+      const auto& [lab, metric] = column_of[t.header[c]];
+      for (std::size_t r = 0; r < order.size(); ++r) {
+        ASSERT_EQ(t.body[r].size(), t.header.size()) << file << " row " << r + 1;
+        EXPECT_EQ(t.body[r][0] + "/" + t.body[r][1], order[r].first + "/" + order[r].second);
+        EXPECT_EQ(t.body[r][c], expectedPaperCell(rows[order[r]], lab, *metric, db.labels))
+            << file << " row " << r + 1 << " column " << t.header[c];
       }
-    EXPECT_EQ(t.body[r], expected) << file << " row " << r + 1;
-  }
-}
-
-void expectSummary(const fs::path& file, const std::vector<Episode>& all) {
-  const Table t = readMarkdownTable(file);
-  const auto labels = labelsOf(all);
-  ASSERT_EQ(t.body.size(), labels.size()) << file;
-  for (std::size_t r = 0; r < labels.size(); ++r) {
-    std::vector<const Episode*> eps, ok;
-    for (const Episode& e : all)
-      if (e.label == labels[r]) {
-        eps.push_back(&e);
-        if (e.outcome == "success") ok.push_back(&e);
-      }
-    std::vector<std::string> expected = {labels[r], std::to_string(eps.size()),
-                                         fixed(100.0 * ok.size() / eps.size(), 1)};
-    for (std::size_t m = 0; m < std::size(kPaper); ++m) {
-      double sum = 0.0;
-      int n = 0;
-      for (const Episode* e : ok)
-        if (e->paper[m]) sum += *e->paper[m], ++n;
-      expected.push_back(n > 0 ? fixed(sum / n, 3) : "-");
     }
-    EXPECT_EQ(t.body[r], expected) << file << " row " << r + 1;
   }
+  EXPECT_EQ(seen.size(), column_of.size())
+      << family << ": some label or paper metric has no column";
 }
 
 // The first field of every record of a CSV file (quoted fields may hold commas and quotes).
@@ -241,25 +192,31 @@ std::vector<std::string> csvFirstFields(const fs::path& file) {
   return firsts;
 }
 
-void expectCsvs(const fs::path& report, const std::vector<Episode>& all) {
-  auto episodes = csvFirstFields(report / "csv/episodes.csv");
-  ASSERT_FALSE(episodes.empty());
-  EXPECT_EQ(episodes.front(), "id");
-  EXPECT_EQ(episodes.size(), all.size() + 1) << "episodes.csv: one row per episode";
+void expectCsvs(const fs::path& report, const Db& db) {
+  for (const char* name : {"episodes.csv", "metrics.csv"}) {
+    auto rows = csvFirstFields(report / "csv" / name);
+    ASSERT_FALSE(rows.empty()) << name;
+    EXPECT_EQ(rows.front(), "id") << name;
+    EXPECT_EQ(rows.size(), db.episodes.size() + 1) << name << ": one row per episode";
+  }
+  const std::string metrics_header = readText(report / "csv/metrics.csv").substr(0, 4096);
+  for (const MetricRow& m : db.metrics)
+    EXPECT_NE(metrics_header.find("," + m.name), std::string::npos)
+        << "metrics.csv lacks " << m.name;
   std::map<std::string, int> calls;
   const auto call_rows = csvFirstFields(report / "csv/calls.csv");
   ASSERT_FALSE(call_rows.empty());
   EXPECT_EQ(call_rows.front(), "key");
   for (std::size_t i = 1; i < call_rows.size(); ++i) ++calls[call_rows[i]];
   std::map<std::string, int> expected;
-  for (const Episode& e : all)
+  for (const Episode& e : db.episodes)
     if (e.calls > 0) expected[e.key] = e.calls;
   EXPECT_EQ(calls, expected) << "calls.csv: one row per call of each episode";
 }
 
-void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
+void expectPlots(const fs::path& report, const Db& db) {
   std::set<std::string> expected = {"metrics.png", "compute_time.png"};
-  for (const Episode& e : all)
+  for (const Episode& e : db.episodes)
     for (const char* kind : {"_trajectories.png", "_velocities.png"})
       expected.insert(e.scenario + "__" + e.test + kind);
   std::set<std::string> found;
@@ -267,8 +224,6 @@ void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
     const std::string name = f.path().filename().string();
     if (!name.starts_with("sweep_")) found.insert(name);  // a planner with several configurations
   }
-  for (const std::string& name : expected)
-    EXPECT_TRUE(found.count(name)) << "missing plot " << name;
   EXPECT_EQ(found, expected);
   const std::string index = readText(report / "index.html");
   for (const auto& name : found) {
@@ -279,18 +234,104 @@ void expectPlots(const fs::path& report, const std::vector<Episode>& all) {
   }
 }
 
+// The parts in the order a reader meets them.
+void expectTopDownOrder(const fs::path& report) {
+  const std::string index = readText(report / "index.html");
+  std::size_t at = 0;
+  for (const char* part : {"1. Headline", "2. Per family", "3. Per test", "4. Plots"}) {
+    const std::size_t next = index.find(std::string("'>") + part + "</h2>", at);
+    ASSERT_NE(next, std::string::npos) << "index.html: no part '" << part << "' after the last";
+    at = next;
+  }
+}
+
 }  // namespace
 
-void expectReportMatchesDb(const fs::path& db, const fs::path& report) {
-  const std::vector<Episode> all = readEpisodes(db);
-  ASSERT_FALSE(all.empty()) << db;
-  std::set<std::string> families;
-  for (const Episode& e : all) families.insert(e.family);
-  for (const auto& family : families)
-    expectPaperTable(report / "tables" / ("table_" + family + ".md"), family, all);
-  expectSummary(report / "tables/summary.md", all);
-  expectCsvs(report, all);
-  expectPlots(report, all);
+Db readDb(const fs::path& file) {
+  Db db;
+  sqlite3* h = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(file.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << file;
+  db.metrics = readMetricInfo(h);
+  db.episodes = readEpisodes(h);
+  sqlite3_close(h);
+  label(db.episodes);
+  std::sort(db.episodes.begin(), db.episodes.end(), [](const Episode& a, const Episode& b) {
+    if (a.scenario != b.scenario) return a.scenario < b.scenario;
+    if (a.test != b.test) return naturalLess(a.test, b.test);
+    return std::tie(a.planner_id, a.config_id, a.seed) <
+           std::tie(b.planner_id, b.config_id, b.seed);
+  });
+  std::set<std::string> labels;
+  for (const Episode& e : db.episodes) labels.insert(e.label);
+  db.labels.assign(labels.begin(), labels.end());
+  return db;
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  EXPECT_TRUE(in.good()) << file << " is missing";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Table readMarkdownTable(const fs::path& file) {
+  Table t;
+  std::stringstream in(readText(file));
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("|", 0) != 0 || line.rfind("|---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line.substr(1));
+    for (std::string cell; std::getline(ss, cell, '|');) {
+      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    (line_no++ == 0 ? t.header : t.body.emplace_back()) = cells;
+  }
+  return t;
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+std::string slug(const std::string& text) {
+  return std::regex_replace(text, std::regex("[^A-Za-z0-9_.-]+"), "_");
+}
+
+std::string heading(const MetricRow& m) {
+  return m.unit.empty() ? m.name : m.name + " (" + m.unit + ")";
+}
+
+bool naturalLess(const std::string& a, const std::string& b) {
+  const auto pa = naturalParts(a), pb = naturalParts(b);
+  return std::lexicographical_compare(pa.begin(), pa.end(), pb.begin(), pb.end(),
+                                      [](const auto& x, const auto& y) {
+                                        if (std::isdigit(static_cast<unsigned char>(x[0])) &&
+                                            std::isdigit(static_cast<unsigned char>(y[0])))
+                                          return std::stoll(x) < std::stoll(y);
+                                        return x < y;
+                                      });
+}
+
+}  // namespace report
+
+void expectReportMatchesDb(const std::filesystem::path& file, const std::filesystem::path& out) {
+  const report::Db db = report::readDb(file);
+  ASSERT_FALSE(db.episodes.empty()) << file;
+  ASSERT_FALSE(db.metrics.empty()) << file << ": no metric_info";
+  for (const char* family : {"static", "partially_unknown", "dynamic"})
+    report::expectPaperTables(out, family, db);
+  report::expectSuccessTable(out, db);
+  report::expectFamilyTables(out, db);
+  report::expectPairedTables(out, db);
+  report::expectCsvs(out, db);
+  report::expectPlots(out, db);
+  report::expectTopDownOrder(out);
 }
 
 }  // namespace mrpb::testing

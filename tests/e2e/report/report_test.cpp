@@ -1,17 +1,22 @@
 // `mrpb report` and `mrpb export-ompl` on real suites: every number of the tables matches the
 // database, the CSVs hold every episode and call, every plot is shown; OMPL's own parser reads
 // the export with one run per episode and one progress sample per call.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"
 #include "mrpb/suite.hpp"
 #include "mrpb_test_data.hpp"
+#include "process.hpp"
 #include "report_check.hpp"
 #include "sqlite_rows.hpp"
 #include "test_scenes.hpp"
@@ -72,6 +77,37 @@ TEST_F(CorridorReport, TablesCsvsAndPlotsMatchTheDatabase) {
   mrpb::testing::expectReportMatchesDb(db(), out);
 }
 
+// The check is no rubber stamp: a report whose T column lost its values fails it, naming why.
+TEST_F(CorridorReport, TheCheckFailsWhereAColumnIsEmptyThoughTheDatabaseHoldsIt) {
+  const fs::path out = *dir_ / "report-emptied";
+  ASSERT_EQ(runCli("report " + db().string() + " --out " + out.string(), *dir_ / "emptied.txt"), 0);
+  const fs::path table = out / "tables/family_all_efficiency.md";
+  std::stringstream in(mrpb::testing::readWholeFile(table)), emptied;
+  int row = 0;
+  for (std::string line; std::getline(in, line); emptied << line << "\n") {
+    if (!line.starts_with("| ") || row++ < 1) continue;  // the header keeps its names
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, '|');) cells.push_back(c);
+    if (cells.size() > 3) cells[3] = " - ";  // after "", label, successes: the first metric, T
+    line.clear();
+    for (const auto& c : cells) line += c + "|";
+  }
+  std::ofstream(table) << emptied.str();
+  ::testing::TestPartResultArray failures;
+  {
+    ::testing::ScopedFakeTestPartResultReporter reporter(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
+    mrpb::testing::expectReportMatchesDb(db(), out);
+  }
+  bool named = false;
+  for (int i = 0; i < failures.size(); ++i)
+    named = named || std::string(failures.GetTestPartResult(i).message())
+                             .find("column T (s) is empty though the database holds values") !=
+                         std::string::npos;
+  EXPECT_TRUE(named) << failures.size() << " failures, none about the emptied T column";
+}
+
 TEST_F(CorridorReport, OmplsParserReadsOneRunPerEpisodeAndOneSamplePerCall) {
   const char* parser = "/usr/bin/ompl_benchmark_statistics";
   if (!fs::exists(parser)) GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
@@ -108,28 +144,35 @@ TEST_F(CorridorReport, OmplsParserReadsOneRunPerEpisodeAndOneSamplePerCall) {
           " ELSE planner_id END, test"));
 }
 
-// One test of the MRPB scenario with the shortest first test, with dwa and pure_pursuit_c.
-TEST(MrpbReport, TablesMatchTheDatabaseOnAnMrpbScenario) {
+// Per family of the MRPB scenarios, the one whose first test is shortest, with dwa and
+// teb_nlopt: a real suite of each family, so the people metrics have values too.
+TEST(MrpbReport, TablesMatchTheDatabaseOnEachMrpbFamily) {
   MRPB_REQUIRE_DATA(data);
   const fs::path dir = mrpb::testing::freshDir("report");
   const auto imported = mrpb::importMrpb(data, dir / "imported");
-  mrpb::Scenario best;
-  double shortest = INFINITY;
+  std::map<mrpb::ScenarioFamily, std::pair<double, mrpb::Scenario>> shortest;
   for (const auto& file : imported.scenario_files) {
     mrpb::Scenario s = mrpb::loadScenario(file);
     const auto& t = s.tests.front();
     const double d = std::hypot(t.goal.x - t.start.x, t.goal.y - t.start.y);
-    if (d < shortest) shortest = d, best = std::move(s);
+    auto [it, fresh] = shortest.try_emplace(s.family, d, s);
+    if (!fresh && d < it->second.first) it->second = {d, std::move(s)};
   }
-  best.tests.resize(1);
-  mrpb::saveScenario(best, dir / "imported" / "one_test.yaml");
-  mrpb::SuiteDef def = suiteOn(dir / "imported" / "one_test.yaml", dir);
-  def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}};
-  ASSERT_EQ(mrpb::runSuite(def).ran, 2);
+  mrpb::SuiteDef def = suiteOn({}, dir);
+  def.scenarios.clear();
+  for (auto& [family, entry] : shortest) {
+    entry.second.tests.resize(1);
+    def.scenarios.push_back(dir / "imported" / (entry.second.name + "_one_test.yaml"));
+    mrpb::saveScenario(entry.second, def.scenarios.back());
+  }
+  ASSERT_EQ(def.scenarios.size(), 3u);
+  def.planners = {{"dwa", {}}, {"teb_nlopt", {}}};
+  ASSERT_EQ(mrpb::runSuite(def).ran, 6);
   ASSERT_EQ(runCli("report " + def.db.string() + " --out " + (dir / "report").string(),
                    dir / "report.txt"),
             0);
   mrpb::testing::expectReportMatchesDb(def.db, dir / "report");
+  fs::remove_all(dir);
 }
 
 }  // namespace

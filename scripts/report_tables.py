@@ -1,0 +1,155 @@
+"""Tables of an mrpb report and the page they make, written as markdown, LaTeX and HTML.
+
+A cell is text; "**x**" marks a bold cell in every format (the best value of a row).
+"""
+import html
+import math
+import os
+
+
+class Table:
+    """A titled grid of text cells. `name` is its file name in tables/ (without extension);
+    `legend` is a list of sentences saying what the numbers are."""
+
+    def __init__(self, name, caption, header, body, legend=()):
+        self.name, self.caption, self.header, self.body, self.legend = name, caption, header, body, list(legend)
+
+
+class Details:
+    """Tables a reader opens on demand (HTML <details>); other formats show them in place."""
+
+    def __init__(self, summary, tables):
+        self.summary, self.tables = summary, tables
+
+
+class Figure:
+    def __init__(self, caption, images):
+        self.caption, self.images = caption, images
+
+
+class Part:
+    """A numbered part of the report: a heading, a sentence on what it is, its items."""
+
+    def __init__(self, title, intro, items):
+        self.title, self.intro, self.items = title, intro, items
+
+
+def fmt(v, digits=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.{digits}f}"
+
+
+def bold(text):
+    return f"**{text}**"
+
+
+def split_bold(text):
+    return (text[2:-2], True) if len(text) > 4 and text.startswith("**") and text.endswith("**") else (text, False)
+
+
+def markdown(header, body):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(r) + " |" for r in body]
+    return "\n".join(out) + "\n"
+
+
+def markdown_table(t):
+    legend = "".join(f"{line}\n" for line in t.legend)
+    return f"### {t.caption}\n\n" + (legend + "\n" if legend else "") + markdown(t.header, t.body)
+
+
+def tex_escape(s):
+    s = s.replace("\\", r"\textbackslash{}")
+    for c in "_%&#$":
+        s = s.replace(c, "\\" + c)
+    return s.replace("^2", r"$^2$").replace("^3", r"$^3$")
+
+
+def latex_table(t):
+    def cell(c):
+        text, strong = split_bold(c)
+        return r"\textbf{" + tex_escape(text) + "}" if strong else tex_escape(text)
+
+    caption = " ".join([t.caption + "."] + t.legend)
+    out = [r"\begin{table}[t]", r"\centering", r"\caption{" + tex_escape(caption) + "}",
+           r"\begin{tabular}{l" + "r" * (len(t.header) - 1) + "}", r"\hline",
+           " & ".join(tex_escape(h) for h in t.header) + r" \\", r"\hline"]
+    out += [" & ".join(cell(c) for c in r) + r" \\" for r in t.body]
+    out += [r"\hline", r"\end{tabular}", r"\end{table}"]
+    return "\n".join(out) + "\n"
+
+
+def html_table(t):
+    def cell(c):
+        text, strong = split_bold(c)
+        return f"<td><b>{html.escape(text)}</b></td>" if strong else f"<td>{html.escape(text)}</td>"
+
+    parts = [f"<h3 id='{html.escape(t.name)}'>{html.escape(t.caption)}</h3>"]
+    parts += [f"<p class='legend'>{html.escape(line)}</p>" for line in t.legend]
+    parts.append("<div class='scroll'><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in t.header) + "</tr>")
+    parts += ["<tr>" + "".join(cell(c) for c in r) + "</tr>" for r in t.body]
+    parts.append("</table></div>")
+    return "\n".join(parts)
+
+
+def tables_of(item):
+    return item.tables if isinstance(item, Details) else [item] if isinstance(item, Table) else []
+
+
+def write_table_files(out, parts):
+    """tables/<name>.md and .tex for every table."""
+    os.makedirs(os.path.join(out, "tables"), exist_ok=True)
+    for p in parts:
+        for item in p.items:
+            for t in tables_of(item):
+                with open(os.path.join(out, "tables", t.name + ".md"), "w") as f:
+                    f.write(markdown_table(t))
+                with open(os.path.join(out, "tables", t.name + ".tex"), "w") as f:
+                    f.write(latex_table(t))
+
+
+def write_markdown(out, parts, title):
+    """report.md: the whole report, top down, tables and links to the plots."""
+    lines = [f"# {title}\n"]
+    for n, p in enumerate(parts, 1):
+        lines.append(f"## {n}. {p.title}\n\n{p.intro}\n")
+        for item in p.items:
+            if isinstance(item, Figure):
+                lines.append(f"### {item.caption}\n\n" + "".join(f"![{i}](plots/{i})\n" for i in item.images))
+            else:
+                lines += [markdown_table(t) for t in tables_of(item)]
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+STYLE = """body{font-family:sans-serif;margin:2em;max-width:1400px}
+table{border-collapse:collapse;font-size:12px;margin-bottom:1em}
+td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}
+td:first-child,th:first-child{text-align:left}
+.scroll{overflow-x:auto}.legend{font-size:12px;color:#444;margin:0.2em 0;max-width:60em}
+img{max-width:48%;margin:4px}nav li{margin:0.2em 0}details{margin-bottom:1em}"""
+
+
+def html_item(item):
+    if isinstance(item, Table):
+        return html_table(item)
+    if isinstance(item, Details):
+        return (f"<details><summary>{html.escape(item.summary)}</summary>\n" +
+                "\n".join(html_table(t) for t in item.tables) + "\n</details>")
+    return (f"<h3>{html.escape(item.caption)}</h3>" +
+            "".join(f"<img src='plots/{html.escape(i)}' alt='{html.escape(i)}'>" for i in item.images))
+
+
+def write_index(out, parts, title, subtitle):
+    """index.html: the report without a server; a contents list, then the parts in order."""
+    toc = "".join(f"<li><a href='#part{n}'>{html.escape(p.title)}</a></li>" for n, p in enumerate(parts, 1))
+    page = ["<!doctype html><html><head><meta charset='utf-8'>", f"<title>{html.escape(title)}</title>",
+            f"<style>{STYLE}</style></head><body>", f"<h1>{html.escape(title)}</h1>",
+            f"<p>{html.escape(subtitle)}</p>", f"<nav><ol>{toc}</ol></nav>"]
+    for n, p in enumerate(parts, 1):
+        page.append(f"<h2 id='part{n}'>{n}. {html.escape(p.title)}</h2><p>{html.escape(p.intro)}</p>")
+        page += [html_item(item) for item in p.items]
+    page.append("</body></html>")
+    with open(os.path.join(out, "index.html"), "w") as f:
+        f.write("\n".join(page))
