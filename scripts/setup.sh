@@ -14,6 +14,7 @@ packages=(
   python3 python3-matplotlib python3-numpy
   ompl-demos time  # OMPL's ompl_benchmark_statistics (tests of export-ompl); /usr/bin/time -v
   libbenchmark-tools python3-scipy  # compare.py for Google Benchmark JSON
+  chromium  # headless, for the test that loads the report's index.html
 )
 
 missing=()

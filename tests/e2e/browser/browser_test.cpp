@@ -1,0 +1,66 @@
+// `mrpb report` as a reader sees it: index.html in headless Chromium (check_page.py), on a
+// small suite of two families. The screenshot stays in the test's folder; its path is printed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <regex>
+
+#include "mrpb/suite.hpp"
+#include "process.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mrpb::testing::readWholeFile;
+using mrpb::testing::runProcess;
+
+std::optional<fs::path> chromium() {
+  for (const char* dir : {"/usr/bin", "/usr/local/bin", "/snap/bin"})
+    if (fs::exists(fs::path(dir) / "chromium")) return fs::path(dir) / "chromium";
+  return std::nullopt;
+}
+
+// The corridor twice: as a static scenario, and relabelled as a dynamic one, so the report has
+// two families' tables.
+std::vector<fs::path> twoFamilies(const fs::path& dir) {
+  const fs::path still = mrpb::testing::writeCorridorScenario(dir, 2, "corridor");
+  const fs::path moving = mrpb::testing::writeCorridorScenario(dir, 1, "hall");
+  const std::string text =
+      std::regex_replace(readWholeFile(moving), std::regex("family: static"), "family: dynamic");
+  std::ofstream(moving) << text;
+  return {still, moving};
+}
+
+TEST(ReportInChromium, LoadsWithoutErrorsShowsEveryImageAndFitsThePage) {
+  const auto browser = chromium();
+  if (!browser)
+    GTEST_SKIP() << "chromium not found (Debian package chromium, see scripts/setup.sh)";
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 has no matplotlib: the report would have no images";
+  const fs::path dir = mrpb::testing::freshDir("browser");
+  mrpb::SuiteDef def;
+  def.scenarios = twoFamilies(dir);
+  def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}};
+  def.db = dir / "results.db";
+  def.jobs = 2;
+  def.progress = false;
+  ASSERT_EQ(mrpb::runSuite(def).ran, 6);
+  const auto report =
+      runProcess({MRPB_CLI, "report", def.db.string(), "--out", (dir / "report").string()}, dir);
+  ASSERT_EQ(report.status, 0) << report.out << report.err;
+  const fs::path shot = dir / "report-screenshot.png";
+  const auto check =
+      runProcess({"/usr/bin/python3", MRPB_CHECK_PAGE, (dir / "report/index.html").string(),
+                  "--screenshot", shot.string(), "--chromium", browser->string()},
+                 dir);
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  ASSERT_TRUE(fs::exists(shot)) << check.out << check.err;
+  EXPECT_EQ(readWholeFile(shot).substr(0, 8), "\x89PNG\r\n\x1a\n");
+  std::cout << "screenshot of the report: " << shot.string() << "\n";
+  RecordProperty("screenshot", shot.string());
+}
+
+}  // namespace
