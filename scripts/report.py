@@ -31,6 +31,8 @@ FAMILY_TITLES = {"static": "static scenarios", "partially_unknown": "partially u
 PAPER_TABLES = {"static": "Table II", "partially_unknown": "Table III", "dynamic": "Table IV"}
 # A table shows at most this many value columns (metrics x labels), so it fits a page.
 MAX_VALUE_COLUMNS = 8
+# Beyond this many pairs of labels, each pair's tables are folded under the overview.
+FOLD_PAIRS = 3
 
 
 def load(db):
@@ -119,27 +121,45 @@ def paired_rows(p, metrics):
     return rows
 
 
+def unordered_pairs(analysis):
+    """Each pair of labels once, in label order: the reverse pair says the same with the sign flipped."""
+    return [p for p in analysis["paired"] if p["a"] < p["b"]]
+
+
+def paired_overview(analysis):
+    """Per pair and paper metric, the label the 95 % interval of the median difference favours."""
+    paper = [m for m in analysis["metrics"] if m["paper"]]
+    body = [[f'{p["a"]} vs {p["b"]}', str(p["common"])] +
+            [("-" if p["metrics"][m["name"]]["n"] == 0 else favours(p, m, p["metrics"][m["name"]]) or "neither")
+             for m in paper] for p in unordered_pairs(analysis)]
+    return Table("paired_overview", "Paired comparisons at a glance", ["pair", "common"] + [m["name"] for m in paper],
+                 body, ["Per pair of labels and paper metric, the label whose side the 95 % bootstrap interval of the "
+                        "median paired difference lies on; \"neither\" where it holds 0. common: (scenario, test, seed) "
+                        "both succeeded in. The tables below give the numbers."])
+
+
 def paired_tables(analysis):
-    """One table per pair of labels (each pair once, in label order), the paper's metrics shown
-    and the others behind a fold."""
+    """One table per pair of labels, the paper's metrics and then the others; with more than
+    FOLD_PAIRS pairs each pair's tables are behind a fold, the overview above them."""
     metrics = analysis["metrics"]
     paper = [m for m in metrics if m["paper"]]
     others = [m for m in metrics if not m["paper"]]
-    items = []
-    for p in analysis["paired"]:
-        if p["a"] > p["b"]:
-            continue  # the reverse pair says the same with the sign flipped
+    pairs = unordered_pairs(analysis)
+    items = [paired_overview(analysis)] if len(pairs) > 1 else []
+    for p in pairs:
         a, b = p["a"], p["b"]
         header = ["metric", "unit", "better", "n", f"median {a} - {b}", "95 % CI", f"W/T/L for {a}", "CI favours"]
         name = f"paired_{slug(a)}_vs_{slug(b)}"
-        caption = f"{a} vs {b}: {p['common']} (scenario, test, seed) both succeeded in"
-        items.append(Table(name, caption, header, paired_rows(p, paper),
-                           [f"Paired on the episodes both succeeded in; n leaves out pairs where a value is not finite. "
-                            f"Median of the differences {a} - {b} with its 95 % percentile bootstrap interval; "
-                            f"W/T/L: episodes where {a} is better, tied (within 1e-9 relative), worse."]))
-        items.append(Details(f"{a} vs {b}: the other metrics",
-                             [Table(name + "_extras", f"{a} vs {b}: other metrics", header, paired_rows(p, others),
-                                    legend(others))]))
+        main = Table(name, f"{a} vs {b}: {p['common']} (scenario, test, seed) both succeeded in", header,
+                     paired_rows(p, paper),
+                     [f"Paired on the episodes both succeeded in; n leaves out pairs where a value is not finite. "
+                      f"Median of the differences {a} - {b} with its 95 % percentile bootstrap interval; "
+                      f"W/T/L: episodes where {a} is better, tied (within 1e-9 relative), worse."])
+        extras = Table(name + "_extras", f"{a} vs {b}: other metrics", header, paired_rows(p, others), legend(others))
+        if len(pairs) > FOLD_PAIRS:
+            items.append(Details(f"{a} vs {b}: {p['common']} common successes", [main, extras]))
+        else:
+            items += [main, Details(f"{a} vs {b}: the other metrics", [extras])]
     return items
 
 

@@ -126,6 +126,7 @@ def write_markdown(out, parts, title):
 STYLE = """body{font-family:sans-serif;margin:2em;max-width:1400px}
 table{border-collapse:collapse;font-size:12px;margin-bottom:1em}
 td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}
+th{white-space:normal;vertical-align:bottom}
 td:first-child,th:first-child{text-align:left}
 .scroll{overflow-x:auto}.legend{font-size:12px;color:#444;margin:0.2em 0;max-width:60em}
 img{max-width:48%;margin:4px}nav li{margin:0.2em 0}details{margin-bottom:1em}"""

@@ -19,8 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// "[lo, hi]" (appended, not added: GCC 12 warns falsely on "[" + std::string).
+std::string bracket(const std::string& lo, const std::string& hi) {
+  return std::string("[").append(lo).append(", ").append(hi).append("]");
+}
+
 std::string percentInterval(const Interval& i) {
-  return "[" + fixed(100 * i.lo, 1) + ", " + fixed(100 * i.hi, 1) + "]";
+  return bracket(fixed(100 * i.lo, 1), fixed(100 * i.hi, 1));
 }
 
 std::vector<const Episode*> ofLabel(const Db& db, const std::string& label,
@@ -52,8 +57,9 @@ std::string spreadCell(const std::vector<const Episode*>& eps, const MetricRow& 
   if (v.empty()) return "-";
   std::sort(v.begin(), v.end());
   const std::size_t ok = successes(eps);
-  return fixed(quantileSorted(v, 0.5), m.digits) + " [" + fixed(quantileSorted(v, 0.25), m.digits) +
-         ", " + fixed(quantileSorted(v, 0.75), m.digits) + "]" +
+  return fixed(quantileSorted(v, 0.5), m.digits) + " " +
+         bracket(fixed(quantileSorted(v, 0.25), m.digits),
+                 fixed(quantileSorted(v, 0.75), m.digits)) +
          (v.size() == ok ? "" : " n=" + std::to_string(v.size()));
 }
 
@@ -149,7 +155,7 @@ std::vector<std::string> pairedRow(const Db& db, const nlohmann::json& stat, con
   std::string favours, ci_text = "-";
   if (!ci[0].is_null()) {
     const double lo = ci[0], hi = ci[1];
-    ci_text = "[" + fixed(lo, m.digits) + ", " + fixed(hi, m.digits) + "]";
+    ci_text = bracket(fixed(lo, m.digits), fixed(hi, m.digits));
     if (lo > 0 || hi < 0) favours = (lo > 0) == m.higher ? a : b;
   }
   EXPECT_EQ(p.d.empty(), ci[0].is_null()) << a << " vs " << b << " " << m.name;
@@ -220,15 +226,24 @@ void expectFamilyTables(const fs::path& report, const Db& db) {
 
 void expectPairedTables(const fs::path& report, const Db& db) {
   const auto analysis = nlohmann::json::parse(readText(report / "analysis.json"));
+  std::vector<std::vector<std::string>> overview;  // pair, common, favoured label per paper metric
   for (std::size_t i = 0; i < db.labels.size(); ++i)
     for (std::size_t j = i + 1; j < db.labels.size(); ++j) {
       const std::string &a = db.labels[i], &b = db.labels[j];
       const auto& stats = pairOf(analysis, a, b).at("metrics");
+      const auto of_a = successesByKey(db, a), of_b = successesByKey(db, b);
+      const auto common =
+          std::count_if(of_a.begin(), of_a.end(), [&](auto& k) { return of_b.count(k.first) > 0; });
+      auto& glance =
+          overview.emplace_back(std::vector<std::string>{a + " vs " + b, std::to_string(common)});
       for (const bool paper : {true, false}) {
         std::vector<std::vector<std::string>> body;
         for (const MetricRow& m : db.metrics)
           if (m.paper == paper && stats.contains(m.name))
             body.push_back(pairedRow(db, stats.at(m.name), a, b, m));
+        if (paper)
+          for (const auto& r : body)
+            glance.push_back(r[3] == "0" ? "-" : r[7].empty() ? "neither" : r[7]);
         const fs::path file =
             report / "tables" /
             ("paired_" + slug(a) + "_vs_" + slug(b) + (paper ? "" : "_extras") + ".md");
@@ -238,6 +253,9 @@ void expectPairedTables(const fs::path& report, const Db& db) {
         EXPECT_EQ(t.body, body) << file;
       }
     }
+  if (overview.size() > 1) {
+    EXPECT_EQ(readMarkdownTable(report / "tables/paired_overview.md").body, overview);
+  }
 }
 
 }  // namespace mrpb::testing::report
