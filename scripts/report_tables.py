@@ -80,14 +80,20 @@ def latex_table(t):
     return "\n".join(out) + "\n"
 
 
+def breakable(text):
+    """Escaped, with a line-break opportunity after each "@", so a long planner@config label may
+    wrap where a table would otherwise be wider than the page."""
+    return html.escape(text).replace("@", "@<wbr>")
+
+
 def html_table(t):
     def cell(c):
         text, strong = split_bold(c)
-        return f"<td><b>{html.escape(text)}</b></td>" if strong else f"<td>{html.escape(text)}</td>"
+        return f"<td><b>{breakable(text)}</b></td>" if strong else f"<td>{breakable(text)}</td>"
 
     parts = [f"<h3 id='{html.escape(t.name)}'>{html.escape(t.caption)}</h3>"]
     parts += [f"<p class='legend'>{html.escape(line)}</p>" for line in t.legend]
-    parts.append("<div class='scroll'><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in t.header) + "</tr>")
+    parts.append("<div class='scroll'><table><tr>" + "".join(f"<th>{breakable(h)}</th>" for h in t.header) + "</tr>")
     parts += ["<tr>" + "".join(cell(c) for c in r) + "</tr>" for r in t.body]
     parts.append("</table></div>")
     return "\n".join(parts)
@@ -125,8 +131,8 @@ def write_markdown(out, parts, title):
 
 STYLE = """body{font-family:sans-serif;margin:2em;max-width:1400px}
 table{border-collapse:collapse;font-size:12px;margin-bottom:1em}
-td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}
-th{white-space:normal;vertical-align:bottom}
+td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}
+th{vertical-align:bottom}
 td:first-child,th:first-child{text-align:left}
 .scroll{overflow-x:auto}.legend{font-size:12px;color:#444;margin:0.2em 0;max-width:60em}
 img{max-width:48%;margin:4px}nav li{margin:0.2em 0}details{margin-bottom:1em}"""

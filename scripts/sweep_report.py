@@ -12,7 +12,9 @@ plots/sweep_<planner>_front.png. With --bench-json (Google Benchmark JSON of mrp
 param_scaling benchmarks) it also writes tables/param_scaling.md, csv/param_scaling.csv and
 plots/param_scaling.png: plan() time per call (median and p95) against each cost-driving parameter.
 
-`report.py` calls write() when the database holds a sweep; this file can also run on its own.
+Metrics are the keys of each episode's metrics_json; their units and which way is better (what
+the front maximises) come from the database's metric_info table. `report.py` calls write() when
+the database holds a sweep; this file can also run on its own.
 """
 import argparse
 import itertools

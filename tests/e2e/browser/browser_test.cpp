@@ -1,5 +1,6 @@
 // `mrpb report` as a reader sees it: index.html in headless Chromium (check_page.py), on a
-// small suite of two families. The screenshot stays in the test's folder; its path is printed.
+// small suite of two families and three labels. The screenshot stays in the test's folder; its
+// path is printed.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -43,11 +44,12 @@ TEST(ReportInChromium, LoadsWithoutErrorsShowsEveryImageAndFitsThePage) {
   const fs::path dir = mrpb::testing::freshDir("browser");
   mrpb::SuiteDef def;
   def.scenarios = twoFamilies(dir);
-  def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}};
+  // Two configurations of one planner: long labels (planner@config), and a sweep section.
+  def.planners = {{"dwa", {}}, {"pure_pursuit_c", {}}, {"pure_pursuit_c", {{"max_speed", "0.3"}}}};
   def.db = dir / "results.db";
   def.jobs = 2;
   def.progress = false;
-  ASSERT_EQ(mrpb::runSuite(def).ran, 6);
+  ASSERT_EQ(mrpb::runSuite(def).ran, 9);
   const auto report =
       runProcess({MRPB_CLI, "report", def.db.string(), "--out", (dir / "report").string()}, dir);
   ASSERT_EQ(report.status, 0) << report.out << report.err;
