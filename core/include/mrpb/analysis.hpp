@@ -27,7 +27,7 @@ struct MetricSpec {
 
 struct EpisodeRow {
   std::int64_t id = 0;  // the database's row id
-  std::string planner_id, config_id, preset, scenario, test, family, outcome;
+  std::string planner_id, config_id, preset, setup_id, scenario, test, family, outcome;
   std::uint64_t seed = 0;
   std::string label;                      // see assignLabels
   std::map<std::string, double> metrics;  // metrics_json; null (not finite) as NaN
@@ -41,13 +41,15 @@ struct Results {
   std::vector<EpisodeRow> episodes;  // in id order, labelled
 };
 
-// Reads metric_info and every episode. A database without a `preset` column has one preset, "".
-// Throws mrpb::Error naming the file when it is not a results database.
+// Reads metric_info and every episode. A database without `preset` and `setup_id` columns (from
+// before presets) has one preset and one setup, both "". Throws mrpb::Error naming the file when
+// it is not a results database.
 Results readResults(const std::filesystem::path& db);
 
 // The one labelling rule: planner_id, then "@" and the first 6 hex digits of config_id when that
 // planner has several configurations (all 12 when 6 would not tell them apart), then "[preset]"
-// when the episodes hold several presets.
+// when the episodes hold several presets, then "#" and 6 hex digits of setup_id when what is
+// labelled so far still spans several setups (supervision, noise or tracking changed).
 void assignLabels(std::vector<EpisodeRow>& episodes);
 std::vector<std::string> labelsOf(const std::vector<EpisodeRow>& episodes);  // sorted, unique
 

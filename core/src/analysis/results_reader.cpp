@@ -71,19 +71,23 @@ std::map<std::string, double> parseMetrics(const std::string& json) {
   return out;
 }
 
+// A column, or '' where a database from before it lacks it.
+std::string columnOrEmpty(sqlite3* db, const char* column, const std::filesystem::path& file) {
+  return hasColumn(db, "episodes", column, file) ? column : "''";
+}
+
 std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& file) {
-  // Databases written before the preset column hold one preset, "".
-  const char* preset = hasColumn(db, "episodes", "preset", file) ? "preset" : "''";
-  const std::string sql = std::string("SELECT id, planner_id, config_id, ") + preset +
+  const std::string sql = "SELECT id, planner_id, config_id, " + columnOrEmpty(db, "preset", file) +
+                          ", " + columnOrEmpty(db, "setup_id", file) +
                           ", scenario, test, family, outcome, seed, metrics_json FROM episodes"
                           " ORDER BY id";
   return readRows<EpisodeRow>(db, sql, file, [](sqlite3_stmt* s, EpisodeRow& e) {
     e.id = sqlite3_column_int64(s, 0);
-    std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.scenario,
-                            &e.test,       &e.family,    &e.outcome};
-    for (int i = 0; i < 7; ++i) *texts[i] = text(s, i + 1);
-    e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 8));
-    e.metrics = parseMetrics(text(s, 9));
+    std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.setup_id,
+                            &e.scenario,   &e.test,      &e.family, &e.outcome};
+    for (int i = 0; i < 8; ++i) *texts[i] = text(s, i + 1);
+    e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 9));
+    e.metrics = parseMetrics(text(s, 10));
   });
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "mrpb/analysis.hpp"
 #include "report_check_internal.hpp"
 
 namespace mrpb::testing {
@@ -55,48 +56,43 @@ std::vector<MetricRow> readMetricInfo(sqlite3* h) {
 }
 
 std::vector<Episode> readEpisodes(sqlite3* h) {
-  bool has_preset = false;
+  std::set<std::string> columns;  // preset and setup_id came with presets
   query(h, "SELECT name FROM pragma_table_info('episodes')",
-        [&](sqlite3_stmt* s) { has_preset = has_preset || column(s, 0) == "preset"; });
+        [&](sqlite3_stmt* s) { columns.insert(column(s, 0)); });
+  auto orEmpty = [&](const char* c) { return columns.count(c) ? std::string(c) : "''"; };
   std::vector<Episode> out;
   query(h,
-        std::string("SELECT id, seed, key, planner_id, config_id, ") +
-            (has_preset ? "preset" : "''") +
+        "SELECT id, seed, key, planner_id, config_id, " + orEmpty("preset") + ", " +
+            orEmpty("setup_id") +
             ", scenario, test, family, outcome, metrics_json, reference_json,"
             " (SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id) FROM episodes",
         [&](sqlite3_stmt* s) {
           Episode e;
           e.id = sqlite3_column_int64(s, 0);
           e.seed = sqlite3_column_int64(s, 1);
-          std::string* texts[] = {&e.key,      &e.planner_id, &e.config_id, &e.preset,
+          std::string* texts[] = {&e.key,      &e.planner_id, &e.config_id, &e.preset, &e.setup_id,
                                   &e.scenario, &e.test,       &e.family,    &e.outcome};
-          for (int i = 0; i < 8; ++i) *texts[i] = column(s, i + 2);
-          const auto metrics = nlohmann::json::parse(column(s, 10));
+          for (int i = 0; i < 9; ++i) *texts[i] = column(s, i + 2);
+          const auto metrics = nlohmann::json::parse(column(s, 11));
           for (const auto& [k, v] : metrics.items())
             e.metrics[k] = v.is_number() ? v.get<double>() : NAN;
-          e.reference = column(s, 11);
-          e.calls = sqlite3_column_int(s, 12);
+          e.reference = column(s, 12);
+          e.calls = sqlite3_column_int(s, 13);
           out.push_back(e);
         });
   return out;
 }
 
-// planner_id; "@" + 6 hex where the planner has several configurations (12 where 6 collide);
-// "[preset]" where there are several presets.
+// The labelling rule is mrpb::assignLabels, checked on its own in tests/unit/analysis.
 void label(std::vector<Episode>& episodes) {
-  std::map<std::string, std::set<std::string>> configs;
-  std::set<std::string> presets;
-  for (const Episode& e : episodes)
-    configs[e.planner_id].insert(e.config_id), presets.insert(e.preset);
-  for (Episode& e : episodes) {
-    const auto& ids = configs[e.planner_id];
-    std::set<std::string> six;
-    for (const auto& c : ids) six.insert(c.substr(0, 6));
-    e.label = e.planner_id;
-    if (ids.size() > 1)
-      e.label.append("@").append(e.config_id, 0, six.size() == ids.size() ? 6 : 12);
-    if (presets.size() > 1) e.label.append("[").append(e.preset).append("]");
+  std::vector<EpisodeRow> rows(episodes.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Episode& e = episodes[i];
+    rows[i].planner_id = e.planner_id, rows[i].config_id = e.config_id;
+    rows[i].preset = e.preset, rows[i].setup_id = e.setup_id;
   }
+  assignLabels(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) episodes[i].label = rows[i].label;
 }
 
 std::vector<std::string> naturalParts(const std::string& s) {

@@ -184,8 +184,8 @@ void expectSuccessTable(const fs::path& report, const Db& db) {
   std::set<std::string> outcomes;
   for (const Episode& e : db.episodes) outcomes.insert(e.outcome);
   const Table t = readMarkdownTable(report / "tables/success.md");
-  std::vector<std::string> header = {"label",    "planner",   "config",         "preset",
-                                     "episodes", "success %", "95 % Wilson (%)"};
+  std::vector<std::string> header = {"label", "planner",  "config",    "preset",
+                                     "setup", "episodes", "success %", "95 % Wilson (%)"};
   header.insert(header.end(), outcomes.begin(), outcomes.end());
   EXPECT_EQ(t.header, header);
   ASSERT_EQ(t.body.size(), db.labels.size());
@@ -196,6 +196,7 @@ void expectSuccessTable(const fs::path& report, const Db& db) {
                                     eps[0]->planner_id,
                                     eps[0]->config_id,
                                     eps[0]->preset.empty() ? "-" : eps[0]->preset,
+                                    eps[0]->setup_id.empty() ? "-" : eps[0]->setup_id,
                                     s[1],
                                     s[3],
                                     s[4]};

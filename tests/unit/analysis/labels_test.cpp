@@ -51,4 +51,13 @@ TEST(Labels, AddThePresetWhereTheEpisodesHoldSeveral) {
             (std::vector<std::string>{"dwa@000000[paper]", "dwa@fedcba[none]", "teb[paper]"}));
 }
 
+TEST(Labels, AddSixHexOfTheSetupWhereOneLabelWouldSpanSeveral) {
+  auto a = episode(1, "dwa", "test1", 1, "success", 1, 1);
+  auto b = a, c = episode(3, "teb", "test1", 1, "success", 1, 1);
+  a.setup_id = "111111aaaaaa";
+  b.setup_id = "222222bbbbbb";
+  c.setup_id = "333333cccccc";  // teb has one setup: its label needs none
+  EXPECT_EQ(labels({a, b, c}), (std::vector<std::string>{"dwa#111111", "dwa#222222", "teb"}));
+}
+
 }  // namespace

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 mrpb::EpisodeRecord record(const std::string& planner, const std::string& test,
                            mrpb::Outcome outcome) {
   mrpb::EpisodeRecord r;
-  r.key = {planner, mrpb::configId({{"p", planner}}), "corridor", test, 1};
+  r.key = {planner, mrpb::configId({{"p", planner}}), "a1b2c3d4e5f6", "corridor", test, 1};
   r.suite = "unit";
   r.planner_version = "1";
   r.family = "static";
@@ -65,6 +65,7 @@ TEST(ReadResults, ReadsTheRegistryAndEveryEpisode) {
   const mrpb::EpisodeRow& e = r.episodes[0];
   EXPECT_EQ(e.label, "dwa");
   EXPECT_EQ(e.preset, "");
+  EXPECT_EQ(e.setup_id, "a1b2c3d4e5f6");
   EXPECT_EQ(e.scenario, "corridor");
   EXPECT_EQ(e.test, "test1");
   EXPECT_EQ(e.family, "static");
@@ -77,21 +78,28 @@ TEST(ReadResults, ReadsTheRegistryAndEveryEpisode) {
   EXPECT_EQ(r.episodes[2].outcome, "collision");
 }
 
-TEST(ReadResults, LabelsByPresetWhereTheDatabaseHoldsSeveral) {
+TEST(ReadResults, LabelsByPresetAndSetupWhereTheDatabaseHoldsSeveral) {
   const auto dir = mrpb::testing::freshDir("analysis");
   const fs::path file = twoPlannerDb(dir);
-  // Databases from before the preset column have none; add it where it is missing.
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &h), SQLITE_OK);
-  const bool column =
-      sqlite3_table_column_metadata(h, nullptr, "episodes", "preset", nullptr, nullptr, nullptr,
-                                    nullptr, nullptr) == SQLITE_OK;
-  sqlite3_close(h);
-  if (!column) exec(file, "ALTER TABLE episodes ADD COLUMN preset TEXT NOT NULL DEFAULT ''");
   exec(file,
        "UPDATE episodes SET preset = CASE planner_id WHEN 'dwa' THEN 'paper' ELSE 'none' END");
-  const auto labels = mrpb::labelsOf(mrpb::readResults(file).episodes);
-  EXPECT_EQ(labels, (std::vector<std::string>{"dwa[paper]", "teb[none]"}));
+  EXPECT_EQ(mrpb::labelsOf(mrpb::readResults(file).episodes),
+            (std::vector<std::string>{"dwa[paper]", "teb[none]"}));
+  // teb's two tests under two setups (say, with and without noise) are two experiments.
+  exec(file, "UPDATE episodes SET setup_id = 'ffffff000000' WHERE test = 'test2'");
+  EXPECT_EQ(mrpb::labelsOf(mrpb::readResults(file).episodes),
+            (std::vector<std::string>{"dwa[paper]", "teb[none]#a1b2c3", "teb[none]#ffffff"}));
+}
+
+TEST(ReadResults, ReadsADatabaseFromBeforePresetsAsOnePresetAndOneSetup) {
+  const auto dir = mrpb::testing::freshDir("analysis");
+  const fs::path file = twoPlannerDb(dir);
+  exec(file, "ALTER TABLE episodes DROP COLUMN preset; ALTER TABLE episodes DROP COLUMN setup_id");
+  const mrpb::Results r = mrpb::readResults(file);
+  ASSERT_EQ(r.episodes.size(), 3u);
+  EXPECT_EQ(r.episodes[1].preset, "");
+  EXPECT_EQ(r.episodes[1].setup_id, "");
+  EXPECT_EQ(mrpb::labelsOf(r.episodes), (std::vector<std::string>{"dwa", "teb"}));
 }
 
 TEST(ReadResults, RefusesWhatIsNotAResultsDatabase) {
