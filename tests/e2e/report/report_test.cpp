@@ -108,6 +108,31 @@ TEST_F(CorridorReport, TheCheckFailsWhereAColumnIsEmptyThoughTheDatabaseHoldsIt)
   EXPECT_TRUE(named) << failures.size() << " failures, none about the emptied T column";
 }
 
+// A claims table (the paper reproduction's) is shown as stored: every column, in order.
+TEST_F(CorridorReport, AClaimsTableIsShownAsStoredInTheHeadline) {
+  const fs::path with_claims = *dir_ / "claims.db";
+  fs::copy_file(db(), with_claims, fs::copy_options::overwrite_existing);
+  const std::string sql =
+      "CREATE TABLE claims (claim TEXT, metric TEXT, share REAL, tests INTEGER, note TEXT);"
+      "INSERT INTO claims VALUES ('TEB is safer than DWA', 'd_o', 0.875, 8, NULL),"
+      " ('TEB is faster', 'T', 0.25, 8, 'not reproduced');";
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(with_claims.c_str(), &h), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(h);
+  sqlite3_close(h);
+  const fs::path out = *dir_ / "report-claims";
+  ASSERT_EQ(
+      runCli("report " + with_claims.string() + " --out " + out.string(), *dir_ / "claims.txt"), 0);
+  const std::string md = mrpb::testing::readWholeFile(out / "tables/claims.md");
+  EXPECT_NE(md.find("| claim | metric | share | tests | note |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| TEB is safer than DWA | d_o | 0.875 | 8 | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| TEB is faster | T | 0.25 | 8 | not reproduced |"), std::string::npos) << md;
+  const std::string index = mrpb::testing::readWholeFile(out / "index.html");
+  EXPECT_LT(index.find("Claims of the paper"), index.find("2. Per family"))
+      << "claims not in the headline";
+}
+
 TEST_F(CorridorReport, OmplsParserReadsOneRunPerEpisodeAndOneSamplePerCall) {
   const char* parser = "/usr/bin/ompl_benchmark_statistics";
   if (!fs::exists(parser)) GTEST_SKIP() << parser << " not found (Debian package ompl-demos)";
