@@ -46,16 +46,27 @@ BandFactorResult factorBandLdlt(int n, int b, double* band) {
   return result;
 }
 
+void solveBandLower(int n, int b, const double* factors, double* rhs) {
+  const int stride = b + 1;
+  for (int r = 0; r < n; ++r) {
+    const double* const lr = factors + r * stride + r;  // lr[-c]: L(r, c)
+    for (int c = std::max(0, r - b); c < r; ++c) rhs[r] -= lr[-c] * rhs[c];
+  }
+}
+
+void solveBandLowerTransposed(int n, int b, const double* factors, double* rhs) {
+  const int stride = b + 1;
+  for (int r = n - 1; r >= 0; --r) {
+    const double* const lr = factors + r * stride + r;
+    for (int c = std::max(0, r - b); c < r; ++c) rhs[c] -= lr[-c] * rhs[r];
+  }
+}
+
 void solveBandLdlt(int n, int b, const double* factors, double* rhs) {
   const int stride = b + 1;
-  auto at = [&](int r, int c) { return factors[r * stride + r - c]; };
-  for (int r = 0; r < n; ++r) {
-    for (int c = std::max(0, r - b); c < r; ++c) rhs[r] -= at(r, c) * rhs[c];
-  }
-  for (int r = 0; r < n; ++r) rhs[r] /= at(r, r);
-  for (int r = n - 1; r >= 0; --r) {
-    for (int c = std::max(0, r - b); c < r; ++c) rhs[c] -= at(r, c) * rhs[r];
-  }
+  solveBandLower(n, b, factors, rhs);
+  for (int r = 0; r < n; ++r) rhs[r] /= factors[r * stride];
+  solveBandLowerTransposed(n, b, factors, rhs);
 }
 
 }  // namespace mrpb::teb

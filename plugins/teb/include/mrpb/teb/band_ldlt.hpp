@@ -24,4 +24,8 @@ BandFactorResult factorBandLdlt(int n, int b, double* band);
 // Solves (L D L^T) x = rhs in place, with `factors` from a factorBandLdlt that was not singular.
 void solveBandLdlt(int n, int b, const double* factors, double* rhs);
 
+// The sweeps of solveBandLdlt on their own: L x = rhs and L^T x = rhs, in place (L unit lower).
+void solveBandLower(int n, int b, const double* factors, double* rhs);
+void solveBandLowerTransposed(int n, int b, const double* factors, double* rhs);
+
 }  // namespace mrpb::teb
