@@ -18,7 +18,8 @@ add_library(mrpb_teb_core STATIC
   src/optimizer.cpp
   src/plan_window.cpp
   src/problem.cpp
-  src/teb_planner.cpp)
+  src/teb_planner.cpp
+  src/whitened_problem.cpp)
 add_library(mrpb::teb_core ALIAS mrpb_teb_core)
 target_include_directories(mrpb_teb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrpb_teb_core

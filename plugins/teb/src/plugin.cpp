@@ -1,6 +1,8 @@
 // The TEB plugin: one band formulation, two inner solvers, exported as teb_ipopt and teb_nlopt.
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mrpb/planner.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
@@ -65,32 +67,68 @@ struct NloptTraits {
   static constexpr const char* kName = "TEB (NLopt)";
   static constexpr const char* kSummary =
       "Timed elastic band (teb_local_planner, one band) solved by NLopt L-BFGS on TEB's soft "
-      "objective.";
+      "objective, in variables whitened by a damped Gauss-Newton metric.";
+  static constexpr std::pair<const char*, NloptAlgorithm> kAlgorithms[] = {
+      {"lbfgs", NloptAlgorithm::kLbfgs},
+      {"slsqp", NloptAlgorithm::kSlsqp},
+      {"auglag", NloptAlgorithm::kAuglag},
+      {"tnewton", NloptAlgorithm::kTnewton},
+      {"tnewton_precond_restart", NloptAlgorithm::kTnewtonPrecondRestart},
+      {"mma", NloptAlgorithm::kMma},
+      {"ccsaq", NloptAlgorithm::kCcsaq},
+      {"var2", NloptAlgorithm::kVar2}};
+  static const char* nameOf(NloptAlgorithm a) {
+    for (const auto& [name, value] : kAlgorithms)
+      if (value == a) return name;
+    return kAlgorithms[0].first;
+  }
+  static NloptAlgorithm algorithmNamed(const std::string& name) {
+    for (const auto& [key, value] : kAlgorithms)
+      if (name == key) return value;
+    return kAlgorithms[0].second;
+  }
+  static std::vector<const char*> algorithmNames() {
+    std::vector<const char*> out;
+    for (const auto& entry : kAlgorithms) out.push_back(entry.first);
+    return out;
+  }
+  // The defaults are NloptDef's, which the solver benchmark and the tests use as well.
   struct Params : TebConfig {
-    std::string algorithm = "lbfgs";
-    double evaluation_factor = 3.0;
-    double ftol_rel = 1e-5;
-    int lbfgs_history = 6;
+    std::string algorithm = nameOf(NloptDef{}.algorithm);
+    bool gauss_newton = NloptDef{}.gauss_newton;
+    double evaluation_factor = NloptDef{}.evaluation_factor;
+    double ftol_rel = NloptDef{}.ftol_rel;
+    int lbfgs_history = NloptDef{}.lbfgs_history;
+    double damping = NloptDef{}.damping;
+    int run_evaluations = NloptDef{}.run_evaluations;
   };
   using Solver = NloptSolver;
   static const ParamSchema<Params>& schema() {
     using S = ParamSchema<Params>;
     static const ParamSchema<Params> s = tebSchema<Params>(
-        S::choice("nlopt.algorithm", &Params::algorithm, {"lbfgs", "slsqp", "auglag"},
-                  "NLopt algorithm: LD_LBFGS, LD_SLSQP, or AUGLAG around LD_LBFGS."),
+        S::choice("nlopt.algorithm", &Params::algorithm, algorithmNames(),
+                  "NLopt algorithm: LD_LBFGS, LD_SLSQP, AUGLAG around LD_LBFGS, LD_TNEWTON, "
+                  "LD_TNEWTON_PRECOND_RESTART, LD_MMA, LD_CCSAQ, LD_VAR2."),
+        S::flag("nlopt.gauss_newton", &Params::gauss_newton,
+                "Run NLopt in variables whitened by a damped Gauss-Newton metric, renewed after "
+                "every nlopt.run_evaluations with Levenberg-Marquardt damping control; "
+                "off: on the band's variables."),
         S::real("nlopt.evaluation_factor", &Params::evaluation_factor, 0.1, 1000.0, "",
                 "Objective evaluations per round = this times no_inner_iterations."),
         S::real("nlopt.ftol_rel", &Params::ftol_rel, 0.0, 1.0, "",
                 "Relative objective change that stops a round."),
         S::integer("nlopt.lbfgs_history", &Params::lbfgs_history, 1, 100, "",
-                   "Stored gradient pairs of the quasi-Newton updates."));
+                   "Stored gradient pairs of the quasi-Newton updates."),
+        S::real("nlopt.damping", &Params::damping, 1e-3, 1e6, "",
+                "nlopt.gauss_newton: Levenberg-Marquardt lambda of each round's first metric."),
+        S::integer("nlopt.run_evaluations", &Params::run_evaluations, 0, 1000, "",
+                   "nlopt.gauss_newton: objective evaluations of each NLopt run, from the "
+                   "origin of a fresh metric (0: one metric and one run per round)."));
     return s;
   }
   static void configure(Solver& solver, const Params& p) {
-    const NloptAlgorithm a = p.algorithm == "slsqp"    ? NloptAlgorithm::kSlsqp
-                             : p.algorithm == "auglag" ? NloptAlgorithm::kAuglag
-                                                       : NloptAlgorithm::kLbfgs;
-    solver.configure({a, p.evaluation_factor, p.ftol_rel, p.lbfgs_history});
+    solver.configure({algorithmNamed(p.algorithm), p.gauss_newton, p.evaluation_factor, p.ftol_rel,
+                      p.lbfgs_history, p.damping, p.run_evaluations});
   }
 };
 
