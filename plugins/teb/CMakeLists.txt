@@ -18,6 +18,7 @@ add_library(mrpb_teb_core STATIC
   src/optimizer.cpp
   src/plan_window.cpp
   src/problem.cpp
+  src/reference_solve.cpp
   src/teb_planner.cpp
   src/whitened_problem.cpp)
 add_library(mrpb::teb_core ALIAS mrpb_teb_core)

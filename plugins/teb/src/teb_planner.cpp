@@ -56,10 +56,12 @@ SaturationLimits limitsOf(const TebConfig& cfg, const mrpb_robot& robot) {
 
 }  // namespace
 
-std::array<Stat, 9> TebPlanner::freshStats() {
-  return {Stat{"solver_status", 0.0}, Stat{"iterations", 0.0}, Stat{"objective", 0.0},
-          Stat{"band_size", 0.0},     Stat{"obstacles", 0.0},  Stat{"obstacle_edges", 0.0},
-          Stat{"goal_reached", 0.0},  Stat{"band_reset", 0.0}, Stat{"preferred_turn", 0.0}};
+std::array<Stat, 10> TebPlanner::freshStats() {
+  return {Stat{"solver_status", 0.0},  Stat{"iterations", 0.0},
+          Stat{"objective", 0.0},      Stat{"band_size", 0.0},
+          Stat{"obstacles", 0.0},      Stat{"obstacle_edges", 0.0},
+          Stat{"goal_reached", 0.0},   Stat{"band_reset", 0.0},
+          Stat{"preferred_turn", 0.0}, Stat{"objective_gap", std::nan("")}};
 }
 
 void TebPlanner::reset() {
@@ -151,13 +153,16 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   const int turn = oscillation_.preferredTurn(cfg, obs.time, obs.velocity.omega);
   stats_[8].value = turn;
   const ProblemInputs inputs{obstacles, moving, via, {obs.velocity.vx, obs.velocity.omega}, turn};
-  const OptimizeReport r = optimizeBand(band_, cfg, inputs, solver);
+  if (cfg.stats_objective_gap && !reference_) reference_ = std::make_shared<ReferenceSolve>();
+  const OptimizeReport r = optimizeBand(band_, cfg, inputs, solver,
+                                        cfg.stats_objective_gap ? reference_.get() : nullptr);
   stats_[0].value = r.status;
   stats_[1].value = r.iterations;
   stats_[2].value = r.objective;
   stats_[3].value = band_.size();
   stats_[4].value = static_cast<double>(obstacles.size());
   stats_[5].value = r.obstacle_edges;
+  stats_[9].value = r.objective_gap;
   if (!r.ok)
     fail(cfg, obs.time, "the optimiser failed (solver status " + std::to_string(r.status) + ")");
   if (!bandFeasible(costmap, band_, robot_.radius, cfg.feasibility_check_no_poses)) {

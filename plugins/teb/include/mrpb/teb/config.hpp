@@ -82,6 +82,9 @@ struct TebConfig {
   bool free_goal_vel = false;
   double trans_stopped_vel = 0.1;  // m/s, "stopped" test of the goal check
   double theta_stopped_vel = 0.1;  // rad/s
+
+  // Statistics (not in TEB).
+  bool stats_objective_gap = false;  // a reference solve of each call's last round
 };
 
 }  // namespace mrpb::teb

@@ -128,6 +128,10 @@ ParamSchema<P> tebSchema(Extra... extra) {
               "Below this speed the robot counts as stopped at the goal."),
       S::real("theta_stopped_vel", &C::theta_stopped_vel, 0.0, 10.0, "rad/s",
               "Below this turn rate the robot counts as stopped at the goal."),
+      S::flag("stats.objective_gap", &C::stats_objective_gap,
+              "Stat objective_gap: solve each call's last round again to a tight tolerance "
+              "(Ipopt) and report the relative gap to it. Off by default: the extra solve runs "
+              "inside plan() and inflates the measured compute time."),
       extra...};
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "mrpb/teb/band.hpp"
 #include "mrpb/teb/config.hpp"
 #include "mrpb/teb/oscillation.hpp"
+#include "mrpb/teb/reference_solve.hpp"
 #include "mrpb/teb/solver.hpp"
 
 namespace mrpb::teb {
@@ -29,7 +31,8 @@ class TebPlanner {
   const Band& band() const { return band_; }
   // solver_status, iterations, objective, band_size, obstacles, obstacle_edges, goal_reached,
   // band_reset (1 when the band was dropped after this call because it runs through a lethal
-  // cell, see bandPathFree), preferred_turn (oscillation recovery: +1 left, -1 right, 0 none).
+  // cell, see bandPathFree), preferred_turn (oscillation recovery: +1 left, -1 right, 0 none),
+  // objective_gap (OptimizeReport::objective_gap with stats_objective_gap, else NaN).
   std::span<const Stat> stats() const { return stats_; }
 
  private:
@@ -38,13 +41,15 @@ class TebPlanner {
   void prepareBand(const TebConfig& cfg, const std::vector<Pose2>& window);
   [[noreturn]] void fail(const TebConfig& cfg, double time, const std::string& why);
   // Named before the first call: the host reads the names once, up front.
-  static std::array<Stat, 9> freshStats();
+  static std::array<Stat, 10> freshStats();
 
   mrpb_robot robot_;
   std::vector<Pose2> global_path_;
   Band band_;
   OscillationRecovery oscillation_;
-  std::array<Stat, 9> stats_ = freshStats();
+  std::array<Stat, 10> stats_ = freshStats();
+  // Made on the first call that asks for it; copies of the planner share it.
+  std::shared_ptr<ReferenceSolve> reference_;
 };
 
 }  // namespace mrpb::teb
