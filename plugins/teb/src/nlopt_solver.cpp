@@ -79,11 +79,13 @@ struct Budgeted {
   }
 };
 
-// Levenberg-Marquardt's damping update from the gain ratio of the last step (Madsen, Nielsen
-// and Tingleff's rule of thumb): trust the model more after a good step, much less after a
-// step that did not pay.
+// Levenberg-Marquardt's damping update from the gain ratio of its step, NLopt's first trial
+// (Madsen, Nielsen and Tingleff's rule of thumb): trust the model more after a good step, much
+// less after one that did not pay. The gain of the run's best point would not do: NLopt's line
+// search cuts a bad step back until the model fits it, and that gain says nothing of the step.
 double nextDamping(double lambda, double gain) {
   constexpr double kMin = 1e-3, kMax = 1e6;
+  if (std::isnan(gain)) return lambda;
   if (gain > 0.75) return std::max(lambda / 3.0, kMin);
   if (gain < 0.0) return std::min(lambda * 8.0, kMax);
   if (gain < 0.25) return std::min(lambda * 2.0, kMax);
@@ -140,12 +142,15 @@ SolveReport NloptSolver::solveWhitened(const Problem& problem, std::vector<doubl
     y_.assign(n, 0.0);
     double f = 0.0;
     r.status = nlopt_optimize(opt.get(), y_.data(), &f);
-    const double gain = whitened_.recenter();
+    const double gain = whitened_.firstStepGain();
+    whitened_.recenter();
     whitened_.origin(z.data());
     spent += whitened_.evaluations();
     if (r.status == NLOPT_INVALID_ARGS || r.status == NLOPT_OUT_OF_MEMORY) return r;
-    if (spent >= max_eval) r.status = NLOPT_MAXEVAL_REACHED;  // also when we stopped it
-    if (spent >= max_eval || r.status != NLOPT_MAXEVAL_REACHED) break;
+    // A new metric needs room for a step after its own evaluation.
+    const bool spent_all = max_eval - spent < 2;
+    if (spent_all) r.status = NLOPT_MAXEVAL_REACHED;  // also when we stopped it
+    if (spent_all || r.status != NLOPT_MAXEVAL_REACHED) break;
     lambda = nextDamping(lambda, gain);
   }
   r.ok = true;

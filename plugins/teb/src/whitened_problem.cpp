@@ -40,9 +40,11 @@ bool WhitenedProblem::reset(const Problem& problem, const double* z, double damp
   }
   evaluations_ = 1;
   best_f_ = std::numeric_limits<double>::infinity();
+  first_gain_ = std::nan("");
   best_y_.resize(n);
   best_grad_.resize(n);
   z_.resize(n);
+  step_.resize(n);
   scale_.resize(n);
   if (!std::isfinite(f0_) || factorBandLdlt(n, kBandwidth, factors_.data()).singular) return false;
   for (int r = 0; r < n; ++r) {
@@ -78,6 +80,7 @@ double WhitenedProblem::evaluate(const double* y, double* grad) {
     if (grad == nullptr) return f;
     for (int r = 0; r < n; ++r)
       if (bounded(lower_[r])) grad[r] *= z_[r] - lower_[r];  // dz/du = exp(u)
+    if (evaluations_ == 2) first_gain_ = (f0_ - f) / predictedDecrease(y);
     if (f < best_f_) {
       best_f_ = f;
       std::copy(y, y + n, best_y_.begin());
@@ -90,23 +93,24 @@ double WhitenedProblem::evaluate(const double* y, double* grad) {
   return f;
 }
 
-double WhitenedProblem::recenter() {
-  if (!(best_f_ < f0_)) return -1.0;
+double WhitenedProblem::predictedDecrease(const double* y) {
   const int n = static_cast<int>(w0_.size());
-  // The model's decrease -(g y + |y|^2 / 2), with g = D^-1/2 L^-1 grad0 the gradient in y.
-  std::vector<double>& g = w_;
+  std::vector<double>& g = step_;
   g = grad0_;
   solveBandLower(n, kBandwidth, factors_.data(), g.data());
-  double predicted = 0.0;
-  for (int r = 0; r < n; ++r)
-    predicted -= g[r] * scale_[r] * best_y_[r] + 0.5 * best_y_[r] * best_y_[r];
-  const double gain = (f0_ - best_f_) / predicted;
+  double decrease = 0.0;
+  for (int r = 0; r < n; ++r) decrease -= g[r] * scale_[r] * y[r] + 0.5 * y[r] * y[r];
+  return decrease;
+}
+
+void WhitenedProblem::recenter() {
+  if (!(best_f_ < f0_)) return;
+  const int n = static_cast<int>(w0_.size());
   step(best_y_.data(), w_.data());
   for (int r = 0; r < n; ++r) w0_[r] += w_[r];
   f0_ = best_f_;
   grad0_.swap(best_grad_);
   best_f_ = std::numeric_limits<double>::infinity();
-  return gain;
 }
 
 void WhitenedProblem::origin(double* z) const { toVariables(w0_.data(), z); }

@@ -12,6 +12,7 @@
 // One metric is one Problem evaluation with the Hessian plus one band factorisation.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -31,24 +32,29 @@ class WhitenedProblem {
   // Problem evaluations since reset(), the metric's included.
   int evaluations() const { return evaluations_; }
 
-  // Moves the origin to the best point evaluated since reset() (when it improved on the
-  // origin) and returns the gain ratio of that step: the decrease of f over the decrease the
-  // model predicted, or -1 without a decrease. The metric stays.
-  double recenter();
+  // The gain ratio of the first point evaluated since reset(): the decrease of f over the
+  // decrease the model predicted for that step (NaN before that point). When the first point is
+  // the unit step, this is Levenberg-Marquardt's gain ratio.
+  double firstStepGain() const { return first_gain_; }
+  // Moves the origin to the best point evaluated since reset(), when it improved on the origin.
+  // The metric stays.
+  void recenter();
   double originValue() const { return f0_; }
   void origin(double* z) const;
 
  private:
   void step(const double* y, double* out) const;  // T y
   void toVariables(const double* w, double* z) const;
+  double predictedDecrease(const double* y);  // -(g y + |y|^2 / 2), g the gradient in y at 0
 
   const Problem* problem_ = nullptr;
   std::vector<double> lower_, factors_, scale_;  // scale_: D^-1/2
   std::vector<double> w0_, grad0_;               // the origin, and the gradient in w there
   double f0_ = 0.0;
-  std::vector<double> w_, z_;  // evaluate()'s scratch
+  std::vector<double> w_, z_, step_;  // scratch
   double best_f_ = std::numeric_limits<double>::infinity();
   std::vector<double> best_y_, best_grad_;
+  double first_gain_ = std::nan("");
   int evaluations_ = 0;
 };
 
