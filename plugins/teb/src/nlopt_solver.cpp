@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 
 namespace mrpb::teb {
@@ -11,25 +12,16 @@ namespace mrpb::teb {
 namespace {
 
 nlopt_algorithm algorithmOf(NloptAlgorithm a) {
-  switch (a) {
-    case NloptAlgorithm::kSlsqp:
-      return NLOPT_LD_SLSQP;
-    case NloptAlgorithm::kAuglag:
-      return NLOPT_AUGLAG;
-    case NloptAlgorithm::kTnewton:
-      return NLOPT_LD_TNEWTON;
-    case NloptAlgorithm::kTnewtonPrecondRestart:
-      return NLOPT_LD_TNEWTON_PRECOND_RESTART;
-    case NloptAlgorithm::kMma:
-      return NLOPT_LD_MMA;
-    case NloptAlgorithm::kCcsaq:
-      return NLOPT_LD_CCSAQ;
-    case NloptAlgorithm::kVar2:
-      return NLOPT_LD_VAR2;
-    case NloptAlgorithm::kLbfgs:
-      break;
-  }
-  return NLOPT_LD_LBFGS;
+  constexpr nlopt_algorithm kInEnumOrder[] = {NLOPT_LD_LBFGS,
+                                              NLOPT_LD_SLSQP,
+                                              NLOPT_AUGLAG,
+                                              NLOPT_LD_TNEWTON,
+                                              NLOPT_LD_TNEWTON_PRECOND_RESTART,
+                                              NLOPT_LD_MMA,
+                                              NLOPT_LD_CCSAQ,
+                                              NLOPT_LD_VAR2};
+  static_assert(std::size(kInEnumOrder) == static_cast<std::size_t>(NloptAlgorithm::kVar2) + 1);
+  return kInEnumOrder[static_cast<std::size_t>(a)];
 }
 
 using Optimizer = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
@@ -144,7 +136,7 @@ SolveReport NloptSolver::solveWhitened(const Problem& problem, std::vector<doubl
     r.status = nlopt_optimize(opt.get(), y_.data(), &f);
     const double gain = whitened_.firstStepGain();
     whitened_.recenter();
-    whitened_.origin(z.data());
+    whitened_.point(nullptr, z.data());
     spent += whitened_.evaluations();
     if (r.status == NLOPT_INVALID_ARGS || r.status == NLOPT_OUT_OF_MEMORY) return r;
     // A new metric needs room for a step after its own evaluation.

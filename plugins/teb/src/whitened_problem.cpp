@@ -73,14 +73,12 @@ double WhitenedProblem::evaluate(const double* y, double* grad) {
     if (grad != nullptr) std::copy(grad0_.begin(), grad0_.end(), grad);
   } else {
     ++evaluations_;
-    step(y, w_.data());
-    for (int r = 0; r < n; ++r) w_[r] += w0_[r];
-    toVariables(w_.data(), z_.data());
+    pointVia(y, w_.data(), z_.data());
     f = problem_->evaluate(z_.data(), grad, nullptr);
+    if (evaluations_ == 2) first_gain_ = (f0_ - f) / predictedDecrease(y);
     if (grad == nullptr) return f;
     for (int r = 0; r < n; ++r)
       if (bounded(lower_[r])) grad[r] *= z_[r] - lower_[r];  // dz/du = exp(u)
-    if (evaluations_ == 2) first_gain_ = (f0_ - f) / predictedDecrease(y);
     if (f < best_f_) {
       best_f_ = f;
       std::copy(y, y + n, best_y_.begin());
@@ -107,12 +105,25 @@ void WhitenedProblem::recenter() {
   if (!(best_f_ < f0_)) return;
   const int n = static_cast<int>(w0_.size());
   step(best_y_.data(), w_.data());
-  for (int r = 0; r < n; ++r) w0_[r] += w_[r];
+  for (int r = 0; r < n; ++r) w0_[r] += w_[r];  // exactly the w the best point was evaluated at
   f0_ = best_f_;
   grad0_.swap(best_grad_);
   best_f_ = std::numeric_limits<double>::infinity();
 }
 
-void WhitenedProblem::origin(double* z) const { toVariables(w0_.data(), z); }
+void WhitenedProblem::pointVia(const double* y, double* w, double* z) const {
+  step(y, w);
+  for (std::size_t r = 0; r < w0_.size(); ++r) w[r] += w0_[r];
+  toVariables(w, z);
+}
+
+void WhitenedProblem::point(const double* y, double* z) const {
+  if (y == nullptr) {
+    toVariables(w0_.data(), z);
+    return;
+  }
+  std::vector<double> w(w0_.size());
+  pointVia(y, w.data(), z);
+}
 
 }  // namespace mrpb::teb

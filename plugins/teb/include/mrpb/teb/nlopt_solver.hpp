@@ -20,7 +20,7 @@ enum class NloptAlgorithm {
   kTnewtonPrecondRestart,
   kMma,
   kCcsaq,
-  kVar2,
+  kVar2,  // the last: nlopt_solver.cpp maps them by position
 };
 
 struct NloptDef {

@@ -27,7 +27,8 @@ class WhitenedProblem {
   bool reset(const Problem& problem, const double* z, double damping);
 
   // f at y and, with `grad`, its gradient in y. The origin y = 0 is answered from the metric's
-  // evaluation; every other point is one Problem evaluation.
+  // evaluation; every other point is one Problem evaluation, and a candidate for recenter() when
+  // its gradient was asked for (NLopt's gradient-based algorithms always ask).
   double evaluate(const double* y, double* grad);
   // Problem evaluations since reset(), the metric's included.
   int evaluations() const { return evaluations_; }
@@ -40,11 +41,13 @@ class WhitenedProblem {
   // The metric stays.
   void recenter();
   double originValue() const { return f0_; }
-  void origin(double* z) const;
+  // z at y (at the origin when y is null).
+  void point(const double* y, double* z) const;
 
  private:
   void step(const double* y, double* out) const;  // T y
   void toVariables(const double* w, double* z) const;
+  void pointVia(const double* y, double* w, double* z) const;  // w(y) into w, z(y) into z
   double predictedDecrease(const double* y);  // -(g y + |y|^2 / 2), g the gradient in y at 0
 
   const Problem* problem_ = nullptr;
