@@ -1,4 +1,4 @@
-// Both inner solvers on a band in the corridor scene: the objective drops, and the optimised
+// The inner solvers on a band in the corridor scene: the objective drops, and the optimised
 // band keeps the (soft) limits.
 #include <gtest/gtest.h>
 
@@ -6,40 +6,28 @@
 #include <memory>
 #include <vector>
 
-#include "mrpb/teb/corridor_scene.hpp"
+#include "corridor_band.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
-#include "mrpb/teb/obstacles.hpp"
 #include "mrpb/teb/optimizer.hpp"
-#include "mrpb/teb/plan_window.hpp"
 
 namespace mrpb::teb {
 namespace {
 
-struct CorridorBand {
-  testing::CorridorScene scene;
-  TebConfig cfg;
-  Band band;
-  std::vector<Vec2> obstacles;
-  Pose2 robot{0.0, 0.0, 0.0};
-
-  CorridorBand() {
-    std::vector<Pose2> plan;
-    for (const mrpb_pose2& p : scene.path()) plan.push_back({p.x, p.y, p.theta});
-    const PlanWindow w = planWindow(plan, robot, {3.0, 2.75, true});
-    band = initBandFromPlan(w.poses, {cfg.max_vel_x, cfg.max_vel_theta, true, false, 3, 1e-3});
-    autoResize(band, cfg.dt_ref, cfg.dt_hysteresis, cfg.min_samples, cfg.max_samples, false);
-    obstacles = costmapObstacles(scene.observation().local_costmap, robot, 1.5);
-  }
-  ProblemInputs inputs() const { return {obstacles, {}, {}, {0.3, 0.1}}; }
-  double objective(const Band& b) const {
-    const Problem p(cfg, b, inputs(), 1.0);
-    const std::vector<double> z = p.variables(b);
-    return p.evaluate(z.data(), nullptr, nullptr);
-  }
+// Ipopt's two Hessians; NLopt's default, its L-BFGS on the band's own variables (the old
+// default), and its other algorithms in the whitened variables.
+enum SolverKind {
+  kIpoptGaussNewton,
+  kIpoptLimitedMemory,
+  kNloptDefault,
+  kNloptLbfgsDirect,
+  kNloptSlsqp,
+  kNloptAuglag,
+  kNloptTnewton,
+  kNloptMma,
+  kNloptCcsaq,
+  kNloptVar2,
 };
-
-enum SolverKind { kIpoptGaussNewton, kIpoptLimitedMemory, kNloptLbfgs, kNloptSlsqp, kNloptAuglag };
 
 std::unique_ptr<Solver> makeSolver(int kind) {
   if (kind == kIpoptGaussNewton || kind == kIpoptLimitedMemory) {
@@ -49,21 +37,33 @@ std::unique_ptr<Solver> makeSolver(int kind) {
     s->configure(def);
     return s;
   }
+  static constexpr NloptAlgorithm kAlgorithms[] = {
+      NloptAlgorithm::kLbfgs,  NloptAlgorithm::kLbfgs,   NloptAlgorithm::kSlsqp,
+      NloptAlgorithm::kAuglag, NloptAlgorithm::kTnewton, NloptAlgorithm::kMma,
+      NloptAlgorithm::kCcsaq,  NloptAlgorithm::kVar2};
   auto s = std::make_unique<NloptSolver>();
   NloptDef def;
-  def.algorithm = kind == kNloptSlsqp    ? NloptAlgorithm::kSlsqp
-                  : kind == kNloptAuglag ? NloptAlgorithm::kAuglag
-                                         : NloptAlgorithm::kLbfgs;
+  def.algorithm = kAlgorithms[kind - kNloptDefault];
+  if (kind == kNloptLbfgsDirect) {
+    def.gauss_newton = false;
+    def.evaluation_factor = 3.0;
+  }
   s->configure(def);
   return s;
 }
 
-class BothSolvers : public ::testing::TestWithParam<int> {
+class EverySolver : public ::testing::TestWithParam<int> {
  protected:
   std::unique_ptr<Solver> solver() const { return makeSolver(GetParam()); }
 };
 
-TEST_P(BothSolvers, OneRoundLowersTheObjectiveOnAFixedBand) {
+// The full scheme's limits hold for each planner's solvers (Ipopt's two Hessians; NLopt's
+// default, its old default and SLSQP and AUGLAG, selectable before); after four rounds of 10
+// evaluations LD_TNEWTON and LD_MMA still leave segments of the band 1.5 and 1.9 times over the
+// turn-rate limit.
+class BothSolvers : public EverySolver {};
+
+TEST_P(EverySolver, OneRoundLowersTheObjectiveOnAFixedBand) {
   CorridorBand c;
   c.cfg.teb_autosize = false;
   c.cfg.no_outer_iterations = 1;
@@ -109,15 +109,14 @@ TEST_P(BothSolvers, TheFullSchemeKeepsTheBandWithinItsLimits) {
 }
 
 std::string solverName(const ::testing::TestParamInfo<int>& param) {
-  static const char* const kNames[] = {"IpoptGaussNewton", "IpoptLimitedMemory", "NloptLbfgs",
-                                       "NloptSlsqp", "NloptAuglag"};
+  static const char* const kNames[] = {
+      "IpoptGaussNewton", "IpoptLimitedMemory", "NloptDefault", "NloptLbfgsDirect", "NloptSlsqp",
+      "NloptAuglag",      "NloptTnewton",       "NloptMma",     "NloptCcsaq",       "NloptVar2"};
   return kNames[param.param];
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers,
-                         ::testing::Values(kIpoptGaussNewton, kIpoptLimitedMemory, kNloptLbfgs,
-                                           kNloptSlsqp, kNloptAuglag),
-                         solverName);
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::Range(0, kNloptVar2 + 1), solverName);
+INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers, ::testing::Range(0, kNloptAuglag + 1), solverName);
 
 }  // namespace
 }  // namespace mrpb::teb

@@ -16,6 +16,7 @@
 #include "mrpb/planner_instance.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/teb/corridor_scene.hpp"
+#include "mrpb/teb/nlopt_solver.hpp"
 
 namespace {
 
@@ -61,6 +62,37 @@ TEST_P(TebPluginAbi, DeclaresMrpbDefaults) {
   EXPECT_EQ(param("include_dynamic_obstacles")->kind, MRPB_PARAM_BOOL);
   EXPECT_EQ(param("include_dynamic_obstacles")->default_value, 1.0);
   EXPECT_EQ(param("global_plan_viapoint_sep")->default_value, -1.0);
+  ASSERT_NE(param("stats.objective_gap"), nullptr);
+  EXPECT_EQ(param("stats.objective_gap")->kind, MRPB_PARAM_BOOL);
+  EXPECT_EQ(param("stats.objective_gap")->default_value, 0.0);
+}
+
+// teb_nlopt declares NloptDef's defaults, which the solver benchmark and the tests take as its
+// own: the Gauss-Newton variables with L-BFGS.
+TEST(TebNloptParams, DefaultsAreTheSolversOwn) {
+  const char* env = std::getenv("MRPB_PLUGIN_PATH");
+  mrpb::PluginRegistry registry;
+  registry.loadFile(std::filesystem::path(env != nullptr ? env : MRPB_TEB_PLUGIN_DIR) /
+                    "libmrpb_teb.so");
+  const mrpb_planner_descriptor& d = registry.get("teb_nlopt")->descriptor();
+  auto param = [&d](const char* key) -> const mrpb_param_info& {
+    for (std::uint32_t k = 0; k < d.param_count; ++k)
+      if (std::strcmp(d.params[k].key, key) == 0) return d.params[k];
+    ADD_FAILURE() << "no parameter " << key;
+    return d.params[0];
+  };
+  const mrpb::teb::NloptDef def;
+  EXPECT_EQ(param("nlopt.gauss_newton").default_value, def.gauss_newton ? 1.0 : 0.0);
+  EXPECT_EQ(param("nlopt.evaluation_factor").default_value, def.evaluation_factor);
+  EXPECT_EQ(param("nlopt.ftol_rel").default_value, def.ftol_rel);
+  EXPECT_EQ(param("nlopt.lbfgs_history").default_value, def.lbfgs_history);
+  EXPECT_EQ(param("nlopt.damping").default_value, def.damping);
+  EXPECT_EQ(param("nlopt.run_evaluations").default_value, def.run_evaluations);
+  const mrpb_param_info& algorithm = param("nlopt.algorithm");
+  ASSERT_EQ(algorithm.kind, MRPB_PARAM_CHOICE);
+  EXPECT_STREQ(algorithm.choices[static_cast<int>(algorithm.default_value)], "lbfgs");
+  EXPECT_TRUE(def.gauss_newton);
+  EXPECT_EQ(def.algorithm, mrpb::teb::NloptAlgorithm::kLbfgs);
 }
 
 TEST_P(TebPluginAbi, DrivesDownTheCorridorWithoutTouchingTheWalls) {
@@ -134,8 +166,23 @@ TEST(TebPluginHost, LoaderRunsEverySolverChoice) {
   registry.loadFile(std::filesystem::path(env != nullptr ? env : MRPB_TEB_PLUGIN_DIR) /
                     "libmrpb_teb.so");
   const std::pair<const char*, std::vector<std::pair<const char*, const char*>>> cases[] = {
-      {"teb_ipopt", {{"ipopt.hessian", "limited_memory"}, {"ipopt.mu_strategy", "adaptive"}}},
-      {"teb_nlopt", {{"nlopt.algorithm", "slsqp"}, {"nlopt.algorithm", "auglag"}}}};
+      {"teb_ipopt",
+       {{"ipopt.hessian", "limited_memory"},
+        {"ipopt.mu_strategy", "adaptive"},
+        {"stats.objective_gap", "true"}}},
+      {"teb_nlopt",
+       {{"nlopt.algorithm", "slsqp"},
+        {"nlopt.algorithm", "auglag"},
+        {"nlopt.algorithm", "tnewton"},
+        {"nlopt.algorithm", "tnewton_precond_restart"},
+        {"nlopt.algorithm", "mma"},
+        {"nlopt.algorithm", "ccsaq"},
+        {"nlopt.algorithm", "var2"},
+        {"nlopt.gauss_newton", "false"},
+        {"nlopt.run_evaluations", "0"},
+        {"nlopt.run_evaluations", "1"},
+        {"nlopt.damping", "1000"},
+        {"stats.objective_gap", "true"}}}};
   CorridorScene scene;
   const mrpb_observation obs = scene.observation();
   for (const auto& [id, settings] : cases) {

@@ -1,14 +1,16 @@
 // TebPlanner over several calls: a warm band that a newly seen thin wall cuts is reset to the
-// global plan, as teb_local_planner resets an infeasible band.
+// global plan, as teb_local_planner resets an infeasible band; the objective gap statistic.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "mrpb/teb/feasibility.hpp"
+#include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
 #include "mrpb/teb/teb_planner.hpp"
 
@@ -102,6 +104,29 @@ TEST(TebPlanner, BandCutByANewWallIsResetToTheGlobalPlan) {
   double top = 0.0;
   for (const Pose2& p : planner.band().poses) top = std::max(top, p.y);
   EXPECT_GT(top, 0.4);  // round the wall's upper end
+}
+
+// objective_gap: NaN unless asked for; then the last round's objective against the tight
+// reference's on the same problem, which no solver undercuts here.
+TEST(TebPlanner, ObjectiveGapIsReportedOnlyWhenAskedFor) {
+  ThinWallScene scene;
+  NloptSolver nlopt;
+  IpoptSolver ipopt;
+  for (Solver* solver : std::initializer_list<Solver*>{&nlopt, &ipopt}) {
+    TebConfig cfg;
+    TebPlanner planner(mrpb_robot_default());
+    mrpb_command cmd{sizeof(mrpb_command), {}};
+    planner.plan(cfg, *solver, scene.observation(), cmd);
+    EXPECT_TRUE(std::isnan(statOf(planner, "objective_gap")));
+    cfg.stats_objective_gap = true;
+    for (int call = 0; call < 3; ++call) {
+      planner.plan(cfg, *solver, scene.observation(), cmd);
+      const double gap = statOf(planner, "objective_gap");
+      ASSERT_TRUE(std::isfinite(gap)) << "call " << call;
+      EXPECT_GE(gap, -1e-9) << "call " << call;
+      EXPECT_GT(statOf(planner, "objective"), 0.0);
+    }
+  }
 }
 
 }  // namespace
