@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace mrpb::cli {
 
 void addPluginsCommand(CLI::App& app);
@@ -18,5 +20,15 @@ void addImportMrpbCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addExportOmplCommand(CLI::App& app);
+void addReproduceCommand(CLI::App& app);
+
+// What `mrpb report` writes, for the commands that end in a report.
+struct ReportDef {
+  std::string db, out;
+  bool plots = true;
+  std::string objectives = "success,T,p_o,C";  // of a sweep's Pareto front
+  std::string bench_json;                      // Google Benchmark JSON of param_scaling
+};
+void writeReport(const ReportDef& def);
 
 }  // namespace mrpb::cli

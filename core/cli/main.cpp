@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addReportCommand(app);
   mrpb::cli::addMergeCommand(app);
   mrpb::cli::addExportOmplCommand(app);
+  mrpb::cli::addReproduceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

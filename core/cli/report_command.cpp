@@ -107,18 +107,23 @@ void addReportCommand(CLI::App& app) {
                   "Google Benchmark JSON of param_scaling, for its plot")
       ->check(CLI::ExistingFile);
   cmd->callback([db, out, no_plots, objectives, bench_json] {
-    const std::filesystem::path maps = std::filesystem::path(*out) / "maps";
-    const std::filesystem::path analysis = std::filesystem::path(*out) / "analysis.json";
-    exportMaps(scenarioFiles(*db), maps);
-    writeAnalysisJson(*db, analysis);
-    std::vector<std::string> args = {python(), reportScript(), *db,          "--out",          *out,
-                                     "--maps", maps.string(),  "--analysis", analysis.string()};
-    if (*no_plots) args.push_back("--no-plots");
-    args.insert(args.end(), {"--objectives", *objectives});
-    if (!bench_json->empty()) args.insert(args.end(), {"--bench-json", *bench_json});
-    if (runScript(args) != 0) throw Error("report.py failed for " + *db);
-    std::printf("report: %s\n", (std::filesystem::absolute(*out) / "index.html").c_str());
+    writeReport({*db, *out, !*no_plots, *objectives, *bench_json});
   });
+}
+
+void writeReport(const ReportDef& def) {
+  const std::filesystem::path maps = std::filesystem::path(def.out) / "maps";
+  const std::filesystem::path analysis = std::filesystem::path(def.out) / "analysis.json";
+  exportMaps(scenarioFiles(def.db), maps);
+  writeAnalysisJson(def.db, analysis);
+  std::vector<std::string> args = {python(),      reportScript(), def.db,
+                                   "--out",       def.out,        "--maps",
+                                   maps.string(), "--analysis",   analysis.string()};
+  if (!def.plots) args.push_back("--no-plots");
+  args.insert(args.end(), {"--objectives", def.objectives});
+  if (!def.bench_json.empty()) args.insert(args.end(), {"--bench-json", def.bench_json});
+  if (runScript(args) != 0) throw Error("report.py failed for " + def.db);
+  std::printf("report: %s\n", (std::filesystem::absolute(def.out) / "index.html").c_str());
 }
 
 }  // namespace mrpb::cli

@@ -1,1 +1,1 @@
-target_sources(mrpb_core PRIVATE paper_tables.cpp)
+target_sources(mrpb_core PRIVATE claims.cpp paper_tables.cpp)
