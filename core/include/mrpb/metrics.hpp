@@ -20,7 +20,7 @@ struct MetricsDef {
   std::optional<double> shortest_path_length = std::nullopt;
   double max_speed = 0.55;  // m/s, BARN's optimal time is shortest_path_length / max_speed
   // BARN clips the travel time to [min, max] x the optimal time: 2 is the rule since the 2023
-  // BARN Challenge, 4 the ICRA 2022 one (which scores every fast success alike).
+  // BARN Challenge (barn_score); the ICRA 2022 rule's 4 is barn_score_2022, always reported too.
   double barn_clip_min = 2.0;
   double barn_clip_max = 8.0;
 };
@@ -54,6 +54,7 @@ struct Metrics {
   double path_length_ratio = 0.0;          // travelled / shortest path length
   double spl = 0.0;                        // success * L / max(travelled, L)
   double barn_score = 0.0;                 // success * OT / clip(T, 2 OT, 8 OT)
+  double barn_score_2022 = 0.0;            // success * OT / clip(T, 4 OT, 8 OT)
   double person_d_min = 0.0;               // m, closest distance to a pedestrian surface
   double personal_space_time_inner = 0.0;  // s with person_d < personal_space_inner
   double personal_space_time_outer = 0.0;  // s with person_d < personal_space_outer

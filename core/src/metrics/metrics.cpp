@@ -169,11 +169,11 @@ double travelledLength(std::span<const LogRow> rows, double S) {
 // SPL: Anderson et al., "On Evaluation of Embodied Navigation Agents" (2018), per episode
 // S_i l_i / max(p_i, l_i). BARN: the BARN Challenge's navigation metric (the-barn-challenge
 // run.py): 1_success * OT / clip(AT, 2 OT, 8 OT) with OT = path length / max speed; the ICRA
-// 2022 rules clipped at 4 OT (MetricsDef::barn_clip_min).
+// 2022 rules clipped at 4 OT (barn_score_2022).
 void computeAgainstShortestPath(const MetricsDef& def, Metrics& m) {
   const double length = def.shortest_path_length.value_or(kNaN);
   if (!(length > 0.0)) {
-    m.path_length_ratio = m.spl = m.barn_score = kNaN;
+    m.path_length_ratio = m.spl = m.barn_score = m.barn_score_2022 = kNaN;
     return;
   }
   const double won = m.success ? 1.0 : 0.0;
@@ -183,6 +183,10 @@ void computeAgainstShortestPath(const MetricsDef& def, Metrics& m) {
   m.barn_score =
       won * optimal_time /
       std::clamp(m.T, def.barn_clip_min * optimal_time, def.barn_clip_max * optimal_time);
+  constexpr double kIcra2022ClipMin = 4.0;
+  m.barn_score_2022 = won * optimal_time /
+                      std::clamp(m.T, kIcra2022ClipMin * optimal_time,
+                                 std::max(kIcra2022ClipMin, def.barn_clip_max) * optimal_time);
 }
 
 }  // namespace

@@ -70,9 +70,7 @@ TEST(ComputeMetrics, AgainstAShortestPath) {
   // OT = 0.5 / 0.55; T = 0.8 is clipped up to 2 OT, so the score is 1/2 (1/4 with the ICRA
   // 2022 clip at 4 OT).
   EXPECT_DOUBLE_EQ(won.barn_score, 0.5);
-  MetricsDef icra2022 = def;
-  icra2022.barn_clip_min = 4.0;
-  EXPECT_DOUBLE_EQ(computeMetrics(handLog(), icra2022, true).barn_score, 0.25);
+  EXPECT_DOUBLE_EQ(won.barn_score_2022, 0.25);
   const Metrics lost = computeMetrics(handLog(), def, false);
   EXPECT_DOUBLE_EQ(lost.path_length_ratio, s / 0.5);
   EXPECT_EQ(lost.spl, 0.0);
