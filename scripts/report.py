@@ -281,9 +281,38 @@ def paper_table(name, caption, rows, labels, columns):
     return Table(name, caption, header, body, legend_lines + legend([by_name[n] for n in metrics]))
 
 
-def paper_tables(episodes, labels, metrics):
-    paper = [m for m in metrics if m["paper"]]
+def seed_tables(analysis, labels):
+    """Per family and metric group, each test's median [q1, q3] over its seeds, per label, and how
+    many of them succeeded: the spread of repeated runs (noise, or a planner's own randomness)."""
+    paper = [m for m in analysis["metrics"] if m["paper"]]
     items = []
+    for family, paper_table_name in PAPER_TABLES.items():
+        tests = [t for t in analysis["seed_spreads"] if t["family"] == family]
+        if not tests:
+            continue
+        for k, columns in enumerate(column_chunks(paper, labels), 1):
+            body = []
+            for t in tests:
+                by_label = {s["label"]: s for s in t["labels"]}
+                line = [t["scenario"], t["test"]]
+                for m, lab in columns:
+                    s = by_label.get(lab)
+                    line.append("-" if s is None else
+                                f'{spread_cell(s["metrics"][m["name"]], s["successes"], digits(m))} '
+                                f'({s["successes"]}/{s["episodes"]})')
+                body.append(line)
+            groups = ", ".join(dict.fromkeys(m["group"] for m, _ in columns))
+            metrics = list({m["name"]: m for m, _ in columns}.values())
+            items.append(Table(f"seeds_{family}_{k}", f"{paper_table_name} over seeds, {FAMILY_TITLES[family]}: "
+                               f"{groups}", ["scenario", "test"] + [f"{lab} {heading(m)}" for m, lab in columns],
+                               body, ["Median [first quartile, third quartile] over the seeds the label succeeded "
+                                      "in, then (successes/seeds)."] + legend(metrics)))
+    return items
+
+
+def paper_tables(episodes, labels, metrics, analysis):
+    paper = [m for m in metrics if m["paper"]]
+    items = seed_tables(analysis, labels)
     for family, paper_table_name in PAPER_TABLES.items():
         rows = family_rows(episodes, family)
         if not rows:
@@ -292,7 +321,8 @@ def paper_tables(episodes, labels, metrics):
             groups = ", ".join(dict.fromkeys(m["group"] for m, _ in columns))
             caption = f"{paper_table_name}, {FAMILY_TITLES[family]}: {groups}"
             items.append(paper_table(f"table_{family}_{k}", caption, rows, labels, columns))
-    return Part("Per test", "The paper's Tables II-IV: one value per planner and test, as the paper prints them.", items)
+    return Part("Per test", "The paper's Tables II-IV: one value per planner and test, as the paper prints them "
+                            "(first, where tests ran with several seeds, their spread over the seeds).", items)
 
 
 # CSV exports.
@@ -344,7 +374,7 @@ def main():
         e["label"] = analysis["episode_labels"][str(e["id"])]
     labels = [lab["label"] for lab in analysis["labels"]]
     os.makedirs(a.out, exist_ok=True)
-    parts = [headline(analysis, con), families(analysis), paper_tables(episodes, labels, metrics)]
+    parts = [headline(analysis, con), families(analysis), paper_tables(episodes, labels, metrics, analysis)]
     write_csvs(a.out, con, episodes, analysis)
     figures = []
     if not a.no_plots:

@@ -186,6 +186,9 @@ TEST_F(ClosedLoop, NoiseIsSeeded) {
   };
   EXPECT_TRUE(differ(a, c));
   EXPECT_TRUE(differ(a, clean));
+  // The log is the robot's true motion, not the noisy pose the stack saw: its polyline S stays
+  // the world-step path (a noisy pose would add about 4 cm a call).
+  EXPECT_NEAR(a.metrics.S, a.metrics.travelled, 0.01 * a.metrics.travelled);
   def.noise = {};
   const mrpb::EpisodeResult quiet = run(def, "pure_pursuit_c");
   EXPECT_FALSE(differ(quiet, clean));

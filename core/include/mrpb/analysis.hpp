@@ -102,6 +102,16 @@ struct FamilySummary {
 
 std::vector<FamilySummary> familySummaries(const Results& results);
 
+// One test's spread over its seeds (noise, or a planner's own randomness), per label.
+struct TestSpread {
+  std::string family, scenario, test;
+  std::vector<LabelSummary> labels;  // over that label's seeds of this test
+};
+
+// Every test that some label ran with more than one seed, in scenario and test order; empty for a
+// database of one seed per test.
+std::vector<TestSpread> seedSpreads(const Results& results);
+
 // analysis.json (format in docs/report.md): the registry, labels, families and paired
 // comparisons of the database `db`.
 void writeAnalysisJson(const std::filesystem::path& db, const std::filesystem::path& file);

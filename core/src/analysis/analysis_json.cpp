@@ -62,29 +62,43 @@ std::pair<Json, Json> labelsJson(const std::vector<EpisodeRow>& episodes) {
   return {list, of_episode};
 }
 
+Json labelSummariesJson(const std::vector<LabelSummary>& summaries,
+                        const std::vector<MetricSpec>& metrics) {
+  Json labels = Json::array();
+  for (const LabelSummary& s : summaries) {
+    Json spreads = Json::object();
+    for (std::size_t i = 0; i < metrics.size(); ++i) {
+      const Spread& m = s.metrics[i];
+      spreads[metrics[i].name] = {
+          {"n", m.n}, {"median", number(m.median)}, {"q1", number(m.q1)}, {"q3", number(m.q3)}};
+    }
+    labels.push_back({{"label", s.label},
+                      {"episodes", s.episodes},
+                      {"successes", s.successes},
+                      {"outcomes", s.outcomes},
+                      {"success_rate",
+                       number(static_cast<double>(s.successes) / static_cast<double>(s.episodes))},
+                      {"success_ci", interval(s.success_ci)},
+                      {"metrics", spreads}});
+  }
+  return labels;
+}
+
 Json familiesJson(const std::vector<FamilySummary>& families,
                   const std::vector<MetricSpec>& metrics) {
   Json out = Json::array();
-  for (const FamilySummary& f : families) {
-    Json labels = Json::array();
-    for (const LabelSummary& s : f.labels) {
-      Json spreads = Json::object();
-      for (std::size_t i = 0; i < metrics.size(); ++i) {
-        const Spread& m = s.metrics[i];
-        spreads[metrics[i].name] = {
-            {"n", m.n}, {"median", number(m.median)}, {"q1", number(m.q1)}, {"q3", number(m.q3)}};
-      }
-      labels.push_back({{"label", s.label},
-                        {"episodes", s.episodes},
-                        {"successes", s.successes},
-                        {"outcomes", s.outcomes},
-                        {"success_rate", number(static_cast<double>(s.successes) /
-                                                static_cast<double>(s.episodes))},
-                        {"success_ci", interval(s.success_ci)},
-                        {"metrics", spreads}});
-    }
-    out.push_back({{"family", f.family}, {"labels", labels}});
-  }
+  for (const FamilySummary& f : families)
+    out.push_back({{"family", f.family}, {"labels", labelSummariesJson(f.labels, metrics)}});
+  return out;
+}
+
+Json seedSpreadsJson(const std::vector<TestSpread>& tests, const std::vector<MetricSpec>& metrics) {
+  Json out = Json::array();
+  for (const TestSpread& t : tests)
+    out.push_back({{"family", t.family},
+                   {"scenario", t.scenario},
+                   {"test", t.test},
+                   {"labels", labelSummariesJson(t.labels, metrics)}});
   return out;
 }
 
@@ -113,7 +127,8 @@ void writeAnalysisJson(const std::filesystem::path& db, const std::filesystem::p
                     {"labels", labels},
                     {"episode_labels", episode_labels},
                     {"families", familiesJson(familySummaries(r), r.metrics)},
-                    {"paired", pairedJson(pairedComparisons(r, kReportSeed))}};
+                    {"paired", pairedJson(pairedComparisons(r, kReportSeed))},
+                    {"seed_spreads", seedSpreadsJson(seedSpreads(r), r.metrics)}};
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   writeFileAtomically(file, doc.dump(1) + "\n");
 }

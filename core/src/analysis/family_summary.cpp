@@ -2,6 +2,8 @@
 // median and quartiles of each metric over its successful episodes.
 #include <algorithm>
 #include <set>
+#include <string>
+#include <tuple>
 
 #include "mrpb/analysis.hpp"
 
@@ -41,7 +43,39 @@ LabelSummary summarise(const std::vector<const EpisodeRow*>& episodes,
   return s;
 }
 
+// "test2" before "test10".
+bool naturalLess(const std::string& a, const std::string& b) {
+  const auto split = [](const std::string& s) {
+    const std::size_t digits = s.find_first_of("0123456789");
+    const std::string head = s.substr(0, digits);
+    return std::pair{head, digits == std::string::npos ? -1L : std::stol(s.substr(digits))};
+  };
+  return split(a) < split(b);
+}
+
 }  // namespace
+
+std::vector<TestSpread> seedSpreads(const Results& results) {
+  using Test = std::pair<std::string, std::string>;
+  const auto before = [](const Test& a, const Test& b) {
+    return a.first != b.first ? a.first < b.first : naturalLess(a.second, b.second);
+  };
+  std::map<Test, std::map<std::string, std::vector<const EpisodeRow*>>, decltype(before)> tests(
+      before);
+  for (const EpisodeRow& e : results.episodes) tests[{e.scenario, e.test}][e.label].push_back(&e);
+  std::vector<TestSpread> out;
+  for (const auto& [test, by_label] : tests) {
+    const bool repeated = std::any_of(by_label.begin(), by_label.end(),
+                                      [](const auto& kv) { return kv.second.size() > 1; });
+    if (!repeated) continue;
+    TestSpread& t = out.emplace_back();
+    t.family = by_label.begin()->second.front()->family;
+    std::tie(t.scenario, t.test) = test;
+    for (const auto& [label, episodes] : by_label)
+      t.labels.push_back(summarise(episodes, results.metrics));
+  }
+  return out;
+}
 
 std::vector<FamilySummary> familySummaries(const Results& results) {
   std::vector<FamilySummary> out;

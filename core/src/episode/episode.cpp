@@ -364,7 +364,7 @@ class EpisodeRunner {
           new_path ? std::span<const mrpb_pose2>(pruned_c_) : std::span<const mrpb_pose2>();
       hooks_.on_call(CallView{obs, fresh, cmd});
     }
-    logRow(t, pose, seconds, status);
+    logRow(t, world_.robotPose(), seconds, status);  // the log is the truth, not the belief
     if (status == MRPB_STATUS_ERROR)
       return finish(Outcome::kPlannerError, "plan() failed: " + planner_.lastError());
     Twist2 command{cmd.velocity.vx, cmd.velocity.omega};

@@ -60,3 +60,29 @@ TEST(FamilySummaries, CountSuccessesAndSpreadMetricsOverThemOnly) {
 }
 
 }  // namespace
+
+// Repeated seeds of one test give its spread per label; tests of one seed are left out.
+TEST(SeedSpreads, SpreadEachRepeatedTestOverItsSeeds) {
+  mrpb::Results r;
+  r.metrics = {*mrpb::findMetric("T"), *mrpb::findMetric("d_o")};
+  r.episodes = {
+      episode(1, "a", "test10", 1, "success", 10.0, 0.3),
+      episode(2, "a", "test10", 2, "success", 14.0, 0.3),
+      episode(3, "a", "test10", 3, "timeout", 90.0, 0.2),
+      episode(4, "b", "test10", 1, "success", 30.0, 0.2),
+      episode(5, "a", "test2", 1, "success", 20.0, 0.1),
+      episode(6, "a", "test2", 2, "success", 22.0, 0.1),
+      episode(7, "a", "test3", 1, "success", 20.0, 0.1),
+  };
+  const auto s = mrpb::seedSpreads(r);
+  ASSERT_EQ(s.size(), 2u) << "test3 ran once";
+  EXPECT_EQ(s[0].test, "test2") << "natural order: test2 before test10";
+  EXPECT_EQ(s[1].test, "test10");
+  ASSERT_EQ(s[1].labels.size(), 2u);
+  const mrpb::LabelSummary& a = s[1].labels[0];
+  EXPECT_EQ(a.label, "a");
+  EXPECT_EQ(a.episodes, 3u);
+  EXPECT_EQ(a.successes, 2u);
+  EXPECT_DOUBLE_EQ(a.metrics[0].median, 12.0);  // over the two successful seeds
+  EXPECT_EQ(s[1].labels[1].episodes, 1u);
+}
