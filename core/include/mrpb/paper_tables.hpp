@@ -9,7 +9,7 @@
 namespace mrpb {
 
 // Columns in the paper's order: d_o (m), p_o (%), T (s), C (ms), f_ps (m^2), f_vs (m/s^2), S (m).
-inline constexpr std::array<const char*, 7> kPaperMetrics = {"d_o", "p_o",  "T", "C",
+inline constexpr std::array<const char*, 7> kPaperMetrics = {"d_o",  "p_o",  "T", "C",
                                                              "f_ps", "f_vs", "S"};
 
 struct PaperTest {
