@@ -1,0 +1,1 @@
+target_sources(mrpb_core PRIVATE sandbox.cpp)
