@@ -36,6 +36,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of plugin libraries
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

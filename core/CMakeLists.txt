@@ -8,7 +8,7 @@ target_include_directories(mrpb_core PUBLIC
 target_link_libraries(mrpb_core
   PUBLIC Eigen3::Eigen
   PRIVATE box2d::box2d yaml-cpp nlohmann_json::nlohmann_json pugixml::pugixml
-          SQLite::SQLite3 Threads::Threads ${CMAKE_DL_LIBS})
+          SQLite::SQLite3 OpenSSL::Crypto Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(mrpb_core PRIVATE
   MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}"
   MRPB_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${MRPB_PLUGIN_INSTALL_DIR}")

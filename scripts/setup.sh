@@ -10,7 +10,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libboost-program-options-dev libode-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev
-  libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libsqlite3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
   ompl-demos time  # OMPL's ompl_benchmark_statistics (tests of export-ompl); /usr/bin/time -v
   libbenchmark-tools python3-scipy  # compare.py for Google Benchmark JSON

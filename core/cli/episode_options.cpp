@@ -1,9 +1,12 @@
 #include "episode_options.hpp"
 
+#include <cstdio>
+
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/param_file.hpp"
+#include "mrpb/plugin_catalog.hpp"
 #include "mrpb/scenario.hpp"
 
 namespace mrpb::cli {
@@ -61,32 +64,41 @@ void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o) {
 
 std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o) {
   auto e = std::make_unique<PreparedEpisode>();
-  for (const auto& f : o.plugin_files) e->registry.loadFile(f);
-  e->registry.loadDirectories(PluginRegistry::defaultSearchPath());
-  auto type = e->registry.get(o.planner);
+  const std::vector<std::filesystem::path> named(o.plugin_files.begin(), o.plugin_files.end());
+  std::string note;
+  e->planner =
+      PluginCatalog::discover(named, PluginRegistry::defaultSearchPath()).get(o.planner, &note);
+  if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
   const EpisodeSetup setup = resolveSetup(o.setup);
   o.scenario.empty() ? fromMap(o, setup, *e) : fromScenario(o, setup, *e);
   e->def.seed = o.seed;
   if (o.time_limit > 0.0) e->def.time_limit = o.time_limit;
 
-  e->planner = std::make_unique<PlannerInstance>(type, toPluginRobot(e->def));
-  ParamList params = presetParams(setup.preset, type->id());
+  ParamList& params = e->params;
+  params = presetParams(setup.preset, e->planner.id);
   if (!o.params_file.empty()) {
     const ParamList from_file = loadParamFile(o.params_file);
     params.insert(params.end(), from_file.begin(), from_file.end());
   }
   for (const auto& p : o.params) params.push_back(parseParamAssignment(p));
-  for (const auto& [k, v] : params) e->planner->setParam(k, v);
 
-  e->info.planner_id = type->id();
-  e->info.planner_version = type->version();
-  e->info.params = e->planner->paramValues();
+  e->info.planner_id = e->planner.id;
+  e->info.planner_version = e->planner.version;
+  e->info.library_sha256 = e->planner.library_sha256;
+  e->info.params = resolveParamValues(e->planner, params);
   e->info.start = e->def.start;
   e->info.goal = e->def.goal;
   e->info.seed = e->def.seed;
   e->info.preset = setup.preset.name;
   e->info.setup_json = setup.canonicalJson();
   return e;
+}
+
+std::unique_ptr<PlannerInstance> createPlanner(const PreparedEpisode& e) {
+  const std::string tag = e.info.planner_id + " " +
+                          (e.info.scenario.empty() ? e.info.map : e.info.scenario) + "/" +
+                          e.info.test + " seed " + std::to_string(e.info.seed);
+  return mrpb::createPlanner(e.planner, e.params, toPluginRobot(e.def), tag);
 }
 
 }  // namespace mrpb::cli

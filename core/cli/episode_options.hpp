@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "mrpb/episode.hpp"
+#include "mrpb/param_file.hpp"
+#include "mrpb/planner_instance.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/run_output.hpp"
 #include "setup_options.hpp"
@@ -32,14 +34,18 @@ struct EpisodeOptions {
 
 void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o);
 
-// Everything an episode needs, resolved and validated (throws mrpb::Error).
+// Everything an episode needs, resolved and validated (throws mrpb::Error), without running any
+// of the planner's code: its parameters are checked against what it declares.
 struct PreparedEpisode {
-  PluginRegistry registry;  // keeps the plugin loaded
+  PlannerInfo planner;
+  ParamList params;  // the preset's, the file's, then --param's
   EpisodeDef def;
   RunInfo info;
-  std::unique_ptr<PlannerInstance> planner;
 };
 
 std::unique_ptr<PreparedEpisode> prepareEpisode(const EpisodeOptions& o);
+
+// The episode's planner, loaded into this process (what its worker does).
+std::unique_ptr<PlannerInstance> createPlanner(const PreparedEpisode& e);
 
 }  // namespace mrpb::cli

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mrpb/plugin_catalog.hpp"
 #include "mrpb/plugin_loader.hpp"
 
 namespace mrpb::cli {
@@ -36,11 +37,12 @@ std::string rangeOf(const ParamInfo& p) {
   return buf;
 }
 
-void printPlanner(const PlannerType& t, bool verbose) {
-  std::printf("%s  %s  v%s\n  %s\n  from %s\n", t.id().c_str(), t.name().c_str(),
-              t.version().c_str(), t.summary().c_str(), t.libraryPath().c_str());
+void printPlanner(const PlannerInfo& t, bool verbose) {
+  std::printf("%s  %s  v%s\n  %s\n  from %s\n", t.id.c_str(), t.name.c_str(), t.version.c_str(),
+              t.summary.c_str(), t.library.c_str());
   if (!verbose) return;
-  for (const ParamInfo& p : t.params()) {
+  std::printf("  sha256 %s\n", t.library_sha256.c_str());
+  for (const ParamInfo& p : t.params) {
     std::printf("    %-36s %-6s default %-10s %-18s %-6s %s\n", p.key.c_str(), kindName(p.kind),
                 p.defaultText().c_str(), rangeOf(p).c_str(), p.unit.c_str(), p.help.c_str());
   }
@@ -57,12 +59,12 @@ void addPluginsCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--brief", *brief, "Planners only, without their parameters");
   cmd->callback([plugin_files, brief] {
-    PluginRegistry registry;
-    for (const auto& f : *plugin_files) registry.loadFile(f);
-    registry.loadDirectories(PluginRegistry::defaultSearchPath());
-    for (const auto& t : registry.planners()) printPlanner(*t, !*brief);
-    for (const auto& p : registry.problems()) std::fprintf(stderr, "skipped: %s\n", p.c_str());
-    if (registry.planners().empty())
+    const std::vector<std::filesystem::path> named(plugin_files->begin(), plugin_files->end());
+    const PluginCatalog catalog =
+        PluginCatalog::discover(named, PluginRegistry::defaultSearchPath());
+    for (const auto& t : catalog.planners()) printPlanner(t, !*brief);
+    for (const auto& p : catalog.problems()) std::fprintf(stderr, "skipped: %s\n", p.c_str());
+    if (catalog.planners().empty())
       std::fprintf(stderr, "no planners found; set MRPB_PLUGIN_PATH to a folder of plugins\n");
   });
 }

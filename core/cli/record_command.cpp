@@ -22,7 +22,7 @@ void addRecordCommand(CLI::App& app) {
     ObservationLog log(toPluginRobot(e->def));
     EpisodeHooks hooks;
     hooks.on_call = [&](const CallView& call) { log.add(call); };
-    const EpisodeResult result = runEpisode(e->def, *e->planner, hooks);
+    const EpisodeResult result = runEpisode(e->def, *createPlanner(*e), hooks);
     log.save(*out);
     std::printf("%zu observations (episode: %s) -> %s\n", log.size(),
                 std::string(outcomeName(result.outcome)).c_str(), out->c_str());

@@ -15,6 +15,7 @@
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"
 #include "mrpb/suite.hpp"
+#include "limit_options.hpp"
 #include "runner_options.hpp"
 
 namespace mrpb::cli {
@@ -29,7 +30,7 @@ struct ReproduceOptions {
   std::string baseline = "dwa";
   std::string tebs = "teb_ipopt,teb_nlopt";
   int jobs = 1;
-  double wall_limit = 600.0;
+  LimitOptions limits;
   SetupOptions setup;
   bool no_run = false;
   bool no_report = false;
@@ -70,12 +71,11 @@ void reproduce(const ReproduceOptions& o) {
   def.db = o.db;
   def.jobs = o.jobs;
   def.name = "reproduce";
-  def.episode_wall_limit = o.wall_limit;
+  def.limits = applyLimitOptions(o.limits, o.jobs);
   def.setup = resolveSetup(o.setup);
   if (!o.no_run) {
     const SuiteSummary s = runSuite(def);
-    std::printf("suite: %d episodes, %d already done, %d run: %d succeeded, %d failed\n", s.total,
-                s.skipped, s.ran, s.succeeded, s.failed);
+    std::printf("suite: %s\n", describe(s).c_str());
   }
   std::set<std::string> planners;
   for (const auto& c : def.planners) planners.insert(c.planner_id);
@@ -113,9 +113,7 @@ void addReproduceCommand(CLI::App& app) {
   cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--wall-limit", o->wall_limit,
-                  "Wall-clock seconds per episode before it counts as a hang")
-      ->capture_default_str();
+  addLimitOptions(*cmd, o->limits);
   addSetupOptions(*cmd, o->setup);
   cmd->add_flag("--no-run", o->no_run, "Only judge the claims on what the database holds");
   cmd->add_flag("--no-report", o->no_report, "No HTML report");

@@ -22,9 +22,9 @@ void addRunnerOptions(CLI::App& cmd, RunnerOptions& o) {
       ->capture_default_str();
   cmd.add_option("--shard", o.shard, "Run only the K-th of N deterministic shards (K/N)")
       ->capture_default_str();
-  cmd.add_option("--wall-limit", o.wall_limit,
-                 "Wall-clock seconds per episode before it counts as a hang")
-      ->capture_default_str();
+  addLimitOptions(cmd, o.limits);
+  cmd.add_flag("--keep-old-builds", o.keep_old_builds,
+               "On resume, keep episodes whose planner library changed since they ran");
   addSetupOptions(cmd, o.setup);
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
@@ -41,7 +41,8 @@ void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def) {
   def.db = o.db;
   def.jobs = o.jobs;
   std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
-  def.episode_wall_limit = o.wall_limit;
+  def.limits = applyLimitOptions(o.limits, o.jobs);
+  def.keep_old_builds = o.keep_old_builds;
   def.setup = resolveSetup(o.setup);
   def.progress = !o.quiet;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mrpb/suite.hpp"
+#include "limit_options.hpp"
 #include "setup_options.hpp"
 
 namespace mrpb::cli {
@@ -22,7 +23,8 @@ struct RunnerOptions {
   std::vector<std::uint64_t> seeds = {1};
   std::string shard = "1/1";
   int jobs = 1;
-  double wall_limit = 600.0;  // s of wall clock per episode
+  LimitOptions limits;
+  bool keep_old_builds = false;
   SetupOptions setup;
   bool quiet = false;
 };
@@ -30,7 +32,7 @@ struct RunnerOptions {
 void addRunnerOptions(CLI::App& cmd, RunnerOptions& o);
 
 // Sets everything of `def` but its planners: name, scenarios, seeds, plugins, database, jobs,
-// shard, wall limit, setup and progress. Throws mrpb::Error on a bad --scenarios, --shard or
+// shard, worker limits, setup and progress. Throws mrpb::Error on a bad --scenarios, --shard or
 // setup option.
 void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def);
 

@@ -76,9 +76,7 @@ void addSuiteCommand(CLI::App& app) {
   cmd->callback([o] {
     const SuiteDef def = suiteDef(*o);
     const SuiteSummary s = runSuite(def);
-    std::printf(
-        "suite '%s': %d episodes in this shard, %d already done, %d run: %d succeeded, %d failed\n",
-        def.name.c_str(), s.total, s.skipped, s.ran, s.succeeded, s.failed);
+    std::printf("suite '%s': %s\n", def.name.c_str(), describe(s).c_str());
     std::printf("results: %s\n", def.db.c_str());
   });
 }

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "mrpb/episode.hpp"
 #include "mrpb/error.hpp"
-#include "mrpb/planner_instance.hpp"
+#include "mrpb/plugin_catalog.hpp"
 #include "mrpb/preset.hpp"
 #include "mrpb/results_db.hpp"
 #include "mrpb/scenario.hpp"
@@ -29,10 +29,10 @@ struct SweepOptions {
   bool dry_run = false;
 };
 
-std::shared_ptr<PlannerType> plannerType(const SweepOptions& o, PluginRegistry& registry) {
-  for (const auto& f : o.runner.plugin_files) registry.loadFile(f);
-  registry.loadDirectories(PluginRegistry::defaultSearchPath());
-  return registry.get(o.planner);
+PlannerInfo plannerInfo(const SweepOptions& o) {
+  const std::vector<std::filesystem::path> named(o.runner.plugin_files.begin(),
+                                                 o.runner.plugin_files.end());
+  return PluginCatalog::discover(named, PluginRegistry::defaultSearchPath()).get(o.planner);
 }
 
 SuiteDef suiteDef(const SweepOptions& o, const SweepDesign& design) {
@@ -44,16 +44,14 @@ SuiteDef suiteDef(const SweepOptions& o, const SweepDesign& design) {
 
 // One line per configuration: its stable id (of the full parameter set, the preset's included)
 // and the swept values.
-void printDesign(const std::shared_ptr<PlannerType>& type, const SweepDesign& design,
-                 const Preset& preset) {
-  std::printf("%zu configurations of %s over", design.configs.size(), type->id().c_str());
+void printDesign(const PlannerInfo& type, const SweepDesign& design, const Preset& preset) {
+  std::printf("%zu configurations of %s over", design.configs.size(), type.id.c_str());
   for (const auto& k : design.swept) std::printf(" %s", k.c_str());
   std::printf("\n");
   for (const ParamList& config : design.configs) {
-    PlannerInstance probe(type, toPluginRobot(EpisodeDef{}));
-    for (const auto& [k, v] : presetParams(preset, type->id())) probe.setParam(k, v);
-    for (const auto& [k, v] : config) probe.setParam(k, v);
-    std::printf("  %s", configId(probe.paramValues()).c_str());
+    ParamList params = presetParams(preset, type.id);
+    params.insert(params.end(), config.begin(), config.end());
+    std::printf("  %s", configId(resolveParamValues(type, params)).c_str());
     for (std::size_t i = config.size() - design.swept.size(); i < config.size(); ++i)
       std::printf(" %s=%s", config[i].first.c_str(), config[i].second.c_str());
     std::printf("\n");
@@ -83,21 +81,17 @@ void addSweepCommand(CLI::App& app) {
   addRunnerOptions(*cmd, o->runner);
   cmd->add_flag("--dry-run", o->dry_run, "Print the configurations and their ids; run nothing");
   cmd->callback([o] {
-    PluginRegistry registry;
-    auto type = plannerType(*o, registry);
+    const PlannerInfo type = plannerInfo(*o);
     SweepDesignDef d = o->design;
     if (!o->params_file.empty()) d.fixed = loadParamFile(o->params_file);
     for (const auto& p : o->params) d.fixed.push_back(parseParamAssignment(p));
-    const SweepDesign design = makeSweepDesign(*type, d);
+    const SweepDesign design = makeSweepDesign(type, d);
     const SuiteDef def = suiteDef(*o, design);
     printDesign(type, design, def.setup.preset);
     if (o->dry_run) return;
     const SuiteSummary s = runSuite(def);
-    std::printf(
-        "sweep '%s': %zu configurations, %d episodes in this shard, %d already done, %d run: %d "
-        "succeeded, "
-        "%d failed\n",
-        def.name.c_str(), design.configs.size(), s.total, s.skipped, s.ran, s.succeeded, s.failed);
+    std::printf("sweep '%s': %zu configurations, %s\n", def.name.c_str(), design.configs.size(),
+                describe(s).c_str());
     std::printf("results: %s\n", def.db.c_str());
   });
 }

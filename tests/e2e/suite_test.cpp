@@ -63,7 +63,7 @@ TEST(Suite, CrashHangAndNanFailOnlyTheirOwnEpisodes) {
   def.plugin_files = {kTestPlugins / "libtest_crash.so", kTestPlugins / "libtest_hang.so",
                       kTestPlugins / "libtest_nan.so"};
   def.jobs = 2;
-  def.episode_wall_limit = 3.0;
+  def.limits.wall_limit = 3.0;
   const mrpb::SuiteSummary s = mrpb::runSuite(def);
   EXPECT_EQ(s.ran, 4);
   EXPECT_EQ(s.succeeded, 1);

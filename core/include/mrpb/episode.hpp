@@ -31,13 +31,15 @@ enum class Outcome {
   kNoProgress,      // the remaining global path did not shrink for no_progress_timeout
   kPlannerError,    // plan() or set_global_path() returned MRPB_STATUS_ERROR
   kInvalidCommand,  // a NaN or infinite command; the robot was stopped
-  kCrash,           // the worker process died (set by the suite, never by runEpisode)
-  kHang,            // the worker exceeded its wall-clock limit (set by the suite)
+  kCrash,           // the worker died, exited or sent an invalid report (set by the host's
+                    // sandbox, never by runEpisode)
+  kHang,            // the worker exceeded its wall-clock or CPU-time limit (sandbox)
   kAborted,         // supervision ran out of recovery behaviours (move_base aborted the goal)
+  kOom,             // the worker ran out of its memory limit (sandbox)
 };
 
 // "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash",
-// "hang", "aborted": the names results and reports use.
+// "hang", "aborted", "oom": the names results and reports use.
 std::string_view outcomeName(Outcome outcome);
 // The inverse; throws mrpb::Error for an unknown name.
 Outcome outcomeFromName(std::string_view name);
@@ -146,6 +148,9 @@ struct EpisodeResult {
 
 struct EpisodeHooks {
   std::function<void(const CallView&)> on_call;  // after each plan()
+  // When a log row is final (its d_min and travel summed up to the next call): before the next
+  // plan() and at the end. With its plan() status. For logs that must survive a crash.
+  std::function<void(const LogRow&, int status)> on_row;
 };
 
 // Runs one episode with `planner` (reset with def.seed first). Throws mrpb::Error only for an

@@ -15,10 +15,18 @@
 
 namespace mrpb {
 
+// "debug", "info", "warning" or "error"; throws mrpb::Error naming the accepted ones.
+mrpb_log_level parseLogLevel(std::string_view name);
+// The lowest level of plugin log lines that reach stderr, for every instance of this process.
+// Default: MRPB_PLUGIN_LOG, else warning.
+void setPluginLogLevel(mrpb_log_level level);
+
 class PlannerInstance {
  public:
   // Creates an instance (all parameters at their defaults). Throws mrpb::Error if create fails.
-  PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot);
+  // Its log lines are tagged with `log_tag` (default: the planner's id).
+  PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot,
+                  std::string log_tag = {});
   ~PlannerInstance();
   PlannerInstance(const PlannerInstance&) = delete;
   PlannerInstance& operator=(const PlannerInstance&) = delete;
@@ -34,18 +42,27 @@ class PlannerInstance {
   mrpb_status setGlobalPath(std::span<const mrpb_pose2> path);
   // Calls plan() and returns its status; `seconds` receives the call's wall-clock time.
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd, double& seconds);
+  // The plugin's last_error(), cut at kMaxPluginText bytes.
   std::string lastError();
 
-  // Per-call statistics (MRPB_EXT_STATS), empty when the plugin offers none.
+  // Per-call statistics (MRPB_EXT_STATS), empty when the plugin offers none; at most 256.
   const std::vector<std::string>& statNames() const { return stat_names_; }
   void readStats(std::vector<double>& values);
 
  private:
+  void readStatNames();
   std::shared_ptr<PlannerType> type_;
+  std::unique_ptr<std::string> log_tag_;  // the host's log context: stable address
   mrpb_planner* planner_ = nullptr;
   std::map<std::string, std::string> values_;
   const mrpb_stats_extension* stats_ = nullptr;
   std::vector<std::string> stat_names_;
 };
+
+// Loads the planner's library into this process (what a worker does, never the suite's parent)
+// and creates an instance with `params` set in order. Throws mrpb::Error.
+std::unique_ptr<PlannerInstance> createPlanner(
+    const PlannerInfo& planner, const std::vector<std::pair<std::string, std::string>>& params,
+    const mrpb_robot& robot, std::string log_tag = {});
 
 }  // namespace mrpb

@@ -13,6 +13,8 @@ class Progress {
   Progress(std::size_t total, bool enabled);
   // One item finished; `label` says which and how.
   void advance(bool failed, const std::string& label);
+  // A line of its own above the bar (e.g. a plugin's warning), printed even when disabled.
+  void note(const std::string& line);
   void finish();
 
  private:

@@ -43,6 +43,8 @@ struct EpisodeRecord {
   std::string family;             // static | partially_unknown | dynamic
   std::string started, finished;  // ISO 8601
   double max_speed = 0.55;        // m/s, the robot's, for SPL and BARN when metrics are recomputed
+  std::string library_sha256;     // of the planner's library file when it ran
+  std::string log;                // what the worker printed (plugin log lines), cut at 64 KiB
   EpisodeResult result;
 };
 
@@ -59,9 +61,11 @@ class ResultsDb {
   ResultsDb(const ResultsDb&) = delete;
   ResultsDb& operator=(const ResultsDb&) = delete;
 
-  // The keys (EpisodeKey::text) of the episodes already stored.
-  std::set<std::string> doneKeys();
-  // Stores one episode with its calls in one transaction; a key already present is left as is.
+  // The keys (EpisodeKey::text) of the episodes already stored, with the SHA-256 of the
+  // planner library each ran with ("" when not recorded).
+  std::map<std::string, std::string> doneKeys();
+  // Stores one episode with its calls in one transaction. A key already present from the same
+  // library build is left as is; one from another build is replaced.
   void insert(const EpisodeRecord& record, const MachineInfo& machine);
   // Copies every episode of `other` (of the same schema) whose key is not here yet, with its
   // calls; returns how many.

@@ -1,5 +1,7 @@
 // What `mrpb run` leaves in its output folder: the log in MRPB's 8-column format (log.txt), a
-// CSV of every logged field and per-call statistic (log.csv), and summary.json.
+// CSV of every logged field and per-call statistic (log.csv), summary.json, and worker.log.
+// An episode whose worker crashed, hung or ran out of memory keeps the log up to its last
+// completed call.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,7 @@ namespace mrpb {
 struct RunInfo {
   std::string planner_id;
   std::string planner_version;
+  std::string library_sha256;  // of the planner's library
   std::map<std::string, std::string> params;  // full set
   std::string scenario;                       // empty when run on a map
   std::string test;
@@ -29,9 +32,10 @@ struct RunInfo {
 // planner (id, version, params), scenario, seed, mrpb's version and git revision, the machine.
 std::string summaryJson(const EpisodeResult& result, const RunInfo& info);
 
-// Writes the three files into `dir` (created), each atomically.
+// Writes the three files into `dir` (created), each atomically, and worker.log (what the
+// episode's worker printed: the plugin's log lines) when `worker_log` is not empty.
 void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& result,
-                    const RunInfo& info);
+                    const RunInfo& info, const std::string& worker_log = {});
 
 // The metrics as an aligned text table with the outcome on top.
 std::string metricsTable(const EpisodeResult& result);

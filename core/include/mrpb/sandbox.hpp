@@ -50,8 +50,9 @@ struct SandboxOutcome {
   double wall_time = 0.0;           // s from start to reaping
 
   // One sentence for a failed sandbox, e.g. "the worker died of signal SIGSEGV
-  // (Segmentation fault)" or "the worker exited with status 0 before reporting".
-  std::string describe(const SandboxDef& def) const;
+  // (Segmentation fault) before reporting" or "the worker exited with status 0 before
+  // reporting"; `who` names the process.
+  std::string describe(const SandboxDef& def, std::string_view who = "the worker") const;
 };
 
 // What a body sees of its parent: frames sent on the way (e.g. the rows of a partial log).

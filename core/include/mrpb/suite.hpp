@@ -1,7 +1,9 @@
-// Suites: every (planner configuration, scenario, test, seed) episode, each in its own worker
-// process so that a crash or hang of a plugin fails that episode only, run in parallel, with
-// every result committed to the results database as it arrives. Rerunning the same suite skips
-// the episodes already stored; --shard K/N runs a deterministic 1/N of them.
+// Suites: every (planner configuration, scenario, test, seed) episode, each in its own sandboxed
+// worker process (mrpb/sandbox.hpp) so that a crash, hang or runaway allocation of a plugin
+// fails that episode only, run in parallel, with every result committed to the results
+// database as it arrives. No plugin code runs in the suite's own process. Rerunning the same
+// suite skips the episodes already stored with the same build of the planner's library;
+// --shard K/N runs a deterministic 1/N of them.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/param_file.hpp"
+#include "mrpb/sandbox.hpp"
 
 namespace mrpb {
 
@@ -31,7 +34,10 @@ struct SuiteDef {
   int jobs = 1;
   int shard_index = 1;                // K of --shard K/N, 1-based
   int shard_count = 1;                // N
-  double episode_wall_limit = 600.0;  // s of wall-clock per episode before it counts as a hang
+  // Each episode's worker: wall clock (hang past it), CPU time (hang), address space (oom).
+  SandboxDef limits;
+  // On resume, keep episodes whose planner library changed since they ran (default: rerun).
+  bool keep_old_builds = false;
   EpisodeSetup setup;    // preset (its planner parameters come first), supervision, noise, tracking
   bool progress = true;  // draw a progress bar on stderr when it is a terminal
 };
@@ -39,6 +45,7 @@ struct SuiteDef {
 struct SuiteSummary {
   int total = 0;    // episodes of this shard
   int skipped = 0;  // already in the database
+  int rerun_for_build = 0;  // stored, but their planner's library has changed since
   int ran = 0;
   int succeeded = 0;
   int failed = 0;  // any outcome but success
@@ -46,5 +53,9 @@ struct SuiteSummary {
 
 // Throws mrpb::Error before anything runs when a planner, parameter or scenario is invalid.
 SuiteSummary runSuite(const SuiteDef& def);
+
+// "12 episodes in this shard, 3 already done, 9 run: 8 succeeded, 1 failed", with the reruns of
+// rebuilt planners when there are any.
+std::string describe(const SuiteSummary& summary);
 
 }  // namespace mrpb

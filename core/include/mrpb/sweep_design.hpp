@@ -35,6 +35,6 @@ struct SweepDesign {
 
 // Throws mrpb::Error naming the option, key and value on any bad key, value, range or mix
 // (both random and LHS; a grid range without a step; a key swept twice or both fixed and swept).
-SweepDesign makeSweepDesign(const PlannerType& planner, const SweepDesignDef& def);
+SweepDesign makeSweepDesign(const PlannerInfo& planner, const SweepDesignDef& def);
 
 }  // namespace mrpb

@@ -22,9 +22,9 @@ namespace mrpb {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::array<std::string_view, 9> kOutcomeNames = {
+constexpr std::array<std::string_view, 10> kOutcomeNames = {
     "success",         "collision", "timeout", "no_progress", "planner_error",
-    "invalid_command", "crash",     "hang",    "aborted"};
+    "invalid_command", "crash",     "hang",    "aborted",     "oom"};
 constexpr std::array<std::string_view, 3> kRecoveryNames = {"conservative_reset", "rotate",
                                                             "aggressive_reset"};
 
@@ -103,6 +103,7 @@ class EpisodeRunner {
       finish(Outcome::kPlannerError, "reset() failed: " + planner_.lastError());
     }
     while (!done_) tick();
+    rowDone();
     result_.collisions = world_.collisions();
     MetricsDef md = def_.metrics;
     md.shortest_path_length = result_.shortest_path_length;
@@ -355,6 +356,7 @@ class EpisodeRunner {
   }
 
   void callPlanner(double t, const Pose2& pose, bool new_path) {
+    rowDone();
     const mrpb_observation obs = observation(t, pose);
     mrpb_command cmd{};
     double seconds = 0.0;
@@ -432,6 +434,11 @@ class EpisodeRunner {
     return c.v > r.v_max + tol || c.v < r.v_min - tol || std::abs(c.omega) > r.omega_max + tol ||
            std::abs(c.v - now.v) > r.acc_linear * dt + tol ||
            std::abs(c.omega - now.omega) > r.acc_angular * dt + tol;
+  }
+
+  void rowDone() {
+    if (hooks_.on_row && !result_.log.empty())
+      hooks_.on_row(result_.log.back(), result_.call_status.back());
   }
 
   void logRow(double t, const Pose2& pose, double seconds, mrpb_status status) {

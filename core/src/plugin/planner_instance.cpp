@@ -1,6 +1,7 @@
 #include "mrpb/planner_instance.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,42 +13,82 @@ namespace mrpb {
 
 namespace {
 
-// Plugins log through the host; warnings and errors reach stderr, the rest is dropped so that
-// suites stay quiet (MRPB_PLUGIN_LOG=debug shows everything).
-void hostLog(void* context, mrpb_log_level level, const char* message) {
-  static const int threshold = [] {
-    const char* env = std::getenv("MRPB_PLUGIN_LOG");
-    if (env == nullptr) return static_cast<int>(MRPB_LOG_WARNING);
-    if (std::strcmp(env, "debug") == 0) return static_cast<int>(MRPB_LOG_DEBUG);
-    if (std::strcmp(env, "info") == 0) return static_cast<int>(MRPB_LOG_INFO);
-    return static_cast<int>(MRPB_LOG_WARNING);
-  }();
-  if (static_cast<int>(level) < threshold) return;
-  static const char* names[] = {"debug", "info", "warning", "error"};
-  std::fprintf(stderr, "[%s] %s: %s\n", static_cast<const char*>(context),
-               names[std::min<int>(level, 3)], message != nullptr ? message : "");
+std::atomic<int> g_log_threshold{-1};  // -1: not set, MRPB_PLUGIN_LOG or warning
+
+int logThreshold() {
+  int t = g_log_threshold.load();
+  if (t >= 0) return t;
+  const char* env = std::getenv("MRPB_PLUGIN_LOG");
+  t = MRPB_LOG_WARNING;
+  if (env != nullptr) {
+    try {
+      t = parseLogLevel(env);
+    } catch (const Error&) {
+    }
+  }
+  g_log_threshold = t;
+  return t;
 }
+
+// Plugins log through the host: lines at or above the threshold reach stderr, tagged with the
+// instance's label, so that a suite's captured log says which episode wrote it.
+void hostLog(void* context, mrpb_log_level level, const char* message) {
+  if (static_cast<int>(level) < logThreshold()) return;
+  static const char* names[] = {"debug", "info", "warning", "error"};
+  const std::string text = pluginText(message);
+  std::fprintf(stderr, "[%s] %s: %s\n", static_cast<const std::string*>(context)->c_str(),
+               names[std::clamp<int>(level, 0, 3)], text.c_str());
+}
+
+// The most statistics an instance may declare; more are dropped with a warning.
+constexpr uint32_t kMaxStats = 256;
 
 }  // namespace
 
-PlannerInstance::PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot)
-    : type_(std::move(type)) {
-  const mrpb_host host{sizeof(mrpb_host), const_cast<char*>(type_->id().c_str()), &hostLog};
+mrpb_log_level parseLogLevel(std::string_view name) {
+  if (name == "debug") return MRPB_LOG_DEBUG;
+  if (name == "info") return MRPB_LOG_INFO;
+  if (name == "warning") return MRPB_LOG_WARNING;
+  if (name == "error") return MRPB_LOG_ERROR;
+  throw Error("log level '" + std::string(name) + "': expected debug, info, warning or error");
+}
+
+void setPluginLogLevel(mrpb_log_level level) { g_log_threshold = static_cast<int>(level); }
+
+PlannerInstance::PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot,
+                                 std::string log_tag)
+    : type_(std::move(type)),
+      log_tag_(std::make_unique<std::string>(log_tag.empty() ? type_->id() : std::move(log_tag))) {
+  const mrpb_host host{sizeof(mrpb_host), log_tag_.get(), &hostLog};
   planner_ = type_->descriptor().create(&type_->descriptor(), &robot, &host);
-  if (planner_ == nullptr) throw Error("planner '" + type_->id() + "': create() failed");
+  if (planner_ == nullptr) throw Error("planner '" + type_->id() + "': create() returned NULL");
   for (const ParamInfo& p : type_->params()) values_[p.key] = p.defaultText();
+  readStatNames();
+}
+
+void PlannerInstance::readStatNames() {
   stats_ = static_cast<const mrpb_stats_extension*>(
       type_->descriptor().get_extension(planner_, MRPB_EXT_STATS));
-  if (stats_ != nullptr && stats_->struct_size >= sizeof(mrpb_stats_extension)) {
-    uint32_t n = stats_->count(planner_);
-    for (uint32_t i = 0; i < n; ++i) {
-      const char* name = nullptr;
-      double value = 0.0;
-      stats_->get(planner_, i, &name, &value);
-      stat_names_.emplace_back(name != nullptr ? name : "");
-    }
-  } else {
+  if (stats_ == nullptr) return;
+  if (stats_->struct_size < sizeof(mrpb_stats_extension) || stats_->count == nullptr ||
+      stats_->get == nullptr) {
+    hostLog(log_tag_.get(), MRPB_LOG_WARNING,
+            "the stats extension is smaller than ABI 1.0's or has a NULL function: ignored");
     stats_ = nullptr;
+    return;
+  }
+  uint32_t n = stats_->count(planner_);
+  if (n > kMaxStats) {
+    const std::string note = "declares " + std::to_string(n) + " statistics; the first " +
+                             std::to_string(kMaxStats) + " are kept";
+    hostLog(log_tag_.get(), MRPB_LOG_WARNING, note.c_str());
+    n = kMaxStats;
+  }
+  for (uint32_t i = 0; i < n; ++i) {
+    const char* name = nullptr;
+    double value = 0.0;
+    stats_->get(planner_, i, &name, &value);
+    stat_names_.push_back(pluginText(name, 65));
   }
 }
 
@@ -55,7 +96,7 @@ PlannerInstance::~PlannerInstance() { type_->descriptor().destroy(planner_); }
 
 void PlannerInstance::setParam(std::string_view key, std::string_view text) {
   std::string choice;
-  mrpb_param_value v = parseParamValue(*type_, key, text, choice);
+  mrpb_param_value v = parseParamValue(type_->info(), key, text, choice);
   std::string k(key);
   mrpb_status s = type_->descriptor().set_param(planner_, k.c_str(), &v);
   if (s != MRPB_STATUS_OK)
@@ -83,8 +124,7 @@ mrpb_status PlannerInstance::plan(const mrpb_observation& obs, mrpb_command& cmd
 }
 
 std::string PlannerInstance::lastError() {
-  const char* e = type_->descriptor().last_error(planner_);
-  return e != nullptr ? e : "";
+  return pluginText(type_->descriptor().last_error(planner_));
 }
 
 void PlannerInstance::readStats(std::vector<double>& values) {
@@ -93,6 +133,17 @@ void PlannerInstance::readStats(std::vector<double>& values) {
     const char* name = nullptr;
     stats_->get(planner_, i, &name, &values[i]);
   }
+}
+
+std::unique_ptr<PlannerInstance> createPlanner(
+    const PlannerInfo& planner, const std::vector<std::pair<std::string, std::string>>& params,
+    const mrpb_robot& robot, std::string log_tag) {
+  PluginRegistry registry;
+  registry.loadFile(planner.library);
+  auto instance = std::make_unique<PlannerInstance>(registry.get(planner.id), robot,
+                                                    std::move(log_tag));
+  for (const auto& [k, v] : params) instance->setParam(k, v);
+  return instance;
 }
 
 }  // namespace mrpb

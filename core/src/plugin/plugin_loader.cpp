@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "../common/install_layout.hpp"
@@ -38,8 +39,6 @@ class PluginLibrary {
 
 namespace {
 
-std::string str(const char* s) { return s != nullptr ? s : ""; }
-
 // A library exporting another major's entry names its ABI, so the error can say which.
 int otherAbiMajor(const PluginLibrary& lib) {
   for (int major = 0; major <= 16; ++major) {
@@ -50,24 +49,58 @@ int otherAbiMajor(const PluginLibrary& lib) {
   return -1;
 }
 
-ParamInfo copyParam(const mrpb_param_info& p) {
-  ParamInfo info;
-  info.key = str(p.key);
-  info.kind = p.kind;
-  info.default_value = p.default_value;
-  info.min_value = p.min_value;
-  info.max_value = p.max_value;
-  info.unit = str(p.unit);
-  info.help = str(p.help);
-  for (uint32_t i = 0; p.choices != nullptr && i < p.choice_count; ++i)
-    info.choices.push_back(str(p.choices[i]));
-  return info;
-}
-
 std::string formatReal(double v) {
   char buf[64];
   auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
   return std::string(buf, end);
+}
+
+bool isIdentifier(std::string_view s, std::string_view extra) {
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [&](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           extra.find(c) != std::string_view::npos;
+  });
+}
+
+ParamInfo copyParam(const mrpb_param_info& p) {
+  ParamInfo info;
+  info.key = pluginText(p.key, 65);
+  info.kind = p.kind;
+  info.default_value = p.default_value;
+  info.min_value = p.min_value;
+  info.max_value = p.max_value;
+  info.unit = pluginText(p.unit);
+  info.help = pluginText(p.help);
+  for (uint32_t i = 0; p.choices != nullptr && i < p.choice_count && i < 256; ++i)
+    info.choices.push_back(pluginText(p.choices[i]));
+  return info;
+}
+
+// What planner.h requires of a declared parameter, or "" when it holds.
+std::string paramProblem(const ParamInfo& p, uint32_t choice_count) {
+  if (!isIdentifier(p.key, ".")) return "key '" + p.key + "' is not of [a-z0-9_.]+ (at most 64)";
+  if (p.kind < MRPB_PARAM_BOOL || p.kind > MRPB_PARAM_CHOICE)
+    return "unknown kind " + std::to_string(static_cast<int>(p.kind));
+  if (!std::isfinite(p.default_value) || !std::isfinite(p.min_value) ||
+      !std::isfinite(p.max_value))
+    return "default, min and max must be finite";
+  if (p.kind == MRPB_PARAM_CHOICE) {
+    if (p.choices.empty() || choice_count > 256 || p.choices.size() != choice_count)
+      return "a choice needs 1 to 256 non-NULL choices";
+    if (p.default_value != std::floor(p.default_value) || p.default_value < 0 ||
+        p.default_value >= static_cast<double>(p.choices.size()))
+      return "default index " + formatReal(p.default_value) + " is not one of its choices";
+    return "";
+  }
+  if (p.kind == MRPB_PARAM_BOOL && p.default_value != 0.0 && p.default_value != 1.0)
+    return "a boolean's default must be 0 or 1";
+  if (p.kind == MRPB_PARAM_INT && p.default_value != std::floor(p.default_value))
+    return "an integer's default must be an integer";
+  if (p.kind != MRPB_PARAM_BOOL &&
+      !(p.min_value <= p.default_value && p.default_value <= p.max_value))
+    return "default " + formatReal(p.default_value) + " is outside its range [" +
+           formatReal(p.min_value) + ", " + formatReal(p.max_value) + "]";
+  return "";
 }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
@@ -103,29 +136,50 @@ std::string ParamInfo::defaultText() const {
   return "";
 }
 
-PlannerType::PlannerType(std::shared_ptr<PluginLibrary> library,
-                         const mrpb_planner_descriptor* descriptor)
-    : library_(std::move(library)), descriptor_(descriptor), id_(str(descriptor->id)) {
-  for (uint32_t i = 0; i < descriptor->param_count; ++i) {
-    const mrpb_param_info& p = descriptor->params[i];
-    if (p.struct_size < sizeof(mrpb_param_info))
-      throw Error(library_->path().string() + ": planner '" + id_ + "' parameter " +
-                  std::to_string(i) + ": mrpb_param_info.struct_size " +
-                  std::to_string(p.struct_size) + " is smaller than ABI 1.0's " +
-                  std::to_string(sizeof(mrpb_param_info)));
-    params_.push_back(copyParam(p));
-  }
+const ParamInfo* PlannerInfo::findParam(std::string_view key) const {
+  auto it = std::find_if(params.begin(), params.end(),
+                         [&](const ParamInfo& p) { return p.key == key; });
+  return it == params.end() ? nullptr : &*it;
 }
 
-std::string PlannerType::name() const { return str(descriptor_->name); }
-std::string PlannerType::version() const { return str(descriptor_->version); }
-std::string PlannerType::summary() const { return str(descriptor_->summary); }
-const std::filesystem::path& PlannerType::libraryPath() const { return library_->path(); }
+std::string pluginText(const char* text, std::size_t limit) {
+  if (text == nullptr) return "";
+  const std::size_t n = strnlen(text, limit);
+  std::string out(text, n);
+  if (n == limit) out += " [cut at " + std::to_string(limit) + " bytes]";
+  return out;
+}
 
-const ParamInfo* PlannerType::findParam(std::string_view key) const {
-  auto it = std::find_if(params_.begin(), params_.end(),
-                         [&](const ParamInfo& p) { return p.key == key; });
-  return it == params_.end() ? nullptr : &*it;
+PlannerType::PlannerType(std::shared_ptr<PluginLibrary> library,
+                         const mrpb_planner_descriptor* descriptor)
+    : library_(std::move(library)), descriptor_(descriptor) {
+  const mrpb_planner_descriptor& d = *descriptor;
+  info_.id = pluginText(d.id, 65);
+  const std::string where = library_->path().string() + ": planner '" + info_.id + "'";
+  if (!isIdentifier(info_.id, ""))
+    throw Error(where + ": id is not of [a-z0-9_]+ (at most 64 characters)");
+  info_.name = pluginText(d.name);
+  info_.version = pluginText(d.version, 65);
+  info_.summary = pluginText(d.summary);
+  info_.library = library_->path();
+  if (d.param_count > 1024)
+    throw Error(where + ": declares " + std::to_string(d.param_count) +
+                " parameters, more than the 1024 the host accepts");
+  if (d.param_count > 0 && d.params == nullptr)
+    throw Error(where + ": declares " + std::to_string(d.param_count) + " parameters but params is NULL");
+  for (uint32_t i = 0; i < d.param_count; ++i) {
+    const mrpb_param_info& p = d.params[i];
+    const std::string at = where + " parameter " + std::to_string(i);
+    if (p.struct_size < sizeof(mrpb_param_info))
+      throw Error(at + ": mrpb_param_info.struct_size " + std::to_string(p.struct_size) +
+                  " is smaller than ABI 1.0's " + std::to_string(sizeof(mrpb_param_info)));
+    ParamInfo info = copyParam(p);
+    if (const std::string why = paramProblem(info, p.choice_count); !why.empty())
+      throw Error(at + " ('" + info.key + "'): " + why);
+    if (info_.findParam(info.key) != nullptr)
+      throw Error(at + ": key '" + info.key + "' is declared twice");
+    info_.params.push_back(std::move(info));
+  }
 }
 
 std::string closestName(std::string_view word, const std::vector<std::string>& candidates) {
@@ -140,9 +194,9 @@ std::string closestName(std::string_view word, const std::vector<std::string>& c
 
 namespace {
 
-[[noreturn]] void badValue(const PlannerType& type, const ParamInfo& p, std::string_view text,
+[[noreturn]] void badValue(const PlannerInfo& type, const ParamInfo& p, std::string_view text,
                            const std::string& expected) {
-  throw Error("planner '" + type.id() + "': parameter '" + p.key + "' = '" + std::string(text) +
+  throw Error("planner '" + type.id + "': parameter '" + p.key + "' = '" + std::string(text) +
               "': expected " + expected);
 }
 
@@ -158,14 +212,14 @@ std::string rangeText(const ParamInfo& p) {
 
 }  // namespace
 
-mrpb_param_value parseParamValue(const PlannerType& type, std::string_view key,
+mrpb_param_value parseParamValue(const PlannerInfo& type, std::string_view key,
                                  std::string_view text, std::string& choice_storage) {
   const ParamInfo* p = type.findParam(key);
   if (p == nullptr) {
     std::vector<std::string> keys;
-    for (const ParamInfo& q : type.params()) keys.push_back(q.key);
+    for (const ParamInfo& q : type.params) keys.push_back(q.key);
     std::string hint = closestName(key, keys);
-    throw Error("planner '" + type.id() + "' has no parameter '" + std::string(key) + "'" +
+    throw Error("planner '" + type.id + "' has no parameter '" + std::string(key) + "'" +
                 (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
                 " (`mrpb plugins` lists them)");
   }
@@ -214,6 +268,18 @@ mrpb_param_value parseParamValue(const PlannerType& type, std::string_view key,
   return v;
 }
 
+std::map<std::string, std::string> resolveParamValues(
+    const PlannerInfo& planner, const std::vector<std::pair<std::string, std::string>>& params) {
+  std::map<std::string, std::string> values;
+  for (const ParamInfo& p : planner.params) values[p.key] = p.defaultText();
+  std::string storage;
+  for (const auto& [key, text] : params) {
+    parseParamValue(planner, key, text, storage);
+    values[key] = text;
+  }
+  return values;
+}
+
 std::vector<std::filesystem::path> PluginRegistry::defaultSearchPath() {
   std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("MRPB_PLUGIN_PATH")) {
@@ -231,8 +297,41 @@ std::vector<std::filesystem::path> PluginRegistry::defaultSearchPath() {
   return dirs;
 }
 
-void PluginRegistry::loadFile(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw Error(file.string() + ": plugin file not found");
+namespace {
+
+// planner.h's function pointers, by name, for a message that says which one is missing.
+std::string nullFunction(const mrpb_planner_descriptor& d) {
+  const std::pair<const char*, const void*> fns[] = {
+      {"create", reinterpret_cast<const void*>(d.create)},
+      {"destroy", reinterpret_cast<const void*>(d.destroy)},
+      {"set_param", reinterpret_cast<const void*>(d.set_param)},
+      {"reset", reinterpret_cast<const void*>(d.reset)},
+      {"set_global_path", reinterpret_cast<const void*>(d.set_global_path)},
+      {"plan", reinterpret_cast<const void*>(d.plan)},
+      {"last_error", reinterpret_cast<const void*>(d.last_error)},
+      {"get_extension", reinterpret_cast<const void*>(d.get_extension)}};
+  for (const auto& [name, fn] : fns)
+    if (fn == nullptr) return name;
+  return "";
+}
+
+void checkDescriptor(const mrpb_planner_descriptor& d, const std::string& where) {
+  if (d.struct_size < sizeof(mrpb_planner_descriptor))
+    throw Error(where + ": descriptor struct_size " + std::to_string(d.struct_size) +
+                " is smaller than ABI 1.0's " + std::to_string(sizeof(mrpb_planner_descriptor)));
+  if (d.abi_major != MRPB_PLANNER_ABI_MAJOR)
+    throw Error(where + ": descriptor says ABI " + std::to_string(d.abi_major) + ", expected " +
+                std::to_string(MRPB_PLANNER_ABI_MAJOR));
+  if (d.id == nullptr) throw Error(where + ": descriptor's id is NULL");
+  if (const std::string fn = nullFunction(d); !fn.empty())
+    throw Error(where + " ('" + pluginText(d.id, 65) + "'): descriptor's " + fn + " is NULL");
+}
+
+}  // namespace
+
+void PluginRegistry::loadFile(const std::filesystem::path& given) {
+  if (!std::filesystem::exists(given)) throw Error(given.string() + ": plugin file not found");
+  const std::filesystem::path file = std::filesystem::absolute(given).lexically_normal();
   auto lib = std::make_shared<PluginLibrary>(file);
   auto entry = reinterpret_cast<mrpb_planner_entry_fn>(lib->symbol(MRPB_PLANNER_ENTRY_NAME));
   if (entry == nullptr) {
@@ -248,22 +347,21 @@ void PluginRegistry::loadFile(const std::filesystem::path& file) {
   for (uint32_t i = 0;; ++i) {
     const mrpb_planner_descriptor* d = entry(i);
     if (d == nullptr) break;
-    std::string where = file.string() + ": planner " + std::to_string(i);
-    if (d->struct_size < sizeof(mrpb_planner_descriptor))
-      throw Error(where + ": descriptor struct_size " + std::to_string(d->struct_size) +
-                  " is smaller than ABI 1.0's " + std::to_string(sizeof(mrpb_planner_descriptor)));
-    if (d->abi_major != MRPB_PLANNER_ABI_MAJOR)
-      throw Error(where + ": descriptor says ABI " + std::to_string(d->abi_major) + ", expected " +
-                  std::to_string(MRPB_PLANNER_ABI_MAJOR));
-    if (d->id == nullptr || d->create == nullptr || d->destroy == nullptr || d->plan == nullptr ||
-        d->set_param == nullptr || d->reset == nullptr || d->set_global_path == nullptr ||
-        d->last_error == nullptr || d->get_extension == nullptr)
-      throw Error(where + ": descriptor has a NULL id or function pointer");
+    if (i == kMaxPlannersPerLibrary)
+      throw Error(file.string() + ": " MRPB_PLANNER_ENTRY_NAME " returned more than " +
+                  std::to_string(kMaxPlannersPerLibrary) +
+                  " planners; it must return NULL past the last one");
+    const std::string where = file.string() + ": planner " + std::to_string(i);
+    checkDescriptor(*d, where);
+    auto type = std::make_shared<PlannerType>(lib, d);
+    for (const auto& p : found)
+      if (p->id() == type->id())
+        throw Error(where + ": duplicate planner id '" + p->id() + "' in the same library");
     for (const auto& p : planners_)
-      if (p->id() == d->id)
+      if (p->id() == type->id())
         throw Error(where + ": duplicate planner id '" + p->id() + "', already offered by " +
                     p->libraryPath().string());
-    found.push_back(std::make_shared<PlannerType>(lib, d));
+    found.push_back(std::move(type));
   }
   planners_.insert(planners_.end(), found.begin(), found.end());
 }

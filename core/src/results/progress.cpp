@@ -50,6 +50,14 @@ void Progress::advance(bool failed, const std::string& label) {
   std::fflush(stderr);
 }
 
+void Progress::note(const std::string& line) {
+  if (enabled_ && tty_)
+    std::fprintf(stderr, "\r\033[K%s\n%s", line.c_str(), bar().c_str());
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
+  std::fflush(stderr);
+}
+
 void Progress::finish() {
   if (enabled_ && tty_ && done_ > 0) std::fprintf(stderr, "\n");
 }

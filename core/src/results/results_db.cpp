@@ -16,7 +16,7 @@ namespace {
 
 // Raised whenever a column's meaning changes, so that results of different definitions never
 // share a file (docs/results-database.md lists what each version changed).
-constexpr int kSchemaVersion = 2;
+constexpr int kSchemaVersion = 3;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -63,7 +63,9 @@ CREATE TABLE IF NOT EXISTS episodes (
   git_revision TEXT NOT NULL,
   hostname TEXT NOT NULL,
   cpu_model TEXT NOT NULL,
-  cores INTEGER NOT NULL
+  cores INTEGER NOT NULL,
+  library_sha256 TEXT NOT NULL DEFAULT '',
+  log TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE IF NOT EXISTS calls (
   episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
@@ -176,6 +178,14 @@ void ResultsDb::checkSchemaVersion() {
     Statement v(db_, "SELECT value FROM meta WHERE key = 'schema_version'", file_);
     if (sqlite3_step(v.get()) == SQLITE_ROW) version = sqlite3_column_int(v.get(), 0);
   }
+  if (version == 2) {  // schema 3 only added columns: the numbers keep their meaning
+    exec(
+        "BEGIN IMMEDIATE;"
+        " ALTER TABLE episodes ADD COLUMN library_sha256 TEXT NOT NULL DEFAULT '';"
+        " ALTER TABLE episodes ADD COLUMN log TEXT NOT NULL DEFAULT '';"
+        " UPDATE meta SET value = '3' WHERE key = 'schema_version'; COMMIT");
+    return;
+  }
   if (version != kSchemaVersion)
     throw Error(file_.string() + ": results database of schema " + std::to_string(version) +
                 ", this mrpb writes schema " + std::to_string(kSchemaVersion) +
@@ -216,11 +226,12 @@ void ResultsDb::exec(const char* sql) {
   }
 }
 
-std::set<std::string> ResultsDb::doneKeys() {
-  std::set<std::string> keys;
-  Statement s(db_, "SELECT key FROM episodes", file_);
+std::map<std::string, std::string> ResultsDb::doneKeys() {
+  std::map<std::string, std::string> keys;
+  Statement s(db_, "SELECT key, library_sha256 FROM episodes", file_);
   while (sqlite3_step(s.get()) == SQLITE_ROW)
-    keys.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)));
+    keys.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)),
+                 reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1)));
   return keys;
 }
 
@@ -233,6 +244,13 @@ int ResultsDb::episodeCount() {
 void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
   exec("BEGIN IMMEDIATE");
   try {
+    {  // a result of another build of the planner's library is superseded
+      Statement d(db_, "DELETE FROM episodes WHERE key = ? AND library_sha256 != ?", file_);
+      bindText(d.get(), 1, r.key.text());
+      bindText(d.get(), 2, r.library_sha256);
+      if (sqlite3_step(d.get()) != SQLITE_DONE)
+        throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
+    }
     Statement e(
         db_,
         "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
@@ -240,8 +258,9 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
         "outcome, detail, d_o, p_o,"
         " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
         " time_limit, no_command_calls, limit_violations, recoveries, stat_names_json,"
-        " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+        " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores,"
+        " library_sha256, log) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,"
+        "?,?,?,?,?,?,?,?,?,?)",
         file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
@@ -280,6 +299,8 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     bindText(s, i++, machine.hostname);
     bindText(s, i++, machine.cpu_model);
     sqlite3_bind_int(s, i++, machine.cores);
+    bindText(s, i++, r.library_sha256);
+    bindText(s, i++, r.log);
     if (sqlite3_step(s) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
     if (sqlite3_changes(db_) == 0) {  // already stored by an earlier run
       exec("COMMIT");

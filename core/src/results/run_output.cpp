@@ -67,7 +67,10 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["extras"] = extras;
   j["units"] = units;
   j["planner"] = {
-      {"id", info.planner_id}, {"version", info.planner_version}, {"params", info.params}};
+      {"id", info.planner_id},
+      {"version", info.planner_version},
+      {"library_sha256", info.library_sha256},
+      {"params", info.params}};
   j["scenario"] = {{"name", info.scenario},
                    {"test", info.test},
                    {"map", info.map},
@@ -95,11 +98,13 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   return j.dump(2) + "\n";
 }
 
-void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& r, const RunInfo& info) {
+void writeRunOutput(const std::filesystem::path& dir, const EpisodeResult& r, const RunInfo& info,
+                    const std::string& worker_log) {
   std::filesystem::create_directories(dir);
   writeEpisodeLog(dir / "log.txt", r.log, LogFormat::kMrpb);
   writeAtomically(dir / "log.csv", csvWithStats(r));
   writeAtomically(dir / "summary.json", summaryJson(r, info));
+  if (!worker_log.empty()) writeAtomically(dir / "worker.log", worker_log);
 }
 
 std::string metricsTable(const EpisodeResult& r) {

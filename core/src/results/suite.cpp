@@ -1,30 +1,23 @@
 #include "mrpb/suite.hpp"
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <map>
-#include <memory>
 
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
+#include "mrpb/planner_instance.hpp"
+#include "mrpb/plugin_catalog.hpp"
 #include "mrpb/progress.hpp"
 #include "mrpb/record_codec.hpp"
 #include "mrpb/results_db.hpp"
+#include "mrpb/sandbox.hpp"
 #include "mrpb/scenario.hpp"
 
 namespace mrpb {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Job {
   std::size_t config = 0;  // index into SuiteDef::planners
@@ -35,25 +28,82 @@ struct Job {
 };
 
 struct ResolvedConfig {
-  std::shared_ptr<PlannerType> type;
-  ParamList params;
+  PlannerInfo info;
+  ParamList params;                         // the preset's, then the configuration's
   std::map<std::string, std::string> full;  // every parameter's value
+  // Set when creating the planner failed in its probe: every episode of it fails so.
+  Outcome failure = Outcome::kSuccess;
+  std::string failure_detail;
 };
 
-// Validates each planner and its parameters (the preset's, then the configuration's) by creating
-// an instance, before anything runs.
-std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, PluginRegistry& registry) {
+// Each planner's parameters are checked against what it declares here; creating it, which
+// runs its code, happens in a probe sandbox (see probeConfigs).
+std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, const PluginCatalog& catalog) {
   std::vector<ResolvedConfig> out;
   for (const PlannerConfig& c : def.planners) {
-    ParamList params = presetParams(def.setup.preset, c.planner_id);
-    params.insert(params.end(), c.params.begin(), c.params.end());
-    ResolvedConfig r{registry.get(c.planner_id), std::move(params), {}};
-    PlannerInstance probe(r.type, toPluginRobot(EpisodeDef{}));
-    for (const auto& [k, v] : r.params) probe.setParam(k, v);
-    r.full = probe.paramValues();
+    std::string note;
+    ResolvedConfig r{catalog.get(c.planner_id, &note), {}, {}, Outcome::kSuccess, {}};
+    if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
+    r.params = presetParams(def.setup.preset, c.planner_id);
+    r.params.insert(r.params.end(), c.params.begin(), c.params.end());
+    r.full = resolveParamValues(r.info, r.params);
     out.push_back(std::move(r));
   }
   return out;
+}
+
+Outcome outcomeOf(SandboxEnd end) {
+  switch (end) {
+    case SandboxEnd::kReported:
+      return Outcome::kSuccess;
+    case SandboxEnd::kError:
+      return Outcome::kPlannerError;
+    case SandboxEnd::kOutOfMemory:
+      return Outcome::kOom;
+    case SandboxEnd::kWallLimit:
+    case SandboxEnd::kCpuLimit:
+      return Outcome::kHang;
+    case SandboxEnd::kSignaled:
+    case SandboxEnd::kExitedWithoutReport:
+    case SandboxEnd::kReportTooLarge:
+      return Outcome::kCrash;
+  }
+  return Outcome::kCrash;
+}
+
+// Creates every configuration's planner once, each in a sandbox with an episode's limits. A
+// parameter the planner rejects stops the suite before anything runs (the user's input is
+// wrong); a planner that crashes, hangs or fails in create() fails its own episodes only.
+void probeConfigs(const SuiteDef& def, std::vector<ResolvedConfig>& configs) {
+  const SandboxDef& limits = def.limits;
+  const mrpb_robot robot = toPluginRobot(EpisodeDef{});
+  SandboxSet set;
+  std::map<int, std::size_t> config_of;
+  std::size_t next = 0;
+  while (next < configs.size() || set.running() > 0) {
+    while (next < configs.size() && set.running() < static_cast<std::size_t>(std::max(1, def.jobs))) {
+      const ResolvedConfig& c = configs[next];
+      config_of[set.start(limits, [&c, &robot](SandboxChannel&) -> std::string {
+        std::unique_ptr<PlannerInstance> p;
+        try {
+          p = createPlanner(c.info, {}, robot);
+        } catch (const Error& e) {
+          return std::string("create ") + e.what();
+        }
+        for (const auto& [k, v] : c.params) p->setParam(k, v);  // throws: a user error
+        return "ok";
+      })] = next++;
+    }
+    for (auto& [id, out] : set.wait(100)) {
+      ResolvedConfig& c = configs[config_of.at(id)];
+      if (out.end == SandboxEnd::kError) throw Error(out.message);
+      if (out.end == SandboxEnd::kReported && out.report == "ok") continue;
+      c.failure = out.end == SandboxEnd::kReported ? Outcome::kPlannerError : outcomeOf(out.end);
+      c.failure_detail = out.end == SandboxEnd::kReported
+                             ? out.report.substr(7)
+                             : "while creating the planner, " + out.describe(limits);
+    }
+  }
 }
 
 std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedConfig>& configs) {
@@ -68,7 +118,7 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
                           file,
                           std::string(toString(s.family)),
                           t,
-                          {configs[c].type->id(), configId(configs[c].full), setup_id, s.name,
+                          {configs[c].info.id, configId(configs[c].full), setup_id, s.name,
                            s.tests[t].name, seed}});
   }
   std::sort(jobs.begin(), jobs.end(),
@@ -76,71 +126,38 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
   return jobs;
 }
 
-// What every record of this job carries, whatever the episode's fate.
+std::string jobLabel(const Job& job) {
+  return job.key.planner_id + " " + job.key.scenario + "/" + job.key.test + " seed " +
+         std::to_string(job.key.seed);
+}
+
+// What every record of this job carries, whatever the episode's fate: the identity comes from
+// the parent's own bookkeeping, never from the worker.
 EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
   EpisodeRecord r;
   r.key = job.key;
   r.suite = def.name;
-  r.planner_version = config.type->version();
+  r.planner_version = config.info.version;
   r.params = config.full;
   r.preset = def.setup.preset.name;
   r.setup_json = def.setup.canonicalJson();
   r.scenario_file = job.scenario_file.string();
   r.family = job.family;
+  r.library_sha256 = config.info.library_sha256;
   r.started = timestampNow();
   return r;
 }
 
-EpisodeRecord runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
-  EpisodeRecord r = jobRecord(def, config, job);
+// Runs in the worker: the episode, with the planner's library loaded only here.
+std::string runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
   const Scenario s = loadScenario(job.scenario_file);
   EpisodeDef ed = episodeFromScenario(s, job.test, def.setup);
   ed.seed = job.key.seed;
-  PlannerInstance planner(config.type, toPluginRobot(ed));
-  for (const auto& [k, v] : config.params) planner.setParam(k, v);
-  r.result = runEpisode(ed, planner);
+  auto planner = createPlanner(config.info, config.params, toPluginRobot(ed), jobLabel(job));
+  EpisodeRecord r;
+  r.result = runEpisode(ed, *planner);
   r.max_speed = ed.robot.v_max;
-  r.finished = timestampNow();
-  return r;
-}
-
-// A worker: a forked child that runs one job and writes its record to a pipe.
-struct Worker {
-  pid_t pid = -1;
-  int fd = -1;
-  std::size_t job = 0;
-  Clock::time_point started;
-  std::string output;
-  bool killed_for_time = false;
-};
-
-[[noreturn]] void workerMain(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
-                             int fd) {
-  std::string text;
-  int code = 0;
-  try {
-    text = encodeRecord(runJob(def, config, job));
-  } catch (const std::exception& e) {
-    text = std::string("ERROR ") + e.what();
-    code = 3;
-  }
-  for (std::size_t off = 0; off < text.size();) {
-    ssize_t n = write(fd, text.data() + off, text.size() - off);
-    if (n <= 0) _exit(4);
-    off += static_cast<std::size_t>(n);
-  }
-  close(fd);
-  _exit(code);
-}
-
-// A record for an episode whose worker did not deliver one (crash, hang, setup error).
-EpisodeRecord failedRecord(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
-                           Outcome outcome, std::string detail) {
-  EpisodeRecord r = jobRecord(def, config, job);
-  r.finished = r.started;
-  r.result.outcome = outcome;
-  r.result.detail = std::move(detail);
-  return r;
+  return encodeRecord(r);
 }
 
 class Pool {
@@ -152,102 +169,95 @@ class Pool {
         jobs_(jobs),
         db_(db),
         summary_(summary),
+        limits_(def.limits),
+        metrics_(metricsOf(def.setup)),
         machine_(currentMachine()),
         progress_(jobs.size(), def.progress) {}
 
   void run() {
     std::size_t next = 0;
-    while (next < jobs_.size() || !workers_.empty()) {
-      while (next < jobs_.size() && static_cast<int>(workers_.size()) < std::max(1, def_.jobs))
+    while (next < jobs_.size() || set_.running() > 0) {
+      while (next < jobs_.size() && set_.running() < static_cast<std::size_t>(std::max(1, def_.jobs)))
         start(next++);
-      waitForOutput();
-      reapFinished();
+      for (auto& [id, out] : set_.wait(100)) record(job_of_.at(id), out);
     }
     progress_.finish();
   }
 
  private:
+  static MetricsDef metricsOf(const EpisodeSetup& setup) {
+    EpisodeDef probe;
+    applySetup(setup, probe);
+    return probe.metrics;
+  }
+
   void start(std::size_t j) {
-    int fds[2];
-    if (pipe(fds) != 0) throw Error("suite: pipe() failed: " + std::string(std::strerror(errno)));
-    std::fflush(nullptr);  // the child must not flush the parent's buffers again
-    pid_t pid = fork();
-    if (pid < 0) throw Error("suite: fork() failed: " + std::string(std::strerror(errno)));
-    if (pid == 0) {
-      close(fds[0]);
-      workerMain(def_, configs_[jobs_[j].config], jobs_[j], fds[1]);
-    }
-    close(fds[1]);
-    workers_.push_back({pid, fds[0], j, Clock::now(), {}, false});
-  }
-
-  void waitForOutput() {
-    std::vector<pollfd> fds;
-    for (const Worker& w : workers_) fds.push_back({w.fd, POLLIN, 0});
-    if (poll(fds.data(), fds.size(), 200) < 0 && errno != EINTR)
-      throw Error("suite: poll() failed: " + std::string(std::strerror(errno)));
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (fds[i].revents == 0) continue;
-      char buf[65536];
-      ssize_t n = read(workers_[i].fd, buf, sizeof(buf));
-      if (n > 0) workers_[i].output.append(buf, static_cast<std::size_t>(n));
-    }
-    const double limit = def_.episode_wall_limit;
-    for (Worker& w : workers_) {
-      if (!w.killed_for_time &&
-          std::chrono::duration<double>(Clock::now() - w.started).count() > limit) {
-        kill(w.pid, SIGKILL);
-        w.killed_for_time = true;
-      }
-    }
-  }
-
-  void reapFinished() {
-    for (std::size_t i = 0; i < workers_.size();) {
-      int status = 0;
-      if (waitpid(workers_[i].pid, &status, WNOHANG) != workers_[i].pid) {
-        ++i;
-        continue;
-      }
-      drain(workers_[i]);
-      close(workers_[i].fd);
-      record(workers_[i], status);
-      workers_.erase(workers_.begin() + static_cast<std::ptrdiff_t>(i));
-    }
-  }
-
-  static void drain(Worker& w) {
-    char buf[65536];
-    for (ssize_t n; (n = read(w.fd, buf, sizeof(buf))) > 0;)
-      w.output.append(buf, static_cast<std::size_t>(n));
-  }
-
-  void record(const Worker& w, int status) {
-    const Job& job = jobs_[w.job];
+    const Job& job = jobs_[j];
     const ResolvedConfig& config = configs_[job.config];
-    EpisodeRecord r;
-    if (w.killed_for_time) {
-      r = failedRecord(def_, config, job, Outcome::kHang,
-                       "worker exceeded the wall-clock limit of " +
-                           std::to_string(def_.episode_wall_limit) + " s");
-    } else if (WIFSIGNALED(status)) {
-      r = failedRecord(def_, config, job, Outcome::kCrash,
-                       std::string("worker died of signal ") + strsignal(WTERMSIG(status)));
-    } else if (w.output.rfind("ERROR ", 0) == 0) {
-      r = failedRecord(def_, config, job, Outcome::kPlannerError, w.output.substr(6));
-    } else {
-      try {
-        r = decodeRecord(w.output, MetricsDef{});
-      } catch (const Error& e) {
-        r = failedRecord(def_, config, job, Outcome::kCrash, e.what());
-      }
+    if (config.failure != Outcome::kSuccess) {  // its planner cannot even be created
+      EpisodeRecord r = jobRecord(def_, config, job);
+      r.finished = r.started;
+      r.result.outcome = config.failure;
+      r.result.detail = config.failure_detail;
+      store(job, r);
+      return;
     }
+    job_of_[set_.start(limits_, [this, &job, &config](SandboxChannel&) {
+      return runJob(def_, config, job);
+    })] = j;
+  }
+
+  void record(std::size_t j, const SandboxOutcome& out) {
+    const Job& job = jobs_[j];
+    EpisodeRecord r = jobRecord(def_, configs_[job.config], job);
+    if (out.end == SandboxEnd::kReported) {
+      try {
+        const EpisodeRecord sent = decodeRecord(out.report, metrics_);
+        r.result = sent.result;
+        r.max_speed = sent.max_speed;
+      } catch (const Error& e) {
+        r.result = {};
+        r.result.outcome = Outcome::kCrash;
+        r.result.detail = std::string("the worker's report is invalid: ") + e.what();
+      }
+    } else {
+      r.result.outcome = outcomeOf(out.end);
+      r.result.detail = out.describe(limits_);
+    }
+    r.finished = timestampNow();
+    r.log = out.log;
+    if (out.log_dropped > 0)
+      r.log += "\n[" + std::to_string(out.log_dropped) + " more bytes of log were dropped]\n";
+    forwardLog(job, out.log);
+    store(job, r);
+  }
+
+  // The worker's log lines reach the terminal too, at most a few per episode.
+  void forwardLog(const Job& job, const std::string& log) {
+    constexpr int kMaxLines = 5;
+    int lines = 0, more = 0;
+    for (std::size_t a = 0; a < log.size();) {
+      std::size_t b = log.find('\n', a);
+      if (b == std::string::npos) b = log.size();
+      if (b > a && lines < kMaxLines) {
+        progress_.note(log.substr(a, b - a));
+        ++lines;
+      } else if (b > a) {
+        ++more;
+      }
+      a = b + 1;
+    }
+    if (more > 0)
+      progress_.note("[" + jobLabel(job) + "] " + std::to_string(more) +
+                     " more log lines in the database (episodes.log)");
+  }
+
+  void store(const Job& job, const EpisodeRecord& r) {
     db_.insert(r, machine_);
     ++summary_.ran;
     const bool ok = r.result.outcome == Outcome::kSuccess;
     ok ? ++summary_.succeeded : ++summary_.failed;
-    progress_.advance(!ok, job.key.planner_id + " " + job.key.scenario + "/" + job.key.test + ": " +
-                               std::string(outcomeName(r.result.outcome)));
+    progress_.advance(!ok, jobLabel(job) + ": " + std::string(outcomeName(r.result.outcome)));
   }
 
   const SuiteDef& def_;
@@ -255,9 +265,12 @@ class Pool {
   const std::vector<Job>& jobs_;
   ResultsDb& db_;
   SuiteSummary& summary_;
+  SandboxDef limits_;
+  MetricsDef metrics_;
   MachineInfo machine_;
   Progress progress_;
-  std::vector<Worker> workers_;
+  SandboxSet set_;
+  std::map<int, std::size_t> job_of_;
 };
 
 }  // namespace
@@ -266,28 +279,43 @@ SuiteSummary runSuite(const SuiteDef& def) {
   if (def.shard_count < 1 || def.shard_index < 1 || def.shard_index > def.shard_count)
     throw Error("--shard " + std::to_string(def.shard_index) + "/" +
                 std::to_string(def.shard_count) + ": expected K/N with 1 <= K <= N");
-  PluginRegistry registry;
-  for (const auto& f : def.plugin_files) registry.loadFile(f);
-  registry.loadDirectories(PluginRegistry::defaultSearchPath());
-  const std::vector<ResolvedConfig> configs = resolvePlanners(def, registry);
+  const PluginCatalog catalog =
+      PluginCatalog::discover(def.plugin_files, PluginRegistry::defaultSearchPath());
+  std::vector<ResolvedConfig> configs = resolvePlanners(def, catalog);
   const std::vector<Job> all = enumerateJobs(def, configs);
 
   ResultsDb db(def.db);
-  const std::set<std::string> done = db.doneKeys();
+  const std::map<std::string, std::string> done = db.doneKeys();
   SuiteSummary summary;
   std::vector<Job> todo;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(def.shard_count)) != def.shard_index - 1)
       continue;
     ++summary.total;
-    if (done.count(all[i].key.text()) != 0) {
-      ++summary.skipped;
-      continue;
+    const auto it = done.find(all[i].key.text());
+    if (it != done.end()) {
+      const bool same_build = it->second == configs[all[i].config].info.library_sha256;
+      if (same_build || def.keep_old_builds) {
+        ++summary.skipped;
+        continue;
+      }
+      ++summary.rerun_for_build;
     }
     todo.push_back(all[i]);
   }
+  if (!todo.empty()) probeConfigs(def, configs);
   Pool(def, configs, todo, db, summary).run();
   return summary;
+}
+
+std::string describe(const SuiteSummary& s) {
+  std::string out = std::to_string(s.total) + " episodes in this shard, " +
+                    std::to_string(s.skipped) + " already done, " + std::to_string(s.ran) + " run";
+  if (s.rerun_for_build > 0)
+    out += " (" + std::to_string(s.rerun_for_build) +
+           " again, as their planner's library changed; --keep-old-builds keeps them)";
+  return out + ": " + std::to_string(s.succeeded) + " succeeded, " + std::to_string(s.failed) +
+         " failed";
 }
 
 }  // namespace mrpb

@@ -34,7 +34,7 @@ std::vector<std::string> split(const std::string& text, char sep) {
 }
 
 // Checks a value as `--param` would; the message names the option and the planner's complaint.
-void check(const PlannerType& planner, const std::string& option, const std::string& key,
+void check(const PlannerInfo& planner, const std::string& option, const std::string& key,
            const std::string& value) {
   std::string storage;
   try {
@@ -44,7 +44,7 @@ void check(const PlannerType& planner, const std::string& option, const std::str
   }
 }
 
-const ParamInfo& declared(const PlannerType& planner, const std::string& option,
+const ParamInfo& declared(const PlannerInfo& planner, const std::string& option,
                           const std::string& key) {
   const ParamInfo* p = planner.findParam(key);
   if (p == nullptr) {
@@ -97,7 +97,7 @@ bool discrete(const ParamInfo& p) {
   return p.kind == MRPB_PARAM_BOOL || p.kind == MRPB_PARAM_CHOICE;
 }
 
-Axis gridAxis(const PlannerType& planner, const std::string& text) {
+Axis gridAxis(const PlannerInfo& planner, const std::string& text) {
   const std::string option = "--grid '" + text + "':";
   auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -125,7 +125,7 @@ std::vector<std::string> steppedLevels(const std::string& option, const std::str
   return levels;
 }
 
-Axis rangeAxis(const PlannerType& planner, const std::string& text, bool sampled) {
+Axis rangeAxis(const PlannerInfo& planner, const std::string& text, bool sampled) {
   const std::string option = "--range '" + text + "':";
   auto eq = text.find('=');
   Axis a{text.substr(0, eq), nullptr, {}, 0.0, 0.0};
@@ -211,7 +211,7 @@ std::vector<std::vector<std::string>> gridPoints(const std::vector<Axis>& axes) 
   return points;
 }
 
-std::vector<Axis> axesOf(const PlannerType& planner, const SweepDesignDef& def, bool sampled) {
+std::vector<Axis> axesOf(const PlannerInfo& planner, const SweepDesignDef& def, bool sampled) {
   std::vector<Axis> axes;
   for (const auto& g : def.grid) axes.push_back(gridAxis(planner, g));
   for (const auto& r : def.ranges) axes.push_back(rangeAxis(planner, r, sampled));
@@ -228,7 +228,7 @@ std::vector<Axis> axesOf(const PlannerType& planner, const SweepDesignDef& def, 
 
 }  // namespace
 
-SweepDesign makeSweepDesign(const PlannerType& planner, const SweepDesignDef& def) {
+SweepDesign makeSweepDesign(const PlannerInfo& planner, const SweepDesignDef& def) {
   if (def.random < 0 || def.lhs < 0) throw Error("--random and --lhs take a positive count");
   if (def.random > 0 && def.lhs > 0) throw Error("give either --random or --lhs, not both");
   const bool sampled = def.random > 0 || def.lhs > 0;

@@ -156,6 +156,12 @@ std::string sizeText(std::uint64_t bytes) {
   return buf;
 }
 
+std::string secondsText(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g s", s);
+  return buf;
+}
+
 // SIGINT and SIGTERM while sandboxes run: remembered, acted on by the next wait().
 std::atomic<int> g_interrupt{0};
 void onInterrupt(int sig) { g_interrupt = sig; }
@@ -423,26 +429,26 @@ SandboxOutcome runSandboxed(const SandboxDef& def, const SandboxBody& body) {
   }
 }
 
-std::string SandboxOutcome::describe(const SandboxDef& def) const {
+std::string SandboxOutcome::describe(const SandboxDef& def, std::string_view who_view) const {
+  const std::string who(who_view);
   switch (end) {
     case SandboxEnd::kReported:
-      return "the worker reported";
+      return who + " reported";
     case SandboxEnd::kError:
-      return "the worker failed: " + message;
+      return who + " failed: " + message;
     case SandboxEnd::kOutOfMemory:
-      return "the worker ran out of its memory limit of " + sizeText(def.memory_limit) +
+      return who + " ran out of its memory limit of " + sizeText(def.memory_limit) +
              " (peak " + sizeText(peak_memory) + ")" + (message.empty() ? "" : ": " + message);
     case SandboxEnd::kSignaled:
-      return "the worker died of signal " + signalName(status) + " before reporting";
+      return who + " died of signal " + signalName(status) + " before reporting";
     case SandboxEnd::kExitedWithoutReport:
-      return "the worker exited with status " + std::to_string(status) + " before reporting";
+      return who + " exited with status " + std::to_string(status) + " before reporting";
     case SandboxEnd::kWallLimit:
-      return "the worker exceeded the wall-clock limit of " + std::to_string(def.wall_limit) +
-             " s";
+      return who + " exceeded the wall-clock limit of " + secondsText(def.wall_limit);
     case SandboxEnd::kCpuLimit:
-      return "the worker exceeded the CPU-time limit of " + std::to_string(def.cpu_limit) + " s";
+      return who + " exceeded the CPU-time limit of " + secondsText(def.cpu_limit);
     case SandboxEnd::kReportTooLarge:
-      return "the worker sent more than " + sizeText(def.max_report) + "; it was killed";
+      return who + " sent more than " + sizeText(def.max_report) + "; it was killed";
   }
   return "";
 }

@@ -125,9 +125,45 @@ TEST(ResultsDb, CarriesTheMetricRegistryAndRefusesAnotherSchema) {
     mrpb::ResultsDb old(dir / "old.db");
     FAIL() << "an old schema was opened";
   } catch (const mrpb::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("schema 1, this mrpb writes schema 2"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("schema 1, this mrpb writes schema 3"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
+  auto dir = mrpb::testing::freshDir("db");
+  {
+    mrpb::ResultsDb db(dir / "r.db");
+    db.insert(record("test1", 5.0), mrpb::currentMachine());
+  }
+  sqlite3* h = nullptr;  // turn it into what schema 2 wrote
+  sqlite3_open((dir / "r.db").c_str(), &h);
+  for (const char* sql : {"ALTER TABLE episodes DROP COLUMN library_sha256",
+                          "ALTER TABLE episodes DROP COLUMN log",
+                          "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
+    ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(h);
+  {
+    mrpb::ResultsDb db(dir / "r.db");
+    EXPECT_EQ(db.doneKeys().at(record("test1", 5.0).key.text()), "");  // build unknown
+  }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 3);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
+}
+
+// The same key from another build of the planner's library supersedes the stored one.
+TEST(ResultsDb, AResultOfAnotherLibraryBuildReplacesTheStoredOne) {
+  auto dir = mrpb::testing::freshDir("db");
+  mrpb::ResultsDb db(dir / "r.db");
+  mrpb::EpisodeRecord old_build = record("test1", 5.0), new_build = record("test1", 9.0);
+  old_build.library_sha256 = "aaaa";
+  new_build.library_sha256 = "bbbb";
+  db.insert(old_build, mrpb::currentMachine());
+  db.insert(new_build, mrpb::currentMachine());
+  EXPECT_EQ(db.episodeCount(), 1);
+  EXPECT_EQ(db.doneKeys().at(new_build.key.text()), "bbbb");
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 9.0);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT COUNT(*) FROM calls"), 11.0);
 }
 
 TEST(RecordCodec, RoundTripsEveryFieldExactlyIncludingInfinities) {

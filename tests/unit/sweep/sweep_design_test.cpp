@@ -26,7 +26,7 @@ std::shared_ptr<mrpb::PlannerType> forward() {
 }
 
 mrpb::SweepDesign design(const SweepDesignDef& def) {
-  return mrpb::makeSweepDesign(*forward(), def);
+  return mrpb::makeSweepDesign(forward()->info(), def);
 }
 
 // The values of one key across the configurations, in order.
