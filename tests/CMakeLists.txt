@@ -12,6 +12,7 @@ function(mrpb_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MRPB_DATA_DEFAULT=${MRPB_DATA_DEFAULT}")
   target_compile_definitions(${name} PRIVATE MRPB_TEST_PLUGIN_DIR="${MRPB_TEST_PLUGIN_DIR}"
+    MRPB_HOSTILE_PLUGIN_DIR="${MRPB_HOSTILE_PLUGIN_DIR}"
     MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}")
 endfunction()
 

@@ -64,7 +64,8 @@ RunResult runIsolated(const PreparedEpisode& e, const SandboxDef& limits) {
     EpisodeRecord r;
     r.result = runEpisode(e.def, *planner, hooks);
     r.max_speed = e.def.robot.v_max;
-    return encodeRecord(r);
+    channel.sendReport(encodeRecord(r));  // before the planner's destroy()
+    return std::string();
   });
   RunResult run;
   run.worker_log = out.log;
@@ -92,8 +93,8 @@ RunResult runIsolated(const PreparedEpisode& e, const SandboxDef& limits) {
                                               : Outcome::kCrash;
   if (r.detail.empty()) r.detail = out.describe(limits);
   r.detail += r.log.empty() ? ", before its first call"
-                            : " after call " + std::to_string(r.log.size()) + " (t = " +
-                                  std::to_string(r.log.back().t) + " s)";
+                            : " after call " + std::to_string(r.log.size()) +
+                                  " (t = " + std::to_string(r.log.back().t) + " s)";
   r.metrics.n = r.log.size();
   r.wall_time = out.wall_time;
   return run;

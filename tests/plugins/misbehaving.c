@@ -8,6 +8,10 @@
  *   HANG          loops forever in plan() on the third call
  *   NAN_COMMAND   returns a NaN velocity on the third call
  *   NO_COMMAND    finds no command from the third call on (what move_base's patience counts)
+ *   BAD_ID        an id planner.h forbids ("Bad-Id")
+ *   BAD_DEFAULT   a parameter whose default lies outside its own range
+ *   NULL_FN       a NULL plan function
+ *   TWICE         offers the same id twice
  * Otherwise they drive straight ahead at 0.3 m/s, so an episode runs until the fault.
  */
 #include <math.h>
@@ -67,6 +71,9 @@ static const void* t_get_extension(mrpb_planner* p, const char* id) {
   return NULL;
 }
 
+static const mrpb_param_info kBadDefault[] = {
+    {sizeof(mrpb_param_info), "speed", MRPB_PARAM_DOUBLE, 2.0, 0.0, 1.0, "m/s", "", NULL, 0}};
+
 static const mrpb_planner_descriptor kDescriptor = {sizeof(mrpb_planner_descriptor),
                                                     MRPB_PLANNER_ABI_MAJOR,
                                                     MRPB_PLANNER_ABI_MINOR,
@@ -86,14 +93,14 @@ static const mrpb_planner_descriptor kDescriptor = {sizeof(mrpb_planner_descript
                                                     t_get_extension};
 
 static const mrpb_planner_descriptor* entry(uint32_t index) {
-  static mrpb_planner_descriptor small;
-  if (index != 0) return NULL;
-  if (BEHAVIOUR_IS(SMALL_STRUCT)) {
-    small = kDescriptor;
-    small.struct_size = 16;
-    return &small;
-  }
-  return &kDescriptor;
+  static mrpb_planner_descriptor changed;
+  if (index > (BEHAVIOUR_IS(TWICE) ? 1u : 0u)) return NULL;
+  changed = kDescriptor;
+  if (BEHAVIOUR_IS(SMALL_STRUCT)) changed.struct_size = 16;
+  if (BEHAVIOUR_IS(BAD_ID)) changed.id = "Bad-Id";
+  if (BEHAVIOUR_IS(BAD_DEFAULT)) changed.param_count = 1, changed.params = kBadDefault;
+  if (BEHAVIOUR_IS(NULL_FN)) changed.plan = NULL;
+  return &changed;
 }
 
 #if defined(MRPB_TEST_ENTRY_V2)

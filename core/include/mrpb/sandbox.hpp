@@ -19,11 +19,11 @@
 namespace mrpb {
 
 struct SandboxDef {
-  double wall_limit = 600.0;                    // s of wall clock; 0 = none
-  double cpu_limit = 600.0;                     // s of CPU time (RLIMIT_CPU); 0 = none
-  std::uint64_t memory_limit = 0;               // bytes of address space (RLIMIT_AS); 0 = none
-  std::size_t max_report = 64u * 1024 * 1024;   // bytes the child may send back
-  std::size_t max_log = 64u * 1024;             // bytes of its stdout and stderr kept
+  double wall_limit = 600.0;                   // s of wall clock; 0 = none
+  double cpu_limit = 600.0;                    // s of CPU time (RLIMIT_CPU); 0 = none
+  std::uint64_t memory_limit = 0;              // bytes of address space (RLIMIT_AS); 0 = none
+  std::size_t max_report = 64u * 1024 * 1024;  // bytes the child may send back
+  std::size_t max_log = 64u * 1024;            // bytes of its stdout and stderr kept
 };
 
 // How a sandbox ended.
@@ -40,7 +40,7 @@ enum class SandboxEnd {
 
 struct SandboxOutcome {
   SandboxEnd end = SandboxEnd::kExitedWithoutReport;
-  int status = 0;  // exit status, or the signal number for kSignaled
+  int status = 0;                   // exit status, or the signal number for kSignaled
   std::string report;               // the body's return value, for kReported
   std::vector<std::string> frames;  // what the body sent on the way, in order
   std::string message;              // the exception's text, for kError and kOutOfMemory
@@ -61,13 +61,18 @@ class SandboxChannel {
   explicit SandboxChannel(int fd) : fd_(fd) {}
   // Blocks until the frame is in the pipe. Not thread-safe.
   void send(std::string_view frame);
+  // The report, sent before the body returns (e.g. before a planner's destroy(), which may
+  // crash); the body's return value is then not sent.
   void sendReport(std::string_view report);
   // Ends the sandbox as kError (or kOutOfMemory); what a body's uncaught exception does.
   void sendFailure(std::string_view message, bool out_of_memory);
 
+  bool reported() const { return reported_; }
+
  private:
   void write(char kind, std::string_view bytes);
   int fd_;
+  bool reported_ = false;
 };
 
 // The body runs in the child; its return value is the report. It must not return to the

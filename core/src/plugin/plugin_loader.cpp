@@ -15,11 +15,12 @@
 namespace mrpb {
 
 // Owns a dlopen handle; closing it invalidates every descriptor the library returned, so
-// PlannerType and instances hold a shared_ptr to it.
+// PlannerType and instances hold a shared_ptr to it. RTLD_NODELETE keeps the code mapped after
+// dlclose: a thread a plugin left running must not jump into unmapped memory.
 class PluginLibrary {
  public:
   explicit PluginLibrary(const std::filesystem::path& path) : path_(path) {
-    handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
     if (handle_ == nullptr) {
       const char* why = dlerror();
       throw Error(path.string() + ": cannot load plugin: " + (why ? why : "unknown dlopen error"));
@@ -81,8 +82,7 @@ std::string paramProblem(const ParamInfo& p, uint32_t choice_count) {
   if (!isIdentifier(p.key, ".")) return "key '" + p.key + "' is not of [a-z0-9_.]+ (at most 64)";
   if (p.kind < MRPB_PARAM_BOOL || p.kind > MRPB_PARAM_CHOICE)
     return "unknown kind " + std::to_string(static_cast<int>(p.kind));
-  if (!std::isfinite(p.default_value) || !std::isfinite(p.min_value) ||
-      !std::isfinite(p.max_value))
+  if (!std::isfinite(p.default_value) || !std::isfinite(p.min_value) || !std::isfinite(p.max_value))
     return "default, min and max must be finite";
   if (p.kind == MRPB_PARAM_CHOICE) {
     if (p.choices.empty() || choice_count > 256 || p.choices.size() != choice_count)
@@ -137,8 +137,8 @@ std::string ParamInfo::defaultText() const {
 }
 
 const ParamInfo* PlannerInfo::findParam(std::string_view key) const {
-  auto it = std::find_if(params.begin(), params.end(),
-                         [&](const ParamInfo& p) { return p.key == key; });
+  auto it =
+      std::find_if(params.begin(), params.end(), [&](const ParamInfo& p) { return p.key == key; });
   return it == params.end() ? nullptr : &*it;
 }
 
@@ -166,7 +166,8 @@ PlannerType::PlannerType(std::shared_ptr<PluginLibrary> library,
     throw Error(where + ": declares " + std::to_string(d.param_count) +
                 " parameters, more than the 1024 the host accepts");
   if (d.param_count > 0 && d.params == nullptr)
-    throw Error(where + ": declares " + std::to_string(d.param_count) + " parameters but params is NULL");
+    throw Error(where + ": declares " + std::to_string(d.param_count) +
+                " parameters but params is NULL");
   for (uint32_t i = 0; i < d.param_count; ++i) {
     const mrpb_param_info& p = d.params[i];
     const std::string at = where + " parameter " + std::to_string(i);

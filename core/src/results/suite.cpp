@@ -81,7 +81,8 @@ void probeConfigs(const SuiteDef& def, std::vector<ResolvedConfig>& configs) {
   std::map<int, std::size_t> config_of;
   std::size_t next = 0;
   while (next < configs.size() || set.running() > 0) {
-    while (next < configs.size() && set.running() < static_cast<std::size_t>(std::max(1, def.jobs))) {
+    while (next < configs.size() &&
+           set.running() < static_cast<std::size_t>(std::max(1, def.jobs))) {
       const ResolvedConfig& c = configs[next];
       config_of[set.start(limits, [&c, &robot](SandboxChannel&) -> std::string {
         std::unique_ptr<PlannerInstance> p;
@@ -148,8 +149,10 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   return r;
 }
 
-// Runs in the worker: the episode, with the planner's library loaded only here.
-std::string runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job) {
+// Runs in the worker: the episode, with the planner's library loaded only here. The report
+// leaves before the planner's destroy() runs, so that a crash there loses nothing.
+std::string runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
+                   SandboxChannel& channel) {
   const Scenario s = loadScenario(job.scenario_file);
   EpisodeDef ed = episodeFromScenario(s, job.test, def.setup);
   ed.seed = job.key.seed;
@@ -157,7 +160,8 @@ std::string runJob(const SuiteDef& def, const ResolvedConfig& config, const Job&
   EpisodeRecord r;
   r.result = runEpisode(ed, *planner);
   r.max_speed = ed.robot.v_max;
-  return encodeRecord(r);
+  channel.sendReport(encodeRecord(r));
+  return {};
 }
 
 class Pool {
@@ -177,7 +181,8 @@ class Pool {
   void run() {
     std::size_t next = 0;
     while (next < jobs_.size() || set_.running() > 0) {
-      while (next < jobs_.size() && set_.running() < static_cast<std::size_t>(std::max(1, def_.jobs)))
+      while (next < jobs_.size() &&
+             set_.running() < static_cast<std::size_t>(std::max(1, def_.jobs)))
         start(next++);
       for (auto& [id, out] : set_.wait(100)) record(job_of_.at(id), out);
     }
@@ -202,8 +207,8 @@ class Pool {
       store(job, r);
       return;
     }
-    job_of_[set_.start(limits_, [this, &job, &config](SandboxChannel&) {
-      return runJob(def_, config, job);
+    job_of_[set_.start(limits_, [this, &job, &config](SandboxChannel& channel) {
+      return runJob(def_, config, job, channel);
     })] = j;
   }
 
@@ -248,7 +253,7 @@ class Pool {
       a = b + 1;
     }
     if (more > 0)
-      progress_.note("[" + jobLabel(job) + "] " + std::to_string(more) +
+      progress_.note(std::string(1, '[').append(jobLabel(job)).append("] ") + std::to_string(more) +
                      " more log lines in the database (episodes.log)");
   }
 

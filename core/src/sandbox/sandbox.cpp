@@ -78,7 +78,7 @@ void installFatalHandlers() {
   ss.ss_sp = alt_stack;
   ss.ss_size = sizeof(alt_stack);
   sigaltstack(&ss, nullptr);
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = onFatalSignal;
   sa.sa_flags = SA_ONSTACK | SA_RESETHAND;
   for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) sigaction(sig, &sa, nullptr);
@@ -94,7 +94,7 @@ void setLimit(int resource, rlim_t soft, rlim_t hard) {
 void enterChild(const SandboxDef& def, int report_fd, int log_fd) {
   setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  struct sigaction dfl{};
+  struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   for (int sig : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD}) sigaction(sig, &dfl, nullptr);
   sigset_t none;
@@ -108,7 +108,9 @@ void enterChild(const SandboxDef& def, int report_fd, int log_fd) {
   dup2(report_fd, kReportFd);
   close_range(kReportFd + 1, ~0U, 0);
 
+#if !defined(__SANITIZE_ADDRESS__)  // ASan reserves terabytes of address space for its shadow
   if (def.memory_limit > 0) setLimit(RLIMIT_AS, def.memory_limit, def.memory_limit);
+#endif
   if (def.cpu_limit > 0) {
     const auto s = static_cast<rlim_t>(std::ceil(def.cpu_limit));
     setLimit(RLIMIT_CPU, s, s + 5);  // SIGXCPU at the soft limit, SIGKILL past the hard one
@@ -123,7 +125,8 @@ void enterChild(const SandboxDef& def, int report_fd, int log_fd) {
   SandboxChannel channel(kReportFd);
   int code = 0;
   try {
-    channel.sendReport(body(channel));
+    const std::string report = body(channel);
+    if (!channel.reported()) channel.sendReport(report);
   } catch (const std::bad_alloc& e) {
     channel.sendFailure(e.what(), true);
     code = 3;
@@ -146,8 +149,8 @@ void setNonBlocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK
 std::string signalName(int sig) {
   const char* abbrev = sigabbrev_np(sig);
   const char* text = strsignal(sig);
-  return std::string(abbrev != nullptr ? "SIG" + std::string(abbrev) : std::to_string(sig)) +
-         " (" + (text != nullptr ? text : "?") + ")";
+  return std::string(abbrev != nullptr ? "SIG" + std::string(abbrev) : std::to_string(sig)) + " (" +
+         (text != nullptr ? text : "?") + ")";
 }
 
 std::string sizeText(std::uint64_t bytes) {
@@ -186,7 +189,10 @@ void SandboxChannel::write(char kind, std::string_view bytes) {
 }
 
 void SandboxChannel::send(std::string_view frame) { write(kFrame, frame); }
-void SandboxChannel::sendReport(std::string_view report) { write(kReport, report); }
+void SandboxChannel::sendReport(std::string_view report) {
+  write(kReport, report);
+  reported_ = true;
+}
 void SandboxChannel::sendFailure(std::string_view message, bool out_of_memory) {
   write(out_of_memory ? kNoMemory : kThrew, message);
 }
@@ -207,7 +213,7 @@ struct SandboxSet::Child {
 
 SandboxSet::SandboxSet() {
   prctl(PR_SET_CHILD_SUBREAPER, 1);
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = onInterrupt;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
@@ -223,7 +229,7 @@ SandboxSet::~SandboxSet() {
     munmap(c->peak, sizeof(SharedPeak));
   }
   sweepStrays();
-  struct sigaction dfl{};
+  struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   sigaction(SIGINT, &dfl, nullptr);
   sigaction(SIGTERM, &dfl, nullptr);
@@ -233,8 +239,8 @@ int SandboxSet::start(const SandboxDef& def, const SandboxBody& body) {
   int report[2], log[2];
   if (pipe2(report, O_CLOEXEC) != 0) fail("pipe() failed");
   if (pipe2(log, O_CLOEXEC) != 0) fail("pipe() failed");
-  void* page = mmap(nullptr, sizeof(SharedPeak), PROT_READ | PROT_WRITE,
-                    MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* page =
+      mmap(nullptr, sizeof(SharedPeak), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (page == MAP_FAILED) fail("mmap() failed");
   auto* peak = new (page) SharedPeak;
   std::fflush(nullptr);  // the child must not flush the parent's buffers again
@@ -327,8 +333,7 @@ namespace {
 // How a reaped child ended, from what it sent, its wait status and its memory peak.
 void classify(const SandboxDef& def, int wstatus, double cpu_time, bool killed,
               SandboxEnd killed_for, bool got_report, SandboxOutcome& out) {
-  const bool near_limit =
-      def.memory_limit > 0 && out.peak_memory >= def.memory_limit / 10 * 9;
+  const bool near_limit = def.memory_limit > 0 && out.peak_memory >= def.memory_limit / 10 * 9;
   if (killed) {
     out.end = killed_for;
   } else if (got_report) {
@@ -412,7 +417,8 @@ void SandboxSet::sweepStrays() {
     const char* after_name = std::strrchr(buf, ')');  // the name itself may hold ") "
     int ppid = 0;
     char state = 0;
-    if (after_name == nullptr || std::sscanf(after_name + 1, " %c %d", &state, &ppid) != 2) continue;
+    if (after_name == nullptr || std::sscanf(after_name + 1, " %c %d", &state, &ppid) != 2)
+      continue;
     if (ppid != self) continue;
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
@@ -437,8 +443,8 @@ std::string SandboxOutcome::describe(const SandboxDef& def, std::string_view who
     case SandboxEnd::kError:
       return who + " failed: " + message;
     case SandboxEnd::kOutOfMemory:
-      return who + " ran out of its memory limit of " + sizeText(def.memory_limit) +
-             " (peak " + sizeText(peak_memory) + ")" + (message.empty() ? "" : ": " + message);
+      return who + " ran out of its memory limit of " + sizeText(def.memory_limit) + " (peak " +
+             sizeText(peak_memory) + ")" + (message.empty() ? "" : ": " + message);
     case SandboxEnd::kSignaled:
       return who + " died of signal " + signalName(status) + " before reporting";
     case SandboxEnd::kExitedWithoutReport:
@@ -477,8 +483,7 @@ std::uint64_t parseMemorySize(std::string_view text, std::string_view option) {
   if (suffix == "G" || suffix == "g") scale = 1024.0 * 1024 * 1024;
   const bool known = suffix.empty() || scale != 1.0;
   const double bytes = value * scale;
-  if (ec != std::errc() || !known || !std::isfinite(bytes) || bytes < 1024.0 * 1024 ||
-      bytes > 1e15)
+  if (ec != std::errc() || !known || !std::isfinite(bytes) || bytes < 1024.0 * 1024 || bytes > 1e15)
     throw Error(std::string(option) + " '" + std::string(text) +
                 "': expected a size of at least 1M such as 512M, 8G or 2.5G, or 'none'");
   return static_cast<std::uint64_t>(bytes);

@@ -81,12 +81,32 @@ TEST(PluginLoader, DuplicateIdNamesTheFirstLibrary) {
   EXPECT_THAT(e, HasSubstr("libmrpb_pure_pursuit_c.so"));
 }
 
+TEST(PluginLoader, WhatPlannerHForbidsIsRefusedByName) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"libtest_bad_id.so", "planner 'Bad-Id': id is not of [a-z0-9_]+"},
+      {"libtest_bad_default.so", "parameter 0 ('speed'): default 2 is outside its range [0, 1]"},
+      {"libtest_null_fn.so", "('null_fn'): descriptor's plan is NULL"},
+      {"libtest_twice.so", "planner 1: duplicate planner id 'twice' in the same library"}};
+  for (const auto& [file, message] : cases) {
+    mrpb::PluginRegistry r;
+    EXPECT_THAT(loadError(r, kTestPlugins / file), HasSubstr(message)) << file;
+  }
+}
+
+TEST(PluginLoader, TextFromAPluginIsCutAtItsLimit) {
+  const std::string huge(10000, 'x');
+  EXPECT_EQ(mrpb::pluginText(huge.c_str()).size(),
+            mrpb::kMaxPluginText + std::string(" [cut at 4096 bytes]").size());
+  EXPECT_EQ(mrpb::pluginText(nullptr), "");
+  EXPECT_EQ(mrpb::pluginText("short"), "short");
+}
+
 TEST(PluginLoader, ScanningKeepsGoodPluginsAndReportsBadOnes) {
   mrpb::PluginRegistry r;
   r.loadDirectories({kTestPlugins});
   EXPECT_NO_THROW(r.get("forward_cxx"));
   EXPECT_NO_THROW(r.get("test_crash"));
-  EXPECT_GE(r.problems().size(), 3u);  // no entry, ABI 2, small struct
+  EXPECT_GE(r.problems().size(), 7u);  // no entry, ABI 2, small struct, the four above
 }
 
 TEST(PluginLoader, UnknownPlannerSuggestsTheClosestId) {

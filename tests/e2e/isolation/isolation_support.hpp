@@ -1,0 +1,104 @@
+// What the isolation tests read back: episodes by planner, the database's integrity, and which
+// processes are still alive.
+#pragma once
+
+#include <dirent.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace mrpb::testing {
+
+inline const std::filesystem::path kHostilePlugins = MRPB_HOSTILE_PLUGIN_DIR;
+inline const std::filesystem::path kTestPlugins = MRPB_TEST_PLUGIN_DIR;
+inline const std::filesystem::path kPlugins = MRPB_PLUGIN_BUILD_DIR;
+
+struct EpisodeRow {
+  std::string outcome, detail, log;
+  int stat_count = 0;
+};
+
+inline std::string column(sqlite3_stmt* s, int i) {
+  const unsigned char* t = sqlite3_column_text(s, i);
+  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
+}
+
+inline std::map<std::string, EpisodeRow> episodeRows(const std::filesystem::path& db) {
+  std::map<std::string, EpisodeRow> out;
+  sqlite3* h = nullptr;
+  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(h, "SELECT planner_id, outcome, detail, log, stat_names_json FROM episodes",
+                     -1, &s, nullptr);
+  while (sqlite3_step(s) == SQLITE_ROW)
+    out[column(s, 0)] = {column(s, 1), column(s, 2), column(s, 3),
+                         static_cast<int>(nlohmann::json::parse(column(s, 4)).size())};
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return out;
+}
+
+inline std::string integrityCheck(const std::filesystem::path& db) {
+  sqlite3* h = nullptr;
+  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* s = nullptr;
+  std::string result = "cannot read";
+  if (sqlite3_prepare_v2(h, "PRAGMA integrity_check", -1, &s, nullptr) == SQLITE_OK &&
+      sqlite3_step(s) == SQLITE_ROW)
+    result = column(s, 0);
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return result;
+}
+
+// Processes whose parent is `parent` (zombies included).
+inline std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> out;
+  DIR* proc = opendir("/proc");
+  while (const dirent* e = proc != nullptr ? readdir(proc) : nullptr) {
+    const pid_t pid = std::atoi(e->d_name);
+    if (pid <= 0) continue;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const std::size_t close = text.rfind(')');
+    char state = 0;
+    int ppid = 0;
+    if (close != std::string::npos &&
+        std::sscanf(text.c_str() + close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent)
+      out.push_back(pid);
+  }
+  if (proc != nullptr) closedir(proc);
+  return out;
+}
+
+// Alive and not a zombie, given a moment to be reaped after a SIGKILL.
+inline bool alive(pid_t pid) {
+  for (int i = 0; i < 50; ++i) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const std::size_t close = text.rfind(')');
+    if (close == std::string::npos || text[close + 2] == 'Z') return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+inline std::vector<pid_t> pidsIn(const std::filesystem::path& file) {
+  std::vector<pid_t> out;
+  std::ifstream in(file);
+  for (int pid; in >> pid;) out.push_back(pid);
+  return out;
+}
+
+}  // namespace mrpb::testing
