@@ -4,9 +4,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "isolation_support.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/plugin_catalog.hpp"
+#include "mrpb/suite.hpp"
+#include "test_scenes.hpp"
 
 namespace mrpb::testing {
 namespace {
@@ -60,6 +64,31 @@ TEST(PluginCatalog, ANamedLibraryIsTakenOverTheSearchPathWithANote) {
   std::string note;
   EXPECT_EQ(c.get("dwa", &note).library, shadow);
   EXPECT_THAT(note, HasSubstr("is taken from " + shadow.string() + " (--plugin), not from"));
+}
+
+// Broken libraries on the search path do not stop a suite of the good ones; an id offered by
+// two of them stops it before anything runs, naming both.
+TEST(PluginCatalog, ASuiteRunsBesideBrokenLibrariesOnTheSearchPath) {
+  const auto dir = freshDir("catalog");
+  setenv("MRPB_PLUGIN_PATH", kHostilePlugins.c_str(), 1);
+  SuiteDef def;
+  def.scenarios = {writeCorridorScenario(dir, 1)};
+  def.db = dir / "results.db";
+  def.progress = false;
+  def.planners = {{"pure_pursuit_c", {}}, {"hostile_fork", {}}};
+  EXPECT_EQ(runSuite(def).succeeded, 2);
+  def.planners = {{"dwa", {}}};
+  EXPECT_THROW(
+      {
+        try {
+          runSuite(def);
+        } catch (const Error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("is offered by both"));
+          throw;
+        }
+      },
+      Error);
+  unsetenv("MRPB_PLUGIN_PATH");
 }
 
 TEST(PluginCatalog, ADescriptionFromASandboxIsCheckedBeforeUse) {
