@@ -103,6 +103,8 @@ class SandboxSet {
   void sweepStrays();
   std::vector<std::unique_ptr<Child>> children_;
   int next_id_ = 0;
+  struct Saved;  // what this process had before: subreaper flag, SIGINT and SIGTERM actions
+  std::unique_ptr<Saved> saved_;
 };
 
 // Runs one body in a sandbox and waits for it.

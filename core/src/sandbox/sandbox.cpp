@@ -211,12 +211,19 @@ struct SandboxSet::Child {
   SandboxOutcome out;
 };
 
-SandboxSet::SandboxSet() {
+struct SandboxSet::Saved {
+  int subreaper = 0;
+  struct sigaction on_int {};
+  struct sigaction on_term {};
+};
+
+SandboxSet::SandboxSet() : saved_(std::make_unique<Saved>()) {
+  prctl(PR_GET_CHILD_SUBREAPER, &saved_->subreaper);
   prctl(PR_SET_CHILD_SUBREAPER, 1);
   struct sigaction sa {};
   sa.sa_handler = onInterrupt;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, &saved_->on_int);
+  sigaction(SIGTERM, &sa, &saved_->on_term);
 }
 
 SandboxSet::~SandboxSet() {
@@ -229,10 +236,9 @@ SandboxSet::~SandboxSet() {
     munmap(c->peak, sizeof(SharedPeak));
   }
   sweepStrays();
-  struct sigaction dfl {};
-  dfl.sa_handler = SIG_DFL;
-  sigaction(SIGINT, &dfl, nullptr);
-  sigaction(SIGTERM, &dfl, nullptr);
+  sigaction(SIGINT, &saved_->on_int, nullptr);
+  sigaction(SIGTERM, &saved_->on_term, nullptr);
+  prctl(PR_SET_CHILD_SUBREAPER, saved_->subreaper);
 }
 
 int SandboxSet::start(const SandboxDef& def, const SandboxBody& body) {
