@@ -30,6 +30,31 @@ void addSetupOptions(CLI::App& cmd, SetupOptions& o) {
                  "Seeded sensor noise: default, or laser=,pose=,yaw=,v=,omega= sigmas");
   cmd.add_flag("--track-pedestrians", o.track_pedestrians,
                "Give planners the pedestrians as moving obstacles");
+  cmd.add_option("--latency", o.latency,
+                 "When a command takes effect: none (at once, as MRPB), fixed=SECONDS after its "
+                 "observation, or measured (each call's own time; not deterministic)")
+      ->capture_default_str();
+}
+
+LatencyDef parseLatency(const std::string& text) {
+  LatencyDef l;
+  if (text == "none") return l;
+  if (text == "measured") {
+    l.kind = LatencyDef::Kind::kMeasured;
+    return l;
+  }
+  const char* end = text.data() + text.size();
+  double value = -1.0;
+  if (text.starts_with("fixed=")) {
+    const auto r = std::from_chars(text.data() + 6, end, value);
+    if (r.ec != std::errc() || r.ptr != end) value = -1.0;
+  }
+  if (!(value >= 0.0 && value <= 60.0))
+    throw Error("--latency '" + text +
+                "': expected none, measured, or fixed=SECONDS with 0 <= SECONDS <= 60");
+  l.kind = value > 0.0 ? LatencyDef::Kind::kFixed : LatencyDef::Kind::kNone;
+  l.seconds = value;
+  return l;
 }
 
 NoiseDef parseNoise(const std::string& text) {
@@ -65,6 +90,7 @@ EpisodeSetup resolveSetup(const SetupOptions& o) {
   if (!o.supervision.empty()) s.supervision = o.supervision == "on";
   s.noise = parseNoise(o.noise);
   s.track_pedestrians = o.track_pedestrians;
+  s.latency = parseLatency(o.latency);
   return s;
 }
 

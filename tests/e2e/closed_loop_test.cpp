@@ -194,6 +194,36 @@ TEST_F(ClosedLoop, NoiseIsSeeded) {
   EXPECT_FALSE(differ(quiet, clean));
 }
 
+// With a fixed latency of one period the command of the call at t acts from t + 0.2 s on: a
+// planner that always says the same drives exactly the trajectory of no latency, one call later.
+TEST_F(ClosedLoop, AFixedLatencyShiftsTheTrajectoryByExactlyItself) {
+  mrpb::EpisodeDef def = corridor();
+  const mrpb::EpisodeResult now = run(def, "forward_cxx");
+  def.latency = {mrpb::LatencyDef::Kind::kFixed, 0.2};
+  const mrpb::EpisodeResult later = run(def, "forward_cxx");
+  ASSERT_GT(now.log.size(), 20u);
+  EXPECT_EQ(later.skipped_periods, 0);
+  EXPECT_EQ(later.log[1].x, now.log[0].x);  // still at rest
+  for (std::size_t k = 1; k + 1 < now.log.size() && k + 1 < later.log.size(); ++k) {
+    EXPECT_EQ(later.log[k + 1].x, now.log[k].x) << "call " << k;
+    EXPECT_EQ(later.log[k + 1].v, now.log[k].v) << "call " << k;
+  }
+}
+
+// A latency beyond the period skips the periods it spans: with 0.5 s, the calls come every
+// 0.6 s, two periods are skipped per call, and the robot starts 0.5 s late.
+TEST_F(ClosedLoop, ALatencyBeyondThePeriodSkipsPeriods) {
+  mrpb::EpisodeDef def = corridor();
+  def.latency = {mrpb::LatencyDef::Kind::kFixed, 0.5};
+  const mrpb::EpisodeResult r = run(def, "forward_cxx");
+  ASSERT_GT(r.log.size(), 5u);
+  for (std::size_t k = 1; k < r.log.size(); ++k)
+    EXPECT_NEAR(r.log[k].t - r.log[k - 1].t, 0.6, 1e-9) << "call " << k;
+  EXPECT_EQ(r.skipped_periods, 2 * static_cast<int>(r.log.size()));
+  EXPECT_GT(r.log[1].x, r.log[0].x);                     // it moved from 0.5 s on,
+  EXPECT_LT(r.log[1].x, r.log[0].x + 0.1 * 0.3 + 1e-9);  // for 0.1 s at most at 0.3 m/s
+}
+
 TEST_F(ClosedLoop, APedestrianWalkingIntoTheRobotIsAPedestrianCollision) {
   mrpb::EpisodeDef def = corridor();
   def.start = {4.0, 1.5, 0.0};

@@ -82,6 +82,17 @@ struct NoiseDef {
   }
 };
 
+// When a plan() call's command takes effect. With latency L, the command computed from the
+// observation at t is applied at t + L and the previous command holds meanwhile; when L exceeds
+// the control period, the periods it spans are skipped (no call), as a controller thread that is
+// still busy would. kNone (the default) applies it at once, as MRPB's simulation did.
+struct LatencyDef {
+  enum class Kind { kNone, kFixed, kMeasured };
+  Kind kind = Kind::kNone;
+  double seconds = 0.0;  // kFixed: L; kMeasured uses each call's own wall-clock time (not
+                         // deterministic)
+};
+
 struct EpisodeDef {
   OccupancyGrid truth;  // ground-truth geometry (obstacle: occupancy >= 100)
   OccupancyGrid prior;  // the map the planner stack is given (may have unknown areas)
@@ -112,6 +123,7 @@ struct EpisodeDef {
   bool track_pedestrians = false;
   SupervisionDef supervision;
   NoiseDef noise;
+  LatencyDef latency;
   std::uint64_t seed = 1;
 };
 
@@ -137,6 +149,7 @@ struct EpisodeResult {
   double time_limit = 0.0;   // s, as applied
   int no_command_calls = 0;  // plan() returned NO_COMMAND
   int limit_violations = 0;  // commands beyond velocity or acceleration limits
+  int skipped_periods = 0;   // control periods without a call, spanned by a command's latency
   struct RecoveryEvent {
     double time;  // s, when it began
     SupervisionDef::Recovery recovery;

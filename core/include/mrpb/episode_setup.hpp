@@ -22,6 +22,7 @@ struct EpisodeSetup {
   std::optional<bool> supervision;  // on or off over the preset's choice
   NoiseDef noise;
   bool track_pedestrians = false;
+  LatencyDef latency;  // part of the id only when not kNone, so that older ids stay valid
 
   std::string canonicalJson() const;  // every setting, sorted keys, exact numbers
   std::string id() const;             // 12 hex digits, FNV-1a of canonicalJson()

@@ -382,13 +382,26 @@ class EpisodeRunner {
       supervisor_.commandValid(t);
     }
     if (beyondLimits(command)) ++result_.limit_violations;
-    drive(command);
+    drive(command, latencySteps(seconds));
   }
 
-  // One control period under `command`, in world steps; a contact ends the episode.
-  void drive(const Twist2& command) {
-    world_.setCommand(command);
-    advancePeriod();
+  // World steps from a call to its command taking effect.
+  int latencySteps(double call_seconds) const {
+    const LatencyDef& l = def_.latency;
+    const double seconds = l.kind == LatencyDef::Kind::kFixed      ? l.seconds
+                           : l.kind == LatencyDef::Kind::kMeasured ? call_seconds
+                                                                   : 0.0;
+    return static_cast<int>(std::lround(seconds / def_.sim_step));
+  }
+
+  // Control periods under `command`, applied after `delay` world steps (the previous command
+  // holds until then): one period, or as many as the delay spans. A contact ends the episode.
+  void drive(const Twist2& command, int delay = 0) {
+    const int steps = static_cast<int>(std::lround(def_.control_period / def_.sim_step));
+    const int periods = std::max(1, (delay + steps - 1) / steps);
+    result_.skipped_periods += periods - 1;
+    if (delay == 0) world_.setCommand(command);
+    advancePeriod(periods * steps, delay, command);
     if (!world_.collisions().empty()) {
       const CollisionEvent& c = world_.collisions().front();
       finish(Outcome::kCollision,
@@ -398,13 +411,13 @@ class EpisodeRunner {
     }
   }
 
-  // One control period in world steps. The row of the last call gets the smallest clearance and
-  // the distance travelled over the steps, up to the next call (a recovery's or a wait's steps
-  // too): a contact between two calls is seen.
-  void advancePeriod() {
-    const int steps = static_cast<int>(std::lround(def_.control_period / def_.sim_step));
+  // `steps` world steps, `command` taking effect at step `delay` (when > 0). The row of the last
+  // call gets the smallest clearance and the distance travelled over the steps, up to the next
+  // call (a recovery's or a wait's steps too): a contact between two calls is seen.
+  void advancePeriod(int steps, int delay, const Twist2& command) {
     Pose2 last = world_.robotPose();
     for (int k = 0; k < steps; ++k) {
+      if (k == delay && delay > 0) world_.setCommand(command);
       world_.step();
       const Pose2 now = world_.robotPose();
       if (!result_.log.empty()) {
@@ -414,6 +427,7 @@ class EpisodeRunner {
       }
       last = now;
     }
+    if (delay == steps) world_.setCommand(command);  // it acts from the next step on
   }
 
   // The robot centre's distance to the truth's obstacle surface and to the pedestrians' discs

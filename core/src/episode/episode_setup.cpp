@@ -42,6 +42,7 @@ void applyAll(const EpisodeSetup& setup, const RobotOverrides& scenario_robot, E
   if (setup.supervision) def.supervision.enabled = *setup.supervision;
   def.noise = setup.noise;
   def.track_pedestrians = setup.track_pedestrians;
+  def.latency = setup.latency;
 }
 
 }  // namespace
@@ -55,6 +56,10 @@ std::string EpisodeSetup::canonicalJson() const {
                 {"velocity", noise.velocity},
                 {"omega", noise.omega}};
   j["track_pedestrians"] = track_pedestrians;
+  if (latency.kind == LatencyDef::Kind::kFixed)
+    j["latency"] = {{"kind", "fixed"}, {"seconds", latency.seconds}};
+  if (latency.kind == LatencyDef::Kind::kMeasured)
+    j["latency"] = {{"kind", "measured"}, {"deterministic", false}};
   return j.dump();
 }
 

@@ -86,6 +86,7 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["calls"] = r.log.size();
   j["no_command_calls"] = r.no_command_calls;
   j["limit_violations"] = r.limit_violations;
+  j["skipped_periods"] = r.skipped_periods;
   j["shortest_path_length"] = number(r.shortest_path_length);
   j["reference"] = {{"length_to_goal", number(r.reference.length_to_goal)},
                     {"failure", r.reference.failure}};
