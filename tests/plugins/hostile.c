@@ -40,6 +40,8 @@ struct mrpb_planner {
   char* error;
 };
 
+#include "test_planner_stubs.h"
+
 #if defined(MRPB_TEST_LOAD_CRASH)
 __attribute__((constructor)) static void crash_on_load(void) { raise(SIGSEGV); }
 #endif
@@ -71,19 +73,6 @@ static mrpb_planner* t_create(const mrpb_planner_descriptor* d, const mrpb_robot
 static void t_destroy(mrpb_planner* p) {
   free(p->error);
   free(p);
-}
-static mrpb_status t_set_param(mrpb_planner* p, const char* k, const mrpb_param_value* v) {
-  (void)p, (void)k, (void)v;
-  return MRPB_STATUS_UNKNOWN_PARAM;
-}
-static mrpb_status t_reset(mrpb_planner* p, uint64_t seed) {
-  (void)seed;
-  p->calls = 0;
-  return MRPB_STATUS_OK;
-}
-static mrpb_status t_set_global_path(mrpb_planner* p, const mrpb_path_view* path) {
-  (void)p, (void)path;
-  return MRPB_STATUS_OK;
 }
 
 static void fork_sleepers(void) {
@@ -171,23 +160,8 @@ static const void* t_get_extension(mrpb_planner* p, const char* id) {
   return NULL;
 }
 
-static const mrpb_planner_descriptor kDescriptor = {sizeof(mrpb_planner_descriptor),
-                                                    MRPB_PLANNER_ABI_MAJOR,
-                                                    MRPB_PLANNER_ABI_MINOR,
-                                                    MRPB_TEST_PLANNER_ID,
-                                                    "hostile test planner",
-                                                    MRPB_TEST_BEHAVIOUR,
-                                                    "Attacks the host on purpose, for tests.",
-                                                    0,
-                                                    NULL,
-                                                    t_create,
-                                                    t_destroy,
-                                                    t_set_param,
-                                                    t_reset,
-                                                    t_set_global_path,
-                                                    t_plan,
-                                                    t_last_error,
-                                                    t_get_extension};
+static const mrpb_planner_descriptor kDescriptor = MRPB_TEST_DESCRIPTOR(
+    "hostile test planner", MRPB_TEST_BEHAVIOUR, "Attacks the host on purpose, for tests.");
 
 /* ENDLESS_ENTRY: a new planner, with an id of its own, for every index. */
 static const mrpb_planner_descriptor* another(uint32_t index) {

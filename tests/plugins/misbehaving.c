@@ -26,25 +26,14 @@ struct mrpb_planner {
   int calls;
 };
 
+#include "test_planner_stubs.h"
+
 static mrpb_planner* t_create(const mrpb_planner_descriptor* d, const mrpb_robot* r,
                               const mrpb_host* h) {
   (void)d, (void)r, (void)h;
   return (mrpb_planner*)calloc(1, sizeof(mrpb_planner));
 }
 static void t_destroy(mrpb_planner* p) { free(p); }
-static mrpb_status t_set_param(mrpb_planner* p, const char* k, const mrpb_param_value* v) {
-  (void)p, (void)k, (void)v;
-  return MRPB_STATUS_UNKNOWN_PARAM;
-}
-static mrpb_status t_reset(mrpb_planner* p, uint64_t seed) {
-  (void)seed;
-  p->calls = 0;
-  return MRPB_STATUS_OK;
-}
-static mrpb_status t_set_global_path(mrpb_planner* p, const mrpb_path_view* path) {
-  (void)p, (void)path;
-  return MRPB_STATUS_OK;
-}
 static mrpb_status t_plan(mrpb_planner* p, const mrpb_observation* obs, mrpb_command* cmd) {
   volatile int* null_ptr = NULL;
   (void)obs;
@@ -74,23 +63,8 @@ static const void* t_get_extension(mrpb_planner* p, const char* id) {
 static const mrpb_param_info kBadDefault[] = {
     {sizeof(mrpb_param_info), "speed", MRPB_PARAM_DOUBLE, 2.0, 0.0, 1.0, "m/s", "", NULL, 0}};
 
-static const mrpb_planner_descriptor kDescriptor = {sizeof(mrpb_planner_descriptor),
-                                                    MRPB_PLANNER_ABI_MAJOR,
-                                                    MRPB_PLANNER_ABI_MINOR,
-                                                    MRPB_TEST_PLANNER_ID,
-                                                    "test planner",
-                                                    "0.0.1",
-                                                    "Misbehaves on purpose, for tests.",
-                                                    0,
-                                                    NULL,
-                                                    t_create,
-                                                    t_destroy,
-                                                    t_set_param,
-                                                    t_reset,
-                                                    t_set_global_path,
-                                                    t_plan,
-                                                    t_last_error,
-                                                    t_get_extension};
+static const mrpb_planner_descriptor kDescriptor =
+    MRPB_TEST_DESCRIPTOR("test planner", "0.0.1", "Misbehaves on purpose, for tests.");
 
 static const mrpb_planner_descriptor* entry(uint32_t index) {
   static mrpb_planner_descriptor changed;

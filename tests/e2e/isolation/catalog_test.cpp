@@ -71,11 +71,7 @@ TEST(PluginCatalog, ANamedLibraryIsTakenOverTheSearchPathWithANote) {
 TEST(PluginCatalog, ASuiteRunsBesideBrokenLibrariesOnTheSearchPath) {
   const auto dir = freshDir("catalog");
   setenv("MRPB_PLUGIN_PATH", kHostilePlugins.c_str(), 1);
-  SuiteDef def;
-  def.scenarios = {writeCorridorScenario(dir, 1)};
-  def.db = dir / "results.db";
-  def.progress = false;
-  def.planners = {{"pure_pursuit_c", {}}, {"hostile_fork", {}}};
+  SuiteDef def = corridorSuite(dir, {{"pure_pursuit_c", {}}, {"hostile_fork", {}}});
   EXPECT_EQ(runSuite(def).succeeded, 2);
   def.planners = {{"dwa", {}}};
   EXPECT_THROW(

@@ -18,11 +18,26 @@
 #include <thread>
 #include <vector>
 
+#include "mrpb/suite.hpp"
+#include "test_scenes.hpp"
+
 namespace mrpb::testing {
 
 inline const std::filesystem::path kHostilePlugins = MRPB_HOSTILE_PLUGIN_DIR;
 inline const std::filesystem::path kTestPlugins = MRPB_TEST_PLUGIN_DIR;
 inline const std::filesystem::path kPlugins = MRPB_PLUGIN_BUILD_DIR;
+
+// A suite of `planners` on one corridor test, into dir/results.db, quiet.
+inline SuiteDef corridorSuite(const std::filesystem::path& dir, std::vector<PlannerConfig> planners,
+                              std::vector<std::filesystem::path> plugin_files = {}) {
+  SuiteDef def;
+  def.scenarios = {writeCorridorScenario(dir, 1)};
+  def.db = dir / "results.db";
+  def.progress = false;
+  def.planners = std::move(planners);
+  def.plugin_files = std::move(plugin_files);
+  return def;
+}
 
 struct EpisodeRow {
   std::string outcome, detail, log;

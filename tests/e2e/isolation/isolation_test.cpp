@@ -57,12 +57,8 @@ TEST_P(HostileSuite, FailsOnlyItsOwnEpisodes) {
   setenv("MRPB_TEST_FORGED_RECORD", (dir / "forged.json").c_str(), 1);
   writeForgedRecord(dir / "forged.json");
 
-  SuiteDef def;
-  def.scenarios = {writeCorridorScenario(dir, 1)};
-  def.db = dir / "results.db";
-  def.progress = false;
-  def.planners = {{"dwa", {}}, {id, {}}};
-  def.plugin_files = {kHostilePlugins / ("lib" + id + ".so")};
+  SuiteDef def =
+      corridorSuite(dir, {{"dwa", {}}, {id, {}}}, {kHostilePlugins / ("lib" + id + ".so")});
   def.jobs = 2;
   def.limits.wall_limit = 12.0;
   def.limits.cpu_limit = 6.0;
@@ -105,17 +101,14 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(HostileSuite, TextAndTablesAPluginHandsBackAreCapped) {
   const auto dir = freshDir("isolation");
-  SuiteDef def;
-  def.scenarios = {writeCorridorScenario(dir, 1)};
-  def.db = dir / "results.db";
-  def.progress = false;
-  def.planners = {{"hostile_huge_error", {}},
-                  {"hostile_stats_huge", {}},
-                  {"hostile_stats_null", {}},
-                  {"hostile_logging", {}}};
-  def.plugin_files = {
-      kHostilePlugins / "libhostile_huge_error.so", kHostilePlugins / "libhostile_stats_huge.so",
-      kHostilePlugins / "libhostile_stats_null.so", kHostilePlugins / "libhostile_logging.so"};
+  SuiteDef def = corridorSuite(
+      dir,
+      {{"hostile_huge_error", {}},
+       {"hostile_stats_huge", {}},
+       {"hostile_stats_null", {}},
+       {"hostile_logging", {}}},
+      {kHostilePlugins / "libhostile_huge_error.so", kHostilePlugins / "libhostile_stats_huge.so",
+       kHostilePlugins / "libhostile_stats_null.so", kHostilePlugins / "libhostile_logging.so"});
   def.jobs = 2;
   runSuite(def);
   const auto rows = episodeRows(def.db);
@@ -140,12 +133,7 @@ TEST(HostileSuite, ResumeRerunsTheEpisodesOfARebuiltPlanner) {
     std::filesystem::copy_file(kHostilePlugins / which, library,
                                std::filesystem::copy_options::overwrite_existing);
   };
-  SuiteDef def;
-  def.scenarios = {writeCorridorScenario(dir, 1)};
-  def.db = dir / "results.db";
-  def.progress = false;
-  def.planners = {{"rebuilt", {}}};
-  def.plugin_files = {library};
+  SuiteDef def = corridorSuite(dir, {{"rebuilt", {}}}, {library});
 
   build("libhostile_rebuilt_v1.so");
   EXPECT_EQ(runSuite(def).ran, 1);
@@ -168,11 +156,7 @@ TEST(HostileSuite, ResumeRerunsTheEpisodesOfARebuiltPlanner) {
 
 TEST(HostileSuite, ABadParameterStopsTheSuiteBeforeAnythingRuns) {
   const auto dir = freshDir("isolation");
-  SuiteDef def;
-  def.scenarios = {writeCorridorScenario(dir, 1)};
-  def.db = dir / "results.db";
-  def.progress = false;
-  def.planners = {{"dwa", {{"max_vel_x", "fast"}}}};
+  SuiteDef def = corridorSuite(dir, {{"dwa", {{"max_vel_x", "fast"}}}});
   try {
     runSuite(def);
     FAIL() << "a bad parameter was accepted";
