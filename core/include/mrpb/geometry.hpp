@@ -32,6 +32,14 @@ inline double normalizeAngle(double a) {
   return a - std::numbers::pi;
 }
 
+// Wraps a finite angle into (-pi, pi], the form every input yaw is stored in. std::remainder
+// is exact for any magnitude, so even 1e300 takes no loop and no time.
+inline double normalizeYaw(double a) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  a = std::remainder(a, kTwoPi);
+  return a <= -std::numbers::pi ? a + kTwoPi : a;
+}
+
 inline double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 }  // namespace mrpb
