@@ -9,6 +9,7 @@
 
 #include "../common/atomic_file.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "pgm.hpp"
 
 namespace mrpb {
@@ -164,6 +165,8 @@ OccupancyGrid loadMap(const std::filesystem::path& yaml) {
     throw Error(yaml.string() + ": image file " + meta.image.string() + " not found");
   }
   const PgmImage img = readPgm(meta.image);
+  limits::checkGridShape(img.width, img.height, meta.resolution, meta.origin_x, meta.origin_y,
+                         yaml.string() + ": the map " + meta.image.filename().string());
   GridInfo info;
   info.width = img.width;
   info.height = img.height;

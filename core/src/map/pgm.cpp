@@ -7,13 +7,22 @@
 #include <sstream>
 
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 
 namespace mrpb {
 namespace {
 
-constexpr long kMaxDimension = 1L << 20;
+// A plain PGM of the largest size allowed, with 16-bit values and some comments, fits in this.
+constexpr std::uintmax_t kMaxFileBytes = 16 * limits::kMaxGridCells;
 
 std::string readWholeFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    throw Error(path.string() + ": image file of " + std::to_string(size) +
+                " bytes, beyond the limit of " + std::to_string(kMaxFileBytes) +
+                " (docs/input-limits.md)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open the image file");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -76,6 +85,22 @@ class PgmScanner {
   std::size_t pos_ = 0;
 };
 
+std::size_t pixelCount(const PgmImage& img) {
+  return static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+}
+
+std::string dimensions(const PgmImage& img) {
+  return std::to_string(img.width) + " x " + std::to_string(img.height);
+}
+
+// The header's size against the limits, before anything of that size exists.
+void checkSize(PgmScanner& scan, const PgmImage& img) {
+  if (pixelCount(img) > limits::kMaxGridCells) {
+    scan.fail("PGM of " + dimensions(img) + " pixels: beyond the limit of " +
+              std::to_string(limits::kMaxGridCells) + " cells (docs/input-limits.md)");
+  }
+}
+
 void readBinaryRaster(const std::string& bytes, PgmScanner& scan, PgmImage& img) {
   // Exactly one whitespace character separates maxval from the raster.
   if (scan.pos() >= bytes.size() ||
@@ -84,12 +109,13 @@ void readBinaryRaster(const std::string& bytes, PgmScanner& scan, PgmImage& img)
   }
   scan.advance(1);
   const std::size_t sample_bytes = img.maxval > 255 ? 2 : 1;
-  const std::size_t needed = img.pixels.size() * sample_bytes;
+  const std::size_t needed = pixelCount(img) * sample_bytes;
   const std::size_t available = bytes.size() - scan.pos();
   if (available < needed) {
     scan.fail("truncated PGM pixel data: expected " + std::to_string(needed) + " bytes, found " +
-              std::to_string(available));
+              std::to_string(available) + " (" + dimensions(img) + " pixels)");
   }
+  img.pixels.resize(pixelCount(img));
   const auto* raster = reinterpret_cast<const unsigned char*>(bytes.data() + scan.pos());
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     const unsigned v = sample_bytes == 2 ? (raster[2 * i] << 8U) | raster[2 * i + 1] : raster[i];
@@ -101,7 +127,15 @@ void readBinaryRaster(const std::string& bytes, PgmScanner& scan, PgmImage& img)
   }
 }
 
-void readPlainRaster(PgmScanner& scan, PgmImage& img) {
+void readPlainRaster(const std::string& bytes, PgmScanner& scan, PgmImage& img) {
+  // Each plain value takes at least one digit and one separator: a header promising more values
+  // than the rest of the file can hold is rejected before the pixels are allocated.
+  const std::size_t available = bytes.size() - scan.pos();
+  if (available / 2 + 1 < pixelCount(img)) {
+    scan.fail("truncated PGM pixel data: " + dimensions(img) +
+              " values cannot fit in the remaining " + std::to_string(available) + " bytes");
+  }
+  img.pixels.resize(pixelCount(img));
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     const long v = scan.number("pixel value");
     if (v < 0) {
@@ -127,14 +161,14 @@ PgmImage readPgm(const std::filesystem::path& path) {
   const bool binary = bytes[1] == '5';
   scan.advance(2);
   PgmImage img;
-  img.width = static_cast<int>(scan.headerNumber("width", 1, kMaxDimension));
-  img.height = static_cast<int>(scan.headerNumber("height", 1, kMaxDimension));
+  img.width = static_cast<int>(scan.headerNumber("width", 1, limits::kMaxGridSide));
+  img.height = static_cast<int>(scan.headerNumber("height", 1, limits::kMaxGridSide));
   img.maxval = static_cast<int>(scan.headerNumber("maxval", 1, 65535));
-  img.pixels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+  checkSize(scan, img);
   if (binary) {
     readBinaryRaster(bytes, scan, img);
   } else {
-    readPlainRaster(scan, img);
+    readPlainRaster(bytes, scan, img);
   }
   return img;
 }
