@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <pugixml.hpp>
 
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 
 namespace mrpb::scenario {
 namespace {
@@ -57,6 +59,29 @@ Eigen::Isometry3d poseOf(const Context& ctx, const pugi::xml_node& parent) {
   return t;
 }
 
+// Models nest recursively; a world nesting deeper than any real one is refused before the
+// recursion could exhaust the stack.
+void checkDepth(const Context& ctx, const pugi::xml_node& model, int depth) {
+  if (depth <= limits::kMaxModelDepth) return;
+  throw Error(ctx.file.string() + ": <model> at byte " + std::to_string(model.offset_debug()) +
+              ": nested more than " + std::to_string(limits::kMaxModelDepth) +
+              " models deep (docs/input-limits.md)");
+}
+
+// A position of a waypoint, in the world frame, within the coordinate limit.
+double coordinate(const Context& ctx, double v, const std::string& what) {
+  return limits::checkedCoordinate(v, ctx.file.string() + ": " + what);
+}
+
+// Whether a shape at (x, y) with these extents can be drawn: finite, positive sizes. Its
+// distance is not limited here: real worlds hold stray shapes (office01add has walls 27 km
+// out) that the truth map's grid clips; only a grid made from the shapes is checked (boundsOf).
+bool drawable(double x, double y, std::initializer_list<double> sizes) {
+  bool ok = std::isfinite(x) && std::isfinite(y);
+  for (double size : sizes) ok = ok && size > 0.0 && std::isfinite(size);
+  return ok;
+}
+
 double number(const Context& ctx, const pugi::xml_node& node, double fallback) {
   if (!node) return fallback;
   std::vector<double> v = numbers(ctx, node);
@@ -71,14 +96,16 @@ double number(const Context& ctx, const pugi::xml_node& node, double fallback) {
 using PoseTable = std::map<std::string, Eigen::Isometry3d>;
 
 void collectState(const Context& ctx, const pugi::xml_node& model, const std::string& prefix,
-                  PoseTable& table) {
+                  PoseTable& table, int depth = 1) {
+  checkDepth(ctx, model, depth);
   const std::string name = prefix + model.attribute("name").as_string();
   if (model.child("pose")) table[name] = poseOf(ctx, model);
   for (pugi::xml_node link : model.children("link")) {
     if (link.child("pose"))
       table[name + "/" + link.attribute("name").as_string()] = poseOf(ctx, link);
   }
-  for (pugi::xml_node sub : model.children("model")) collectState(ctx, sub, name + "::", table);
+  for (pugi::xml_node sub : model.children("model"))
+    collectState(ctx, sub, name + "::", table, depth + 1);
 }
 
 class ShapeCollector {
@@ -86,8 +113,9 @@ class ShapeCollector {
   ShapeCollector(const Context& ctx, const PoseTable& state, double plane_height, GazeboWorld& out)
       : ctx_(ctx), state_(state), plane_(plane_height), out_(out) {}
 
-  void model(const pugi::xml_node& node, const Eigen::Isometry3d& parent,
-             const std::string& prefix) {
+  void model(const pugi::xml_node& node, const Eigen::Isometry3d& parent, const std::string& prefix,
+             int depth = 1) {
+    checkDepth(ctx_, node, depth);
     const std::string name = prefix + node.attribute("name").as_string();
     auto it = state_.find(name);
     const Eigen::Isometry3d pose = it != state_.end() ? it->second : parent * poseOf(ctx_, node);
@@ -101,7 +129,7 @@ class ShapeCollector {
                   link_name + "/" + c.attribute("name").as_string());
       }
     }
-    for (pugi::xml_node sub : node.children("model")) model(sub, pose, name + "::");
+    for (pugi::xml_node sub : node.children("model")) model(sub, pose, name + "::", depth + 1);
   }
 
  private:
@@ -112,18 +140,16 @@ class ShapeCollector {
       std::vector<double> size = numbers(ctx_, box.child("size"));
       if (size.size() != 3)
         throw Error(ctx_.file.string() + ": " + name + ": <box><size> needs 3 numbers");
-      if (cut(pose, size[2], name)) {
+      const double x = pose.translation().x(), y = pose.translation().y();
+      if (cut(pose, size[2], name) && placed(x, y, {size[0], size[1]}, name)) {
         const Eigen::Matrix3d r = pose.linear();
-        out_.rectangles.push_back(
-            {name,
-             {pose.translation().x(), pose.translation().y(), std::atan2(r(1, 0), r(0, 0))},
-             size[0],
-             size[1]});
+        out_.rectangles.push_back({name, {x, y, std::atan2(r(1, 0), r(0, 0))}, size[0], size[1]});
       }
     } else if (pugi::xml_node cyl = geometry.child("cylinder")) {
       const double radius = number(ctx_, cyl.child("radius"), 0.5);
-      if (cut(pose, number(ctx_, cyl.child("length"), 1.0), name)) {
-        out_.discs.push_back({name, {pose.translation().x(), pose.translation().y()}, radius});
+      const double x = pose.translation().x(), y = pose.translation().y();
+      if (cut(pose, number(ctx_, cyl.child("length"), 1.0), name) && placed(x, y, {radius}, name)) {
+        out_.discs.push_back({name, {x, y}, radius});
       }
     } else if (geometry.child("mesh")) {
       out_.meshes.push_back(name + " (" + geometry.child("mesh").child_value("uri") + ")");
@@ -132,10 +158,20 @@ class ShapeCollector {
     }
   }
 
+  bool placed(double x, double y, std::initializer_list<double> sizes, const std::string& name) {
+    if (drawable(x, y, sizes)) return true;
+    out_.unsupported.push_back(name + ": not drawable (not finite, or not a positive size)");
+    return false;
+  }
+
   // Whether a shape of the given height along its local z axis crosses the plane; tilted
   // shapes are recorded as unsupported.
   bool cut(const Eigen::Isometry3d& pose, double height, const std::string& name) {
     const double cos_tilt = std::abs(pose.linear()(2, 2));
+    if (!std::isfinite(height) || !pose.matrix().allFinite()) {
+      out_.unsupported.push_back(name + ": pose or height not finite");
+      return false;
+    }
     if (cos_tilt < kVerticalCos) {
       out_.unsupported.push_back(name + ": tilted");
       return false;
@@ -169,7 +205,10 @@ Pedestrian actorOf(const Context& ctx, const pugi::xml_node& actor, double radiu
     for (pugi::xml_node wp : trajectory.children("waypoint")) {
       const Eigen::Isometry3d pose = poseOf(ctx, wp);
       last = offset + number(ctx, wp.child("time"), 0.0);
-      p.waypoints.push_back({last, {pose.translation().x(), pose.translation().y()}});
+      const std::string what = "actor " + p.name + " waypoint";
+      p.waypoints.push_back({last,
+                             {coordinate(ctx, pose.translation().x(), what + " x"),
+                              coordinate(ctx, pose.translation().y(), what + " y")}});
     }
     offset = last;
   }
@@ -223,10 +262,14 @@ Vec2 halfExtents(const WorldRectangle& r) {
 template <class Inside>
 void fill(OccupancyGrid& grid, double x0, double y0, double x1, double y1, Inside inside) {
   const GridInfo& g = grid.info;
-  const int cx0 = std::max(0, g.worldToMapX(x0));
-  const int cy0 = std::max(0, g.worldToMapY(y0));
-  const int cx1 = std::min(g.width - 1, g.worldToMapX(x1));
-  const int cy1 = std::min(g.height - 1, g.worldToMapY(y1));
+  // Clamped in doubles: a shape far off a fine grid must not overflow an int.
+  auto cell = [](double w, double origin, double resolution, int n) {
+    return static_cast<int>(std::clamp(std::floor((w - origin) / resolution), -1.0, double(n)));
+  };
+  const int cx0 = std::max(0, cell(x0, g.origin_x, g.resolution, g.width));
+  const int cy0 = std::max(0, cell(y0, g.origin_y, g.resolution, g.height));
+  const int cx1 = std::min(g.width - 1, cell(x1, g.origin_x, g.resolution, g.width));
+  const int cy1 = std::min(g.height - 1, cell(y1, g.origin_y, g.resolution, g.height));
   for (int my = cy0; my <= cy1; ++my) {
     for (int mx = cx0; mx <= cx1; ++mx) {
       if (inside(g.mapToWorldX(mx), g.mapToWorldY(my))) grid.at(mx, my) = kOccupancyOccupied;
@@ -258,8 +301,13 @@ GridInfo boundsOf(const GazeboWorld& world, double resolution, double margin) {
   info.resolution = resolution;
   info.origin_x = std::floor((b.x0 - margin) / resolution) * resolution;
   info.origin_y = std::floor((b.y0 - margin) / resolution) * resolution;
-  info.width = static_cast<int>(std::ceil((b.x1 + margin - info.origin_x) / resolution));
-  info.height = static_cast<int>(std::ceil((b.y1 + margin - info.origin_y) / resolution));
+  // In doubles first: shapes far apart at a fine resolution would overflow an int.
+  const double width = std::ceil((b.x1 + margin - info.origin_x) / resolution);
+  const double height = std::ceil((b.y1 + margin - info.origin_y) / resolution);
+  limits::checkGridShape(width, height, resolution, info.origin_x, info.origin_y,
+                         "the world's shapes");
+  info.width = static_cast<int>(width);
+  info.height = static_cast<int>(height);
   return info;
 }
 

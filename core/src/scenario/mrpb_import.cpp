@@ -8,6 +8,7 @@
 
 #include "gazebo_world.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"
@@ -104,10 +105,14 @@ std::vector<ScenarioTest> readConfig(const fs::path& file) {
       }
       return it->second;
     };
-    tests.push_back({"test" + std::to_string(i + 1),
-                     {get("initial_pose_x"), get("initial_pose_y"), get("initial_pose_a")},
-                     {get("goal_pose_x"), get("goal_pose_y"), get("goal_pose_a")},
-                     std::nullopt});
+    const std::string where = file.string() + ":" + std::to_string(block_lines[i]) + ": test ";
+    tests.push_back(
+        {"test" + std::to_string(i + 1),
+         limits::checkedPose({get("initial_pose_x"), get("initial_pose_y"), get("initial_pose_a")},
+                             where + "start"),
+         limits::checkedPose({get("goal_pose_x"), get("goal_pose_y"), get("goal_pose_a")},
+                             where + "goal"),
+         std::nullopt});
   }
   if (tests.empty()) throw Error(file.string() + ": expected at least one '# Test N' block");
   return tests;
@@ -129,10 +134,12 @@ fs::path writeOpenSpace(const fs::path& out_dir, const std::vector<Pedestrian>& 
   info.resolution = kOpenSpaceResolution;
   info.origin_x = std::floor(x0 - kOpenSpaceMargin);
   info.origin_y = std::floor(y0 - kOpenSpaceMargin);
-  info.width =
-      static_cast<int>(std::ceil((x1 + kOpenSpaceMargin - info.origin_x) / info.resolution));
-  info.height =
-      static_cast<int>(std::ceil((y1 + kOpenSpaceMargin - info.origin_y) / info.resolution));
+  const double width = std::ceil((x1 + kOpenSpaceMargin - info.origin_x) / info.resolution);
+  const double height = std::ceil((y1 + kOpenSpaceMargin - info.origin_y) / info.resolution);
+  limits::checkGridShape(width, height, info.resolution, info.origin_x, info.origin_y,
+                         "six_people: the open space around its people and tests");
+  info.width = static_cast<int>(width);
+  info.height = static_cast<int>(height);
   fs::create_directories(out_dir / "maps");
   const fs::path yaml = out_dir / "maps" / "six_people.yaml";
   saveMap(OccupancyGrid(info, kOccupancyFree), yaml);
@@ -212,6 +219,26 @@ Scenario describe(const MrpbEntry& e, const fs::path& dir, const fs::path& out_d
   return s;
 }
 
+// Each scenario is written to a temporary file beside its target and loaded back (every start
+// and goal free in the truth, every path resolvable); only when all of them load are they
+// renamed into place. A failure leaves no scenario file of this run behind.
+void writeAllOrNone(const std::vector<Scenario>& scenarios, const std::vector<fs::path>& files) {
+  std::vector<fs::path> temps;
+  for (const fs::path& f : files)
+    temps.push_back(f.parent_path() / ("." + f.filename().string() + ".tmp"));
+  try {
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      saveScenario(scenarios[i], temps[i]);
+      loadScenario(temps[i]);
+    }
+    for (std::size_t i = 0; i < scenarios.size(); ++i) fs::rename(temps[i], files[i]);
+  } catch (...) {
+    std::error_code ignored;
+    for (const fs::path& t : temps) fs::remove(t, ignored);
+    throw;
+  }
+}
+
 }  // namespace
 
 MrpbImportResult importMrpb(const fs::path& mrpb_dir, const fs::path& out_dir,
@@ -221,15 +248,18 @@ MrpbImportResult importMrpb(const fs::path& mrpb_dir, const fs::path& out_dir,
       throw Error(mrpb_dir.string() + ": expected an MRPB repository layout with " + sub + "/");
     }
   }
+  if (!(def.pedestrian_radius > 0.0 && def.pedestrian_radius <= 10.0))
+    throw Error("--pedestrian-radius: expected a radius in (0, 10] m");
+  limits::checkedCoordinate(def.laser_height, "--laser-height");
   fs::create_directories(out_dir);
   MrpbImportResult result;
-  for (const MrpbEntry& e : kEntries) {
-    const Scenario s = describe(e, fs::absolute(mrpb_dir), fs::absolute(out_dir), def, result.log);
-    const fs::path file = out_dir / (s.name + ".yaml");
-    saveScenario(s, file);
-    loadScenario(file);  // every start and goal free in the truth, every path resolvable
-    result.scenario_files.push_back(file);
-  }
+  // Every input is read before anything is written, so malformed data writes nothing.
+  std::vector<Scenario> scenarios;
+  for (const MrpbEntry& e : kEntries)
+    scenarios.push_back(
+        describe(e, fs::absolute(mrpb_dir), fs::absolute(out_dir), def, result.log));
+  for (const Scenario& s : scenarios) result.scenario_files.push_back(out_dir / (s.name + ".yaml"));
+  writeAllOrNone(scenarios, result.scenario_files);
   return result;
 }
 

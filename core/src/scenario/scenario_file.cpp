@@ -1,12 +1,16 @@
 // Reading and writing scenario files (format: docs/scenarios.md).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <numbers>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
+#include "../common/atomic_file.hpp"
 #include "gazebo_world.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/scenario.hpp"
 #include "yaml_fields.hpp"
@@ -31,9 +35,20 @@ ScenarioFamily familyOf(const YamlFields& f, const YAML::Node& node) {
   f.fail(node, "family", "static, partially_unknown or dynamic");
 }
 
-Pose2 poseOf(const YamlFields& f, const YAML::Node& node, const std::string& field) {
-  const std::vector<double> v = f.numbers(node, field, 3, "[x, y, yaw] (m, m, rad)");
-  return {v[0], v[1], v[2]};
+// A waypoint or corner: [a, b, ...] whose last two numbers are x and y.
+std::vector<double> pointOf(const YamlFields& f, const YAML::Node& node, const std::string& field,
+                            std::size_t n, const std::string& shape) {
+  std::vector<double> v = f.numbers(node, field, n, shape);
+  for (std::size_t i = n - 2; i < n; ++i) f.coordinate(node[i], indexed(field, i));
+  return v;
+}
+
+constexpr double kMaxPedestrianRadius = 10.0;  // m
+
+double timeLimit(const YamlFields& f, const YAML::Node& node, const std::string& field) {
+  const double v = f.positive(node, field);
+  if (v > limits::kMaxSeconds) f.fail(node, field, "at most 1e6 s");
+  return v;
 }
 
 ScenarioTest testOf(const YamlFields& f, const YAML::Node& node, std::size_t i) {
@@ -41,10 +56,11 @@ ScenarioTest testOf(const YamlFields& f, const YAML::Node& node, std::size_t i) 
   f.requireMap(node, field);
   f.allowOnly(node, field, "name,start,goal,time_limit");
   ScenarioTest t;
-  t.name = node["name"] ? f.text(node["name"], field + ".name") : "test" + std::to_string(i + 1);
-  t.start = poseOf(f, f.require(node, "start", field), field + ".start");
-  t.goal = poseOf(f, f.require(node, "goal", field), field + ".goal");
-  if (node["time_limit"]) t.time_limit = f.positive(node["time_limit"], field + ".time_limit");
+  t.name =
+      node["name"] ? f.plainName(node["name"], field + ".name") : "test" + std::to_string(i + 1);
+  t.start = f.pose(f.require(node, "start", field), field + ".start");
+  t.goal = f.pose(f.require(node, "goal", field), field + ".goal");
+  if (node["time_limit"]) t.time_limit = timeLimit(f, node["time_limit"], field + ".time_limit");
   return t;
 }
 
@@ -53,7 +69,8 @@ std::vector<PedestrianWaypoint> timedWaypoints(const YamlFields& f, const YAML::
   f.requireSequence(list, field);
   std::vector<PedestrianWaypoint> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::vector<double> v = f.numbers(list[i], indexed(field, i), 3, "[t, x, y] (s, m, m)");
+    const std::vector<double> v = pointOf(f, list[i], indexed(field, i), 3, "[t, x, y] (s, m, m)");
+    if (v[0] > limits::kMaxSeconds) f.fail(list[i], indexed(field, i), "a time of at most 1e6 s");
     if (i == 0 && v[0] != 0.0) f.fail(list[i], indexed(field, i), "the first time to be 0");
     if (i > 0 && !(v[0] > out.back().time)) {
       f.fail(list[i], indexed(field, i), "a time later than the previous waypoint's");
@@ -71,7 +88,7 @@ std::vector<PedestrianWaypoint> pathWaypoints(const YamlFields& f, const YAML::N
   const double speed = f.positive(f.require(ped, "speed", field), field + ".speed");
   std::vector<PedestrianWaypoint> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::vector<double> v = f.numbers(list[i], indexed(field + ".path", i), 2, "[x, y] (m)");
+    const std::vector<double> v = pointOf(f, list[i], indexed(field + ".path", i), 2, "[x, y] (m)");
     const Vec2 p{v[0], v[1]};
     const double t = out.empty() ? 0.0
                                  : out.back().time + std::hypot(p.x - out.back().position.x,
@@ -79,6 +96,8 @@ std::vector<PedestrianWaypoint> pathWaypoints(const YamlFields& f, const YAML::N
                                                          speed;
     if (!out.empty() && t == out.back().time)
       f.fail(list[i], indexed(field + ".path", i), "a point different from the previous one");
+    if (t > limits::kMaxSeconds)
+      f.fail(list[i], indexed(field + ".path", i), "a walk of at most 1e6 s from the start");
     out.push_back({t, p});
   }
   if (out.size() < 2) f.fail(list, field + ".path", "at least 2 points");
@@ -98,6 +117,7 @@ Pedestrian pedestrianOf(const YamlFields& f, const YAML::Node& node, std::size_t
   Pedestrian p;
   p.name = node["name"] ? f.text(node["name"], field + ".name") : "person" + std::to_string(i + 1);
   if (node["radius"]) p.radius = f.positive(node["radius"], field + ".radius");
+  if (p.radius > kMaxPedestrianRadius) f.fail(node["radius"], field + ".radius", "at most 10 m");
   if (node["loop"]) p.loop = f.boolean(node["loop"], field + ".loop");
   if (node["waypoints"] && node["path"]) f.fail(node, field, "either waypoints or path, not both");
   if (node["waypoints"]) {
@@ -117,11 +137,16 @@ LaserOverrides laserOf(const YamlFields& f, const YAML::Node& node) {
   LaserOverrides l;
   if (node["beams"]) {
     l.beams = f.integer(node["beams"], "laser.beams");
-    if (*l.beams < 1) f.fail(node["beams"], "laser.beams", "at least 1 beam");
+    if (*l.beams < 1 || *l.beams > limits::kMaxLaserBeams)
+      f.fail(node["beams"], "laser.beams", "1 to 65536 beams");
   }
-  l.fov = f.optionalNumber(node, "fov", "laser");
-  l.range_min = f.optionalNumber(node, "range_min", "laser");
-  l.range_max = f.optionalNumber(node, "range_max", "laser");
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  if (node["fov"]) l.fov = f.bounded(node["fov"], "laser.fov", 1e-6, kTwoPi);
+  const double max_range = limits::kMaxLaserRange;
+  if (node["range_min"])
+    l.range_min = f.bounded(node["range_min"], "laser.range_min", 0, max_range);
+  if (node["range_max"])
+    l.range_max = f.bounded(node["range_max"], "laser.range_max", 0, max_range);
   if (l.range_min && l.range_max && !(*l.range_min < *l.range_max)) {
     f.fail(node["range_max"], "laser.range_max", "a value above range_min");
   }
@@ -137,8 +162,9 @@ void readSources(const YamlFields& f, const YAML::Node& root, ScenarioSources& s
   if (truth["map"]) s.truth_map = f.path(truth["map"], "truth.map");
   if (truth["world"]) s.truth_world = f.path(truth["world"], "truth.world");
   if (truth["world_resolution"])
-    s.world_resolution = f.positive(truth["world_resolution"], "truth.world_resolution");
-  if (truth["laser_height"]) s.laser_height = f.number(truth["laser_height"], "truth.laser_height");
+    s.world_resolution = f.bounded(truth["world_resolution"], "truth.world_resolution", 1e-3, 10.0);
+  if (truth["laser_height"])
+    s.laser_height = f.coordinate(truth["laser_height"], "truth.laser_height");
   const YAML::Node prior = root["prior"];
   if (!prior.IsDefined()) return;
   f.requireMap(prior, "prior");
@@ -149,9 +175,18 @@ void readSources(const YamlFields& f, const YAML::Node& root, ScenarioSources& s
     for (std::size_t i = 0; i < rects.size(); ++i) {
       const std::string field = indexed("prior.unknown_rectangles", i);
       const std::vector<double> v = f.numbers(rects[i], field, 4, "[x0, y0, x1, y1] (m)");
+      for (std::size_t k = 0; k < 4; ++k) f.coordinate(rects[i][k], indexed(field, k));
       if (!(v[0] < v[2] && v[1] < v[3])) f.fail(rects[i], field, "x0 < x1 and y0 < y1");
       s.unknown_rectangles.push_back({v[0], v[1], v[2], v[3]});
     }
+  }
+}
+
+GridInfo worldBounds(const ScenarioSources& s, const scenario::GazeboWorld& world) {
+  try {
+    return scenario::boundsOf(world, s.world_resolution, kWorldMargin);
+  } catch (const Error& e) {
+    throw Error(s.truth_world.string() + ": " + e.what());
   }
 }
 
@@ -163,8 +198,7 @@ OccupancyGrid loadTruth(const ScenarioSources& s) {
   if (!s.truth_map.empty()) {
     truth = loadMap(s.truth_map);
   } else {
-    truth =
-        OccupancyGrid(scenario::boundsOf(*world, s.world_resolution, kWorldMargin), kOccupancyFree);
+    truth = OccupancyGrid(worldBounds(s, *world), kOccupancyFree);
   }
   // Unknown in a ground-truth map is floor the map maker's wavefront did not reach: free.
   for (std::int8_t& c : truth.data)
@@ -173,12 +207,23 @@ OccupancyGrid loadTruth(const ScenarioSources& s) {
   return truth;
 }
 
+// The cells [lo, hi] whose centres may lie in [a, b] along one axis of n cells, clamped to the
+// grid (in doubles first: a coordinate far off the grid must not overflow an int).
+std::pair<int, int> cellSpan(double a, double b, double origin, double resolution, int n) {
+  const double lo = std::clamp(std::floor((a - origin) / resolution) - 1.0, 0.0, n - 1.0);
+  const double hi = std::clamp(std::ceil((b - origin) / resolution) + 1.0, 0.0, n - 1.0);
+  return {static_cast<int>(lo), static_cast<int>(hi)};
+}
+
 OccupancyGrid loadPrior(const ScenarioSources& s, const OccupancyGrid& truth) {
   OccupancyGrid prior = s.prior_map.empty() ? truth : loadMap(s.prior_map);
   const GridInfo& g = prior.info;
   for (const Rect& r : s.unknown_rectangles) {
-    for (int my = 0; my < g.height; ++my) {
-      for (int mx = 0; mx < g.width; ++mx) {
+    // Only the rectangle's own cells: many rectangles on a large map stay cheap.
+    const auto [x0, x1] = cellSpan(r.x0, r.x1, g.origin_x, g.resolution, g.width);
+    const auto [y0, y1] = cellSpan(r.y0, r.y1, g.origin_y, g.resolution, g.height);
+    for (int my = y0; my <= y1; ++my) {
+      for (int mx = x0; mx <= x1; ++mx) {
         const double x = g.mapToWorldX(mx);
         const double y = g.mapToWorldY(my);
         if (x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1) prior.at(mx, my) = kOccupancyUnknown;
@@ -190,10 +235,11 @@ OccupancyGrid loadPrior(const ScenarioSources& s, const OccupancyGrid& truth) {
 
 void checkFree(const YamlFields& f, const YAML::Node& node, const std::string& field,
                const OccupancyGrid& truth, const Pose2& p) {
+  if (!limits::insideGrid(truth.info, p.x, p.y))
+    f.fail(node, field, "a position inside the truth map");
   const int mx = truth.info.worldToMapX(p.x);
   const int my = truth.info.worldToMapY(p.y);
-  if (!truth.info.contains(mx, my)) f.fail(node, field, "a position inside the truth map");
-  if (truth.at(mx, my) != kOccupancyFree)
+  if (!truth.info.contains(mx, my) || truth.at(mx, my) != kOccupancyFree)
     f.fail(node, field, "a position on a free cell of the truth map (it is occupied)");
 }
 
@@ -219,7 +265,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
               "name,family,description,truth,prior,tests,pedestrians,robot,laser,time_limit");
   Scenario s;
   s.file = std::filesystem::absolute(file).lexically_normal();
-  s.name = f.text(f.require(root, "name", ""), "name");
+  s.name = f.plainName(f.require(root, "name", ""), "name");
   s.family = familyOf(f, f.require(root, "family", ""));
   if (root["description"]) s.description = f.text(root["description"], "description");
   readSources(f, root, s.sources);
@@ -234,7 +280,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
   }
   if (root["robot"]) s.robot = f.robot(root["robot"], "robot");
   if (root["laser"]) s.laser = laserOf(f, root["laser"]);
-  if (root["time_limit"]) s.time_limit = f.positive(root["time_limit"], "time_limit");
+  if (root["time_limit"]) s.time_limit = timeLimit(f, root["time_limit"], "time_limit");
   s.truth = loadTruth(s.sources);
   s.prior = loadPrior(s.sources, s.truth);
   for (std::size_t i = 0; i < s.tests.size(); ++i) {
@@ -370,9 +416,8 @@ void saveScenario(const Scenario& s, const std::filesystem::path& file) {
   emitPedestrians(out, s.pedestrians);
   emitOverrides(out, s);
   out << YAML::EndMap;
-  std::ofstream stream(file);
-  stream << out.c_str() << "\n";
-  if (!stream) throw Error(file.string() + ": cannot write the scenario file");
+  // Atomically: a reader (or a failed import) never leaves half a scenario behind.
+  writeFileAtomically(file, std::string(out.c_str()) + "\n");
 }
 
 }  // namespace mrpb

@@ -4,15 +4,23 @@
 #include <sstream>
 
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 
 namespace mrpb::scenario {
+
+namespace {
+
+constexpr double kMaxRobotRadius = 10.0;  // m
+constexpr double kMaxRobotRate = 1e3;     // m/s, rad/s, m/s^2, rad/s^2
+
+}  // namespace
 
 YAML::Node YamlFields::load(const std::filesystem::path& file, const std::string& what) {
   try {
     return YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
     throw Error(file.string() + ": cannot read the " + what);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {  // parse errors, and DeepRecursion on deep nesting
     throw Error(file.string() + ":" + std::to_string(e.mark.line + 1) +
                 ": not valid YAML: " + e.msg);
   }
@@ -28,7 +36,11 @@ RobotOverrides YamlFields::robot(const YAML::Node& node, const std::string& fiel
   r.max_omega = optionalNumber(node, "max_omega", field);
   r.acc_vx = optionalNumber(node, "acc_vx", field);
   r.acc_omega = optionalNumber(node, "acc_omega", field);
-  if (r.radius && !(*r.radius > 0.0)) fail(node["radius"], field + ".radius", "a positive number");
+  if (r.radius && !(*r.radius > 0.0 && *r.radius <= kMaxRobotRadius))
+    fail(node["radius"], field + ".radius", "a radius in (0, 10] m");
+  // Box2D takes these as floats: bounded, so that no speed or acceleration becomes infinite.
+  for (const char* key : {"max_vx", "min_vx", "max_omega", "acc_vx", "acc_omega"})
+    if (node[key]) bounded(node[key], field + "." + key, -kMaxRobotRate, kMaxRobotRate);
   return r;
 }
 
@@ -61,7 +73,8 @@ void YamlFields::requireSequence(const YAML::Node& node, const std::string& fiel
 void YamlFields::allowOnly(const YAML::Node& map, const std::string& field,
                            const std::string& keys) const {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, field.empty() ? "(key)" : field, "a key that is text");
+    const std::string key = kv.first.Scalar();
     if (("," + keys + ",").find("," + key + ",") == std::string::npos) {
       fail(kv.first, field.empty() ? key : field + "." + key, "one of the keys " + keys);
     }
@@ -80,6 +93,43 @@ double YamlFields::positive(const YAML::Node& node, const std::string& field) co
   const double v = number(node, field);
   if (!(v > 0.0)) fail(node, field, "a positive number");
   return v;
+}
+
+double YamlFields::bounded(const YAML::Node& node, const std::string& field, double lo,
+                           double hi) const {
+  const double v = number(node, field);
+  if (v < lo || v > hi) {
+    std::ostringstream range;
+    range << "a number in [" << lo << ", " << hi << "]";
+    fail(node, field, range.str());
+  }
+  return v;
+}
+
+double YamlFields::coordinate(const YAML::Node& node, const std::string& field) const {
+  const double v = number(node, field);
+  if (std::abs(v) > limits::kMaxCoordinate) {
+    std::ostringstream what;
+    what << "a coordinate within +-" << limits::kMaxCoordinate << " m (docs/input-limits.md)";
+    fail(node, field, what.str());
+  }
+  return v;
+}
+
+Pose2 YamlFields::pose(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence() || node.size() != 3) fail(node, field, "[x, y, yaw] (m, m, rad)");
+  return {coordinate(node[0], field + "[0]"), coordinate(node[1], field + "[1]"),
+          normalizeYaw(number(node[2], field + "[2]"))};
+}
+
+std::string YamlFields::plainName(const YAML::Node& node, const std::string& field) const {
+  const std::string name = text(node, field);
+  if (!limits::isPlainName(name)) {
+    fail(node, field,
+         "a plain name: 1 to " + std::to_string(limits::kMaxNameLength) +
+             " of A-Z a-z 0-9 _ . -, not starting with . or - (it names files)");
+  }
+  return name;
 }
 
 int YamlFields::integer(const YAML::Node& node, const std::string& field) const {

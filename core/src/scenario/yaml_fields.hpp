@@ -34,6 +34,14 @@ class YamlFields {
 
   double number(const YAML::Node& node, const std::string& field) const;
   double positive(const YAML::Node& node, const std::string& field) const;
+  // A finite number in [lo, hi].
+  double bounded(const YAML::Node& node, const std::string& field, double lo, double hi) const;
+  // A position component within limits::kMaxCoordinate.
+  double coordinate(const YAML::Node& node, const std::string& field) const;
+  // [x, y, yaw]: coordinates within the limits, the yaw normalised to (-pi, pi].
+  Pose2 pose(const YAML::Node& node, const std::string& field) const;
+  // A scenario or test name: limits::isPlainName (it becomes part of file names).
+  std::string plainName(const YAML::Node& node, const std::string& field) const;
   int integer(const YAML::Node& node, const std::string& field) const;
   bool boolean(const YAML::Node& node, const std::string& field) const;
   std::string text(const YAML::Node& node, const std::string& field) const;

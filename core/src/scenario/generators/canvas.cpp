@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "layout.hpp"
+#include "mrpb/input_limits.hpp"
 
 namespace mrpb::generators {
 
@@ -41,8 +42,12 @@ Canvas::Canvas(double x0, double y0, double x1, double y1, double resolution, st
   info.resolution = resolution;
   info.origin_x = x0;
   info.origin_y = y0;
-  info.width = static_cast<int>(std::lround((x1 - x0) / resolution));
-  info.height = static_cast<int>(std::lround((y1 - y0) / resolution));
+  // Checked in doubles before the grid exists: --width 1e9 must not overflow an int.
+  const double width = std::round((x1 - x0) / resolution);
+  const double height = std::round((y1 - y0) / resolution);
+  limits::checkGridShape(width, height, resolution, x0, y0, "generate: the map");
+  info.width = static_cast<int>(width);
+  info.height = static_cast<int>(height);
   grid_ = OccupancyGrid(info, fill);
 }
 

@@ -6,6 +6,7 @@
 
 #include "layout.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/scenario_generators.hpp"
 #include "reachability.hpp"
@@ -190,6 +191,9 @@ GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def
   }
   if (def.tests < 1) throw Error("generate: --tests must be at least 1");
   if (!(def.resolution > 0.0)) throw Error("generate: --resolution must be positive");
+  if (!def.name.empty()) limits::requirePlainName(def.name, "generate: --name");
+  for (const Rect& r : def.unknown)
+    for (double v : {r.x0, r.y0, r.x1, r.y1}) limits::checkedCoordinate(v, "generate: --unknown");
   Rng rng(def.seed);
   Layout layout = it->make(def, rng);
   GeneratedScenario out;
