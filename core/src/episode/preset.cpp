@@ -65,14 +65,14 @@ SupervisionDef readSupervision(const YamlFields& f, const YAML::Node& node) {
 void readPlanners(const YamlFields& f, const YAML::Node& node, Preset& p) {
   f.requireMap(node, "planners");
   for (const auto& kv : node) {
-    const std::string id = kv.first.as<std::string>();
+    const std::string id = f.text(kv.first, "planners (a planner id)");
     const std::string field = "planners." + id;
     f.requireMap(kv.second, field);
     ParamList& params = p.planner_params[id];
     for (const auto& param : kv.second) {
-      if (!param.second.IsScalar())
-        f.fail(param.second, field + "." + param.first.as<std::string>(), "a scalar value");
-      params.emplace_back(param.first.as<std::string>(), param.second.as<std::string>());
+      const std::string key = f.text(param.first, field + " (a parameter name)");
+      if (!param.second.IsScalar()) f.fail(param.second, field + "." + key, "a scalar value");
+      params.emplace_back(key, param.second.Scalar());
     }
   }
 }

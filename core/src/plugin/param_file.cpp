@@ -25,10 +25,16 @@ ParamList readMapping(const std::filesystem::path& file, const YAML::Node& map) 
   if (!map.IsMap()) throw Error(where(file, map) + ": expected a mapping of parameter: value");
   ParamList out;
   for (const auto& kv : map) {
+    // A key may be any YAML node; only text names a parameter.
+    if (!kv.first.IsScalar())
+      throw Error(where(file, kv.first) + ": expected a parameter name, found a " +
+                  (kv.first.IsMap()        ? "mapping"
+                   : kv.first.IsSequence() ? "list"
+                                           : "null"));
+    const std::string key = kv.first.Scalar();
     if (!kv.second.IsScalar())
-      throw Error(where(file, kv.second) + ": parameter '" + kv.first.as<std::string>() +
-                  "': expected a scalar value");
-    out.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
+      throw Error(where(file, kv.second) + ": parameter '" + key + "': expected a scalar value");
+    out.emplace_back(key, kv.second.Scalar());
   }
   return out;
 }
@@ -46,7 +52,9 @@ ParamList loadParamFile(const std::filesystem::path& file, std::string* planner)
   }
   if (root.IsNull()) return {};
   if (root.IsMap() && root["params"]) {
-    if (root["planner"] && planner != nullptr) *planner = root["planner"].as<std::string>();
+    const YAML::Node id = root["planner"];
+    if (id && !id.IsScalar()) throw Error(where(file, id) + ": planner: expected a planner id");
+    if (id && planner != nullptr) *planner = id.Scalar();
     return readMapping(file, root["params"]);
   }
   return readMapping(file, root);
