@@ -53,7 +53,8 @@ class ResultsDb {
  public:
   // Opens or creates the database file and its schema, and writes the metric registry into its
   // metric_info table. Throws mrpb::Error naming the file, also for a file of another schema
-  // version.
+  // version, an SQLite file of other tables (left untouched) and a file or folder that cannot
+  // be written (before anything runs).
   explicit ResultsDb(const std::filesystem::path& file);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
@@ -71,8 +72,10 @@ class ResultsDb {
  private:
   void exec(const char* sql);
   void checkSchemaVersion();
+  void requireWritable();
+  static void checkMergeSource(const std::filesystem::path& other);
   void writeMetricInfo();
-  std::string columnsOf(const char* table, const char* skip);
+  std::vector<std::string> columnsOf(const char* table, const char* skip);
   sqlite3* db_ = nullptr;
   std::filesystem::path file_;
 };

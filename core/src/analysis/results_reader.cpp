@@ -22,10 +22,23 @@ Db openReadOnly(const std::filesystem::path& file) {
   return db;
 }
 
+// A file that SQLite cannot read (permissions, a WAL file whose folder cannot be written, a
+// damaged page) is said to be unreadable; only a readable file without our tables is "not an
+// mrpb results database".
+[[noreturn]] void failRead(sqlite3* db, const std::filesystem::path& file) {
+  const int code = sqlite3_errcode(db) & 0xff;
+  const std::string why = sqlite3_errmsg(db);
+  if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
+    throw Error(file.string() + ": not an mrpb results database (" + why + ")");
+  throw Error(file.string() + ": cannot read the results database (" + why + ")");
+}
+
 Query prepare(sqlite3* db, const std::string& sql, const std::filesystem::path& file) {
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
-    throw Error(file.string() + ": not an mrpb results database (" + sqlite3_errmsg(db) + ")");
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
+    sqlite3_finalize(s);
+    failRead(db, file);
+  }
   return Query(s, &sqlite3_finalize);
 }
 
@@ -48,7 +61,9 @@ std::vector<Row> readRows(sqlite3* db, const std::string& sql, const std::filesy
                           Fill fill) {
   Query q = prepare(db, sql, file);
   std::vector<Row> out;
-  while (sqlite3_step(q.get()) == SQLITE_ROW) fill(q.get(), out.emplace_back());
+  int rc = 0;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) fill(q.get(), out.emplace_back());
+  if (rc != SQLITE_DONE) failRead(db, file);
   return out;
 }
 
@@ -63,9 +78,15 @@ std::vector<MetricSpec> readMetricInfo(sqlite3* db, const std::filesystem::path&
   });
 }
 
-std::map<std::string, double> parseMetrics(const std::string& json) {
+// An episode's metrics_json; anything but an object of numbers is a damaged file, named.
+std::map<std::string, double> parseMetrics(const std::string& json,
+                                           const std::filesystem::path& file, std::int64_t id) {
+  // Without exceptions: a damaged cell must become mrpb::Error, not nlohmann's parse_error.
+  const auto parsed = nlohmann::json::parse(json, nullptr, false);
+  if (!parsed.is_object())
+    throw Error(file.string() + ": episode " + std::to_string(id) +
+                ": metrics_json is not a JSON object of metrics");
   std::map<std::string, double> out;
-  const auto parsed = nlohmann::json::parse(json);  // named: items() does not keep it alive
   for (const auto& [name, value] : parsed.items())
     out[name] = value.is_number() ? value.get<double>() : kNotANumber;
   return out;
@@ -81,13 +102,13 @@ std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& f
                           ", " + columnOrEmpty(db, "setup_id", file) +
                           ", scenario, test, family, outcome, seed, metrics_json FROM episodes"
                           " ORDER BY id";
-  return readRows<EpisodeRow>(db, sql, file, [](sqlite3_stmt* s, EpisodeRow& e) {
+  return readRows<EpisodeRow>(db, sql, file, [&file](sqlite3_stmt* s, EpisodeRow& e) {
     e.id = sqlite3_column_int64(s, 0);
     std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.setup_id,
                             &e.scenario,   &e.test,      &e.family, &e.outcome};
     for (int i = 0; i < 8; ++i) *texts[i] = text(s, i + 1);
     e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 9));
-    e.metrics = parseMetrics(text(s, 10));
+    e.metrics = parseMetrics(text(s, 10), file, e.id);
   });
 }
 

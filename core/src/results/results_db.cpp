@@ -2,9 +2,13 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "mrpb/error.hpp"
 #include "mrpb/metric_fields.hpp"
@@ -125,6 +129,46 @@ nlohmann::json metricsJson(const Metrics& m) {
   return j;
 }
 
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The file's tables; throws mrpb::Error for a file that is not an SQLite database at all.
+std::vector<std::string> tableNames(sqlite3* db, const std::filesystem::path& file) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name",
+                         -1, &s, nullptr) != SQLITE_OK) {
+    const std::string why = sqlite3_errmsg(db);
+    sqlite3_finalize(s);
+    throw Error(file.string() + ": not an mrpb results database (" + why + ")");
+  }
+  std::vector<std::string> names;
+  int rc = 0;
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+    const auto* name = sqlite3_column_text(s, 0);
+    names.emplace_back(name != nullptr ? reinterpret_cast<const char*>(name) : "");
+  }
+  const std::string why = sqlite3_errmsg(db);
+  sqlite3_finalize(s);
+  if (rc != SQLITE_DONE)
+    throw Error(file.string() + ": not an mrpb results database (" + why + ")");
+  return names;
+}
+
+// An SQL identifier in double quotes, inner quotes doubled: column names are data too.
+std::string quoted(const std::string& name) {
+  std::string out = "\"";
+  for (char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// "p.a, p.b": the quoted columns, each after `prefix`.
+std::string joined(const std::vector<std::string>& columns, const std::string& prefix) {
+  std::string out;
+  for (const std::string& c : columns) out += (out.empty() ? "" : ", ") + prefix + c;
+  return out;
+}
+
 }  // namespace
 
 std::string EpisodeKey::text() const {
@@ -145,6 +189,7 @@ std::string configId(const std::map<std::string, std::string>& params) {
 }
 
 ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {
+  if (file.empty()) throw Error("results database: expected a file name, found ''");
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
     std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
@@ -152,27 +197,52 @@ ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {
     throw Error(file.string() + ": cannot open results database: " + why);
   }
   sqlite3_busy_timeout(db_, 10000);
-  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
-  checkSchemaVersion();
-  exec(kSchema);
-  exec(("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', '" +
-        std::to_string(kSchemaVersion) + "')")
-           .c_str());
-  writeMetricInfo();
+  try {
+    // Nothing is written before the file is known to be empty or ours, and writable: a foreign
+    // file stays untouched, and a read-only one fails before any episode runs.
+    if (sqlite3_db_readonly(db_, "main") == 1)
+      throw Error(file.string() + ": the results database is read-only (no write permission)");
+    checkSchemaVersion();
+    exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+    requireWritable();
+    exec(kSchema);
+    exec(("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', '" +
+          std::to_string(kSchemaVersion) + "')")
+             .c_str());
+    writeMetricInfo();
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
 }
 
-// A file of another schema holds numbers of other definitions: refuse it, naming both.
-void ResultsDb::checkSchemaVersion() {
-  Statement tables(db_, "SELECT name FROM sqlite_master WHERE type = 'table'", file_);
-  bool has_episodes = false, has_meta = false;
-  while (sqlite3_step(tables.get()) == SQLITE_ROW) {
-    const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(tables.get(), 0));
-    has_episodes = has_episodes || name == "episodes";
-    has_meta = has_meta || name == "meta";
+// A transaction that takes the write lock: fails now, not after the first episode, when the
+// file or its folder (WAL needs its -wal and -shm files beside it) cannot be written.
+void ResultsDb::requireWritable() {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, "BEGIN IMMEDIATE; COMMIT;", nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string why = err != nullptr ? err : "unknown error";
+    sqlite3_free(err);
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw Error(file_.string() + ": cannot write the results database (" + why +
+                "); check the permissions of the file and its folder");
   }
-  if (!has_episodes) return;
+}
+
+// A file of another schema holds numbers of other definitions, and a file of other tables is
+// not ours to change: refuse both, naming what was found.
+void ResultsDb::checkSchemaVersion() {
+  const std::vector<std::string> tables = tableNames(db_, file_);
+  if (tables.empty()) return;  // a new file
+  const bool has_episodes = contains(tables, "episodes");
+  if (!has_episodes) {
+    std::string list;
+    for (const std::string& t : tables) list += (list.empty() ? "" : ", ") + t;
+    throw Error(file_.string() + ": not an mrpb results database (it holds the tables " + list +
+                "): use a new --db file");
+  }
   int version = 1;
-  if (has_meta) {
+  if (contains(tables, "meta")) {
     Statement v(db_, "SELECT value FROM meta WHERE key = 'schema_version'", file_);
     if (sqlite3_step(v.get()) == SQLITE_ROW) version = sqlite3_column_int(v.get(), 0);
   }
@@ -315,7 +385,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
 
 int ResultsDb::mergeFrom(const std::filesystem::path& other) {
   if (!std::filesystem::exists(other)) throw Error(other.string() + ": no such results database");
-  ResultsDb(other).episodeCount();  // refuses a file of another schema, naming it
+  checkMergeSource(other);
   const int before = episodeCount();
   {
     // Bound, never pasted: a file name is data.
@@ -332,16 +402,13 @@ int ResultsDb::mergeFrom(const std::filesystem::path& other) {
     exec(
         "CREATE TEMP TABLE new_keys AS SELECT key FROM other.episodes"
         " WHERE key NOT IN (SELECT key FROM main.episodes)");
-    const std::string episode_columns = columnsOf("episodes", "id");
+    const std::string episode_columns = joined(columnsOf("episodes", "id"), "");
     exec(("INSERT INTO episodes (" + episode_columns + ") SELECT " + episode_columns +
           " FROM other.episodes WHERE key IN (SELECT key FROM new_keys)")
              .c_str());
-    const std::string call_columns = columnsOf("calls", "episode_id");
-    std::string from_other;
-    for (std::size_t a = 0, b; a < call_columns.size(); a = b + 2) {
-      b = std::min(call_columns.find(", ", a), call_columns.size());
-      from_other += (from_other.empty() ? "oc." : ", oc.") + call_columns.substr(a, b - a);
-    }
+    const std::vector<std::string> calls = columnsOf("calls", "episode_id");
+    const std::string call_columns = joined(calls, "");
+    const std::string from_other = joined(calls, "oc.");
     exec(("INSERT INTO calls (episode_id, " + call_columns + ") SELECT me.id, " + from_other +
           " FROM other.calls oc JOIN other.episodes oe ON oe.id = oc.episode_id"
           " JOIN main.episodes me ON me.key = oe.key WHERE oe.key IN (SELECT key FROM new_keys)")
@@ -357,14 +424,33 @@ int ResultsDb::mergeFrom(const std::filesystem::path& other) {
   return episodeCount() - before;
 }
 
-// "a, b, c": the columns of a table of this file's schema, without `skip`.
-std::string ResultsDb::columnsOf(const char* table, const char* skip) {
-  Statement s(db_, (std::string("SELECT name FROM pragma_table_info('") + table + "')").c_str(),
-              file_);
-  std::string out;
+// The file to merge from is only read: opened read-only, it must be an mrpb results database of
+// this schema (a foreign or older file is refused, and left as it was).
+void ResultsDb::checkMergeSource(const std::filesystem::path& other) {
+  sqlite3* h = nullptr;
+  const int rc = sqlite3_open_v2(other.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
+  std::unique_ptr<sqlite3, decltype(&sqlite3_close)> db(h, &sqlite3_close);
+  if (rc != SQLITE_OK)
+    throw Error(other.string() + ": cannot open results database: " + sqlite3_errmsg(h));
+  const std::vector<std::string> tables = tableNames(h, other);
+  if (!contains(tables, "episodes") || !contains(tables, "calls") || !contains(tables, "meta"))
+    throw Error(other.string() + ": not an mrpb results database (no episodes, calls and meta)");
+  Statement v(h, "SELECT value FROM meta WHERE key = 'schema_version'", other);
+  const int version = sqlite3_step(v.get()) == SQLITE_ROW ? sqlite3_column_int(v.get(), 0) : 1;
+  if (version != kSchemaVersion)
+    throw Error(other.string() + ": results database of schema " + std::to_string(version) +
+                ", this mrpb writes schema " + std::to_string(kSchemaVersion) +
+                " (metric definitions changed; docs/results-database.md)");
+}
+
+// The columns of a table of this file's schema, without `skip`, each quoted.
+std::vector<std::string> ResultsDb::columnsOf(const char* table, const char* skip) {
+  Statement s(db_, "SELECT name FROM pragma_table_info(?)", file_);
+  bindText(s.get(), 1, table);
+  std::vector<std::string> out;
   while (sqlite3_step(s.get()) == SQLITE_ROW) {
     const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
-    if (name != skip) out += (out.empty() ? "" : ", ") + name;
+    if (name != skip) out.push_back(quoted(name));
   }
   return out;
 }
