@@ -3,11 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
 #include "mrpb/episode.hpp"
 #include "mrpb/episode_setup.hpp"
+#include "mrpb/error.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/observation_log.hpp"
 #include "mrpb/param_file.hpp"
@@ -287,3 +289,22 @@ TEST_F(ClosedLoop, RecordedObservationsRoundTripThroughAFile) {
 }
 
 }  // namespace
+
+// Box2D asserts (aborting the process) on a non-finite or huge float; an episode definition
+// built by code, not read from a file, is checked before the world is made, and a finite yaw of
+// any size is simply wrapped.
+TEST_F(ClosedLoop, NonFinitePosesAreAnErrorAndHugeYawsAreWrapped) {
+  mrpb::EpisodeDef def = corridor();
+  const mrpb::Pose2 start = def.start;
+  def.start.x = std::nan("");
+  EXPECT_THROW(run(def, "forward_cxx"), mrpb::Error);
+  def.start = start;
+  def.goal.y = 1e300;
+  EXPECT_THROW(run(def, "forward_cxx"), mrpb::Error);
+  def.goal = start;
+  def.goal.x += 0.5;
+  def.start.theta = 1e300;
+  def.goal.theta = -1e300;
+  const mrpb::EpisodeResult r = run(def, "forward_cxx");
+  EXPECT_FALSE(r.log.empty()) << r.detail;
+}

@@ -12,6 +12,7 @@
 #include "mrpb/distance_field.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/global_planner.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/reference_path.hpp"
 #include "mrpb/surface_distance.hpp"
 #include "sensor_noise.hpp"
@@ -128,6 +129,7 @@ class EpisodeRunner {
     w.pedestrians = def.pedestrians;
     w.robot = def.robot;
     w.start = def.start;
+    w.start.theta = normalizeYaw(def.start.theta);  // Box2D's float angle: no 1e300
     w.time_step = def.sim_step;
     return w;
   }
@@ -344,7 +346,7 @@ class EpisodeRunner {
     obs.time = t;
     obs.pose = toC(pose);
     obs.velocity = {vel.v, 0.0, vel.omega};
-    obs.goal = toC(def_.goal);
+    obs.goal = toC({def_.goal.x, def_.goal.y, normalizeYaw(def_.goal.theta)});
     obs.local_costmap = viewOf(local_.grid());
     obs.scan = viewOf(scan_);
     obs.global_path = {sizeof(mrpb_path_view), static_cast<uint32_t>(pruned_c_.size()),
@@ -518,6 +520,9 @@ mrpb_robot toPluginRobot(const EpisodeDef& def) {
 
 EpisodeResult runEpisode(const EpisodeDef& def, PlannerInstance& planner,
                          const EpisodeHooks& hooks) {
+  // Before Box2D sees them: it asserts (aborts the process) on a non-finite or huge float.
+  limits::checkedPose(def.start, "episode: start");
+  limits::checkedPose(def.goal, "episode: goal");
   return EpisodeRunner(def, planner, hooks).run();
 }
 
