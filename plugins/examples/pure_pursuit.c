@@ -61,10 +61,11 @@ static double* param_slot(pp_params* p, const char* key) {
 
 static double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
+/* Into [-pi, pi] without a loop: remainder() is exact for any magnitude, where subtracting
+ * 2 pi until done never ends for 1e300 (the step is below its precision). */
 static double wrap(double a) {
-  while (a > M_PI) a -= 2.0 * M_PI;
-  while (a < -M_PI) a += 2.0 * M_PI;
-  return a;
+  if (!isfinite(a)) return 0.0;
+  return remainder(a, 2.0 * M_PI);
 }
 
 static mrpb_planner* pp_create(const mrpb_planner_descriptor* self, const mrpb_robot* robot,
@@ -129,10 +130,15 @@ static mrpb_status pp_set_global_path(mrpb_planner* p, const mrpb_path_view* pat
 
 /* Whether a disc of the robot's radius centred at (x, y) touches a lethal or unknown cell. */
 static int disc_blocked(const mrpb_costmap_view* map, double x, double y, double radius) {
-  int r = (int)ceil(radius / map->resolution);
-  int cx = (int)floor((x - map->origin_x) / map->resolution);
-  int cy = (int)floor((y - map->origin_y) / map->resolution);
-  int dx, dy;
+  /* In doubles first: a point far off the map, or a huge radius, must not overflow an int. */
+  double fr = ceil(radius / map->resolution);
+  double fx = floor((x - map->origin_x) / map->resolution);
+  double fy = floor((y - map->origin_y) / map->resolution);
+  int r, cx, cy, dx, dy;
+  if (!(fr >= 0.0 && fr < 1000.0) || !(fx > -1e6 && fx < 1e6) || !(fy > -1e6 && fy < 1e6)) return 0;
+  r = (int)fr;
+  cx = (int)fx;
+  cy = (int)fy;
   for (dy = -r; dy <= r; ++dy) {
     for (dx = -r; dx <= r; ++dx) {
       int mx = cx + dx, my = cy + dy;
@@ -150,6 +156,8 @@ static int disc_blocked(const mrpb_costmap_view* map, double x, double y, double
 static double free_arc_length(const mrpb_costmap_view* map, mrpb_pose2 pose, double k,
                               double radius, double horizon) {
   double step = map->resolution, s;
+  /* A bounded walk: no cells, or more than 10^5 steps to the horizon, means nothing to check. */
+  if (map->data == NULL || !(step > 0.0) || !(horizon / step < 1e5)) return horizon;
   for (s = step; s <= horizon; s += step) {
     double th = pose.theta + k * s, x, y;
     if (fabs(k) < 1e-9) {

@@ -1,3 +1,3 @@
-mrpb_add_test(mrpb_plugin_tests SOURCES plugin_loader_test.cpp)
+mrpb_add_test(mrpb_plugin_tests SOURCES plugin_loader_test.cpp pure_pursuit_inputs_test.cpp LIBS ${CMAKE_DL_LIBS})
 add_dependencies(mrpb_plugin_tests mrpb_pure_pursuit_c test_no_entry test_abi_v2 test_small_struct
   test_duplicate_id test_crash test_hang test_nan test_two_planners)
