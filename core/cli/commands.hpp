@@ -8,6 +8,9 @@
 
 namespace mrpb::cli {
 
+// The exit status of bad arguments or bad input (an mrpb::Error), for every subcommand.
+inline constexpr int kBadInputStatus = 2;
+
 void addPluginsCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addRecordCommand(CLI::App& app);

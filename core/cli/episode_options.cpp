@@ -1,7 +1,9 @@
 #include "episode_options.hpp"
 
+#include "checked_values.hpp"
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/param_file.hpp"
 #include "mrpb/scenario.hpp"
@@ -10,7 +12,14 @@ namespace mrpb::cli {
 
 namespace {
 
-Pose2 poseOf(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+// A pose of the command line on the truth map: finite, inside the map, yaw in (-pi, pi].
+Pose2 poseOn(const OccupancyGrid& map, const std::vector<double>& v, const std::string& option) {
+  const Pose2 p = limits::checkedPose({v[0], v[1], v[2]}, option);
+  if (!limits::insideGrid(map.info, p.x, p.y))
+    throw Error(option + ": (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                ") is outside the map");
+  return p;
+}
 
 void fromScenario(const EpisodeOptions& o, const EpisodeSetup& setup, PreparedEpisode& e) {
   const auto files = resolveScenarios(o.scenario, builtinScenarioDir());
@@ -29,8 +38,8 @@ void fromMap(const EpisodeOptions& o, const EpisodeSetup& setup, PreparedEpisode
     throw Error("give --scenario NAME [--test N], or --map M.yaml --start=x,y,yaw --goal=x,y,yaw");
   e.def.truth = loadMap(o.map);
   e.def.prior = o.prior.empty() ? e.def.truth : loadMap(o.prior);
-  e.def.start = poseOf(o.start);
-  e.def.goal = poseOf(o.goal);
+  e.def.start = poseOn(e.def.truth, o.start, "--start");
+  e.def.goal = poseOn(e.def.truth, o.goal, "--goal");
   applySetup(setup, e.def);
   e.info.map = o.map;
 }
@@ -53,9 +62,10 @@ void addEpisodeOptions(CLI::App& cmd, EpisodeOptions& o) {
   cmd.add_option("--param", o.params, "Planner parameter key=value (repeatable)");
   cmd.add_option("--params", o.params_file, "YAML file of planner parameters")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--seed", o.seed, "Episode seed")->capture_default_str();
+  cmd.add_option("--seed", o.seed, "Episode seed")->check(seedValue())->capture_default_str();
   cmd.add_option("--time-limit", o.time_limit,
-                 "Simulated time limit in s (default: from the shortest path)");
+                 "Simulated time limit in s (default: from the shortest path)")
+      ->check(positiveSeconds());
   addSetupOptions(cmd, o.setup);
 }
 

@@ -55,22 +55,17 @@ void addGenerateCommand(CLI::App& app) {
                   "Robot radius the tests are made for (m)")
       ->capture_default_str();
   cmd->callback([opt] {
-    try {
-      for (const std::string& u : opt->unknown) opt->def.unknown.push_back(parseRect(u));
-      GeneratedScenario g = generateScenario(opt->kind, opt->def);
-      const std::filesystem::path out(opt->out);
-      const std::filesystem::path map =
-          opt->map.empty() ? out.parent_path() / "maps" / (g.scenario.name + ".yaml")
-                           : std::filesystem::path(opt->map);
-      writeGeneratedScenario(g, out, map);
-      std::printf("%s: %s, %zu tests, %zu people, map %s (%dx%d cells)\n", out.string().c_str(),
-                  std::string(toString(g.scenario.family)).c_str(), g.scenario.tests.size(),
-                  g.scenario.pedestrians.size(), map.string().c_str(), g.map.info.width,
-                  g.map.info.height);
-    } catch (const Error& e) {
-      std::cerr << "mrpb generate: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
+    for (const std::string& u : opt->unknown) opt->def.unknown.push_back(parseRect(u));
+    GeneratedScenario g = generateScenario(opt->kind, opt->def);
+    const std::filesystem::path out(opt->out);
+    const std::filesystem::path map = opt->map.empty()
+                                          ? out.parent_path() / "maps" / (g.scenario.name + ".yaml")
+                                          : std::filesystem::path(opt->map);
+    writeGeneratedScenario(g, out, map);
+    std::printf("%s: %s, %zu tests, %zu people, map %s (%dx%d cells)\n", out.string().c_str(),
+                std::string(toString(g.scenario.family)).c_str(), g.scenario.tests.size(),
+                g.scenario.pedestrians.size(), map.string().c_str(), g.map.info.width,
+                g.map.info.height);
   });
 }
 

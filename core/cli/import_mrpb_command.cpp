@@ -29,14 +29,9 @@ void addImportMrpbCommand(CLI::App& app) {
   cmd->add_flag("--world-geometry", opt->def.world_geometry,
                 "Add the worlds' boxes and cylinders to the 5 cm truth maps");
   cmd->callback([opt] {
-    try {
-      const MrpbImportResult r = importMrpb(opt->dir, opt->out, opt->def);
-      for (const std::string& line : r.log) std::cout << line << "\n";
-      std::cout << "wrote " << r.scenario_files.size() << " scenario files to " << opt->out << "\n";
-    } catch (const Error& e) {
-      std::cerr << "mrpb import-mrpb: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
+    const MrpbImportResult r = importMrpb(opt->dir, opt->out, opt->def);
+    for (const std::string& line : r.log) std::cout << line << "\n";
+    std::cout << "wrote " << r.scenario_files.size() << " scenario files to " << opt->out << "\n";
   });
 }
 

@@ -1,12 +1,13 @@
 // mrpb: the command line. Thin: parses arguments, calls the core, prints.
 //
 // Exit status: 0 when the command did its job (for `mrpb run`, whatever the episode's outcome),
-// 2 for bad arguments or bad input (one error line and the usage on stderr), 1 for an
-// unexpected failure; a subcommand may return its own non-zero status.
+// 2 for bad arguments or bad input, including files or folders that cannot be read or written
+// (one error line and the usage on stderr), 1 for an unexpected failure ("internal error").
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@
 
 namespace {
 
-constexpr int kBadInput = 2;
+constexpr int kBadInput = mrpb::cli::kBadInputStatus;
 
 // The innermost subcommand named on the command line (the app itself when none was).
 const CLI::App& activeCommand(const CLI::App& app) {
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
     return reportError(app, e.what());
   } catch (const mrpb::Error& e) {
     return reportError(app, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder or file the user named cannot be made or written (read-only, not a folder, ...).
+    return reportError(app, "cannot use '" + e.path1().string() + "': " + e.code().message());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", commandPath(activeCommand(app)).c_str(),
                  e.what());

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
 #include "mrpb/scenario.hpp"
 
@@ -31,17 +32,21 @@ std::set<std::string> scenarioFiles(const std::string& db_file) {
   }
   std::set<std::string> files;
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT DISTINCT scenario_file FROM episodes", -1, &s, nullptr) !=
-      SQLITE_OK) {
-    std::string why = sqlite3_errmsg(db);
-    sqlite3_close(db);
-    throw Error(db_file + ": not an mrpb results database (" + why + ")");
+  int rc = sqlite3_prepare_v2(db, "SELECT DISTINCT scenario_file FROM episodes", -1, &s, nullptr);
+  while (rc == SQLITE_OK && (rc = sqlite3_step(s)) == SQLITE_ROW) {
+    const auto* file = sqlite3_column_text(s, 0);
+    if (file != nullptr) files.emplace(reinterpret_cast<const char*>(file));
+    rc = SQLITE_OK;
   }
-  while (sqlite3_step(s) == SQLITE_ROW)
-    files.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+  const int code = sqlite3_errcode(db) & 0xff;
+  const std::string why = sqlite3_errmsg(db);
   sqlite3_finalize(s);
   sqlite3_close(db);
-  return files;
+  if (rc == SQLITE_DONE) return files;
+  // Only a readable file without our tables is someone else's; anything else cannot be read.
+  if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
+    throw Error(db_file + ": not an mrpb results database (" + why + ")");
+  throw Error(db_file + ": cannot read the results database (" + why + ")");
 }
 
 // Each scenario's truth as <name>.pgm/.yaml plus <name>.json (resolution, origin) for plotting.
@@ -50,6 +55,8 @@ void exportMaps(const std::set<std::string>& files, const std::filesystem::path&
   for (const auto& f : files) {
     if (f.empty() || !std::filesystem::exists(f)) continue;
     const Scenario s = loadScenario(f);
+    // loadScenario accepts plain names only; checked again here, where the name becomes a path.
+    limits::requirePlainName(s.name, f + ": scenario name");
     saveMap(s.truth, dir / (s.name + ".yaml"), SaveMapDef{65, 25, s.name + ".pgm"});
     std::ofstream meta(dir / (s.name + ".json"));
     meta << "{\"resolution\": " << s.truth.info.resolution

@@ -2,10 +2,17 @@
 
 #include <sstream>
 
+#include "checked_values.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/scenario.hpp"
 
 namespace mrpb::cli {
+
+namespace {
+
+constexpr int kMaxJobs = 256;  // worker processes; far more than cores is only memory
+
+}  // namespace
 
 void addRunnerOptions(CLI::App& cmd, RunnerOptions& o) {
   cmd.add_option("--scenarios", o.scenarios, "Comma list of builtin | NAME | FILE | DIR")
@@ -14,16 +21,18 @@ void addRunnerOptions(CLI::App& cmd, RunnerOptions& o) {
       ->check(CLI::ExistingFile);
   cmd.add_option("--seeds", o.seeds, "Comma-separated episode seeds")
       ->delimiter(',')
+      ->check(seedValue())
       ->capture_default_str();
   cmd.add_option("--db", o.db, "Results database (SQLite)")->capture_default_str();
   cmd.add_option("--name", o.name, "Suite name stored with each episode")->capture_default_str();
   cmd.add_option("--jobs,-j", o.jobs, "Episodes run in parallel")
-      ->check(CLI::PositiveNumber)
+      ->check(countIn(1, kMaxJobs))
       ->capture_default_str();
   cmd.add_option("--shard", o.shard, "Run only the K-th of N deterministic shards (K/N)")
       ->capture_default_str();
   cmd.add_option("--wall-limit", o.wall_limit,
                  "Wall-clock seconds per episode before it counts as a hang")
+      ->check(positiveSeconds())
       ->capture_default_str();
   addSetupOptions(cmd, o.setup);
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
@@ -38,6 +47,7 @@ void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def) {
     throw Error("--scenarios '" + o.scenarios + "': no scenario files found");
   def.seeds = o.seeds;
   def.plugin_files.assign(o.plugin_files.begin(), o.plugin_files.end());
+  if (o.db.empty()) throw Error("--db '': expected the results database's file name");
   def.db = o.db;
   def.jobs = o.jobs;
   std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);

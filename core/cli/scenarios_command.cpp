@@ -43,12 +43,7 @@ void addScenariosCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--brief", *brief, "One line per scenario, without its tests");
   cmd->callback([spec, brief] {
-    try {
-      for (const auto& file : resolveList(*spec)) printScenario(loadScenario(file), !*brief);
-    } catch (const Error& e) {
-      std::cerr << "mrpb scenarios: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
+    for (const auto& file : resolveList(*spec)) printScenario(loadScenario(file), !*brief);
   });
 }
 

@@ -15,6 +15,9 @@ namespace {
 constexpr NoiseDef kDefaultNoise{
     .laser_range = 0.01, .pose_xy = 0.02, .pose_yaw = 0.01, .velocity = 0.02, .omega = 0.02};
 
+// Far beyond any sensor; larger sigmas only throw the believed pose off the map.
+constexpr double kMaxSigma = 10.0;
+
 }  // namespace
 
 void addSetupOptions(CLI::App& cmd, SetupOptions& o) {
@@ -51,9 +54,10 @@ NoiseDef parseNoise(const std::string& text) {
                     : key == "v"     ? &n.velocity
                     : key == "omega" ? &n.omega
                                      : nullptr;
-    if (field == nullptr || !(value >= 0.0) || !std::isfinite(value))
+    if (field == nullptr || !(value >= 0.0 && value <= kMaxSigma))
       throw Error("--noise '" + text + "': '" + item +
-                  "': expected default, or laser=, pose=, yaw=, v=, omega= with a sigma >= 0");
+                  "': expected default, or laser=, pose=, yaw=, v=, omega= with a sigma in "
+                  "[0, 10]");
     *field = value;
   }
   return n;

@@ -92,6 +92,7 @@ void addMergeCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->callback([into, from] {
+    if (into->empty()) throw Error("--into '': expected the results database's file name");
     ResultsDb db(*into);
     for (const auto& f : *from) {
       int n = db.mergeFrom(f);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "checked_values.hpp"
 #include "commands.hpp"
 #include "mrpb/episode.hpp"
 #include "mrpb/error.hpp"
@@ -19,6 +20,8 @@
 namespace mrpb::cli {
 
 namespace {
+
+constexpr int kMaxDraws = 100000;  // configurations of --random and --lhs
 
 struct SweepOptions {
   std::string planner;
@@ -72,10 +75,11 @@ void addSweepCommand(CLI::App& app) {
   cmd->add_option("--range", o->design.ranges,
                   "key=lo:hi:step (an axis), or for --random/--lhs key=lo:hi or key (repeatable)");
   cmd->add_option("--random", o->design.random, "Draw N configurations uniformly")
-      ->check(CLI::PositiveNumber);
+      ->check(countIn(1, kMaxDraws));
   cmd->add_option("--lhs", o->design.lhs, "Draw N configurations as a Latin hypercube")
-      ->check(CLI::PositiveNumber);
+      ->check(countIn(1, kMaxDraws));
   cmd->add_option("--seed", o->design.seed, "Seed of the random and LHS draws")
+      ->check(seedValue())
       ->capture_default_str();
   cmd->add_option("--param", o->params, "key=value set in every configuration (repeatable)");
   cmd->add_option("--params", o->params_file, "YAML file of parameters set in every configuration")
