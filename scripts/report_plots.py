@@ -11,8 +11,12 @@ def calls_of(con, episode_id):
 
 def read_map(maps, scenario):
     from pgm import read_pgm  # needs numpy, as the plots do
+    from report_tables import PLAIN_NAME
+    # mrpb report exports maps of plain-named scenarios only; any other name has none.
+    if not maps or not PLAIN_NAME.fullmatch(str(scenario)):
+        return None
     meta_file = os.path.join(maps, scenario + ".json")
-    if not maps or not os.path.exists(meta_file):
+    if not os.path.exists(meta_file):
         return None
     meta = json.load(open(meta_file))
     img = read_pgm(os.path.join(maps, scenario + ".pgm"))
@@ -97,7 +101,7 @@ def compute_times(plt, path, episodes, labels, rows_of, colors):
 
 def write(out, con, episodes, labels, metrics, maps):
     """plots/*.png; returns the report's Figures, or none without matplotlib."""
-    from report_tables import Figure
+    from report_tables import Figure, safe_name
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -117,7 +121,7 @@ def write(out, con, episodes, labels, metrics, maps):
     for e in episodes:
         tests.setdefault((e["scenario"], e["test"]), []).append(e)
     for (scenario, test), eps in tests.items():
-        base = f"{scenario}__{test}".replace("/", "_").replace(" ", "_")
+        base = safe_name(f"{scenario}__{test}".replace(" ", "_"))
         trajectories(plt, os.path.join(pdir, base + "_trajectories.png"), scenario, test, eps, rows_of, colors, maps)
         velocities(plt, os.path.join(pdir, base + "_velocities.png"), scenario, test, eps, rows_of, colors)
         figures.append(Figure(f"{scenario} / {test}", [base + "_trajectories.png", base + "_velocities.png"]))

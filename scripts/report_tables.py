@@ -2,9 +2,24 @@
 
 A cell is text; "**x**" marks a bold cell in every format (the best value of a row).
 """
+import hashlib
 import html
 import math
 import os
+import re
+
+PLAIN_NAME = re.compile(r"[A-Za-z0-9_@][A-Za-z0-9_.@-]{0,99}")
+
+
+def safe_name(text):
+    """`text` as one file name: itself when it is plain (letters, digits, _ . @ -, not starting
+    with . or -), else its plain characters plus a hash of the whole, so that names from a results
+    database ("../../x", "/etc/x") never leave the report folder and never collide."""
+    text = str(text)
+    if PLAIN_NAME.fullmatch(text):
+        return text
+    plain = re.sub(r"[^A-Za-z0-9_.@-]", "_", text).lstrip(".-")[:48]
+    return f"{plain}-{hashlib.sha1(text.encode('utf-8', 'surrogatepass')).hexdigest()[:10]}"
 
 
 class Table:
@@ -109,9 +124,10 @@ def write_table_files(out, parts):
     for p in parts:
         for item in p.items:
             for t in tables_of(item):
-                with open(os.path.join(out, "tables", t.name + ".md"), "w") as f:
+                name = safe_name(t.name)
+                with open(os.path.join(out, "tables", name + ".md"), "w") as f:
                     f.write(markdown_table(t))
-                with open(os.path.join(out, "tables", t.name + ".tex"), "w") as f:
+                with open(os.path.join(out, "tables", name + ".tex"), "w") as f:
                     f.write(latex_table(t))
 
 

@@ -25,7 +25,7 @@ import re
 import sys
 
 from report import load, write_csv
-from report_tables import Figure, Part, Table, fmt, markdown, write_table_files
+from report_tables import Figure, Part, Table, fmt, markdown, safe_name, write_table_files
 
 DEFAULT_OBJECTIVES = ["success", "T", "p_o", "C"]
 
@@ -103,7 +103,7 @@ def best_per_objective(configs, objectives, directions):
 def params_file(out, planner, c):
     """A JSON document is YAML: loadParamFile reads {planner, params} as `mrpb sweep` exports it."""
     os.makedirs(os.path.join(out, "params"), exist_ok=True)
-    name = f"{planner}@{c['id']}.yaml"
+    name = safe_name(f"{planner}@{c['id']}") + ".yaml"
     with open(os.path.join(out, "params", name), "w") as f:
         json.dump({"planner": planner, "params": dict(sorted(c["params"].items()))}, f, indent=2)
         f.write("\n")
@@ -150,7 +150,7 @@ def sensitivity_plots(plt, out, planner, configs, keys, metrics, units):
             if not numeric:
                 ax.set_xticks(range(len(levels)), levels, rotation=30, fontsize=7)
         axes[0][0].legend(fontsize=7)
-        name = f"sweep_{planner}_{re.sub(r'[^A-Za-z0-9_.-]', '_', key)}.png"
+        name = safe_name(f"sweep_{planner}_{re.sub(r'[^A-Za-z0-9_.-]', '_', key)}") + ".png"
         save_figure(plt, fig, out, name, f"{planner}: sensitivity to {key}", 10)
         names.append(name)
     return names
@@ -173,7 +173,7 @@ def front_plot(plt, out, planner, configs, front, objectives, units):
     for ax in list(axes.flat)[len(pairs):]:
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
-    name = f"sweep_{planner}_front.png"
+    name = safe_name(f"sweep_{planner}_front") + ".png"
     save_figure(plt, fig, out, name, f"{planner}: Pareto front over {', '.join(objectives)}", 10)
     return name
 
@@ -191,8 +191,8 @@ def sweep_tables(out, planner, configs, keys, metrics, objectives, front, direct
     best_header = ["objective", "best", "value"] + keys + ["params file"]
     best_body = [[o, c["id"], fmt(c.get(o))] + [str(c["params"].get(k)) for k in keys] + [files[c["id"]]]
                  for o, c in best.items()]
-    write_csv(os.path.join(out, "csv", f"sweep_{planner}.csv"), header, body)
-    name = f"sweep_{planner}"
+    name = safe_name(f"sweep_{planner}")
+    write_csv(os.path.join(out, "csv", name + ".csv"), header, body)
     sections = [Table(name + "_configs", f"Sweep of {planner}: {len(configs)} configurations "
                                          "(means over successful episodes)", header, body),
                 Table(name + "_front", f"Sweep of {planner}: Pareto front over {', '.join(objectives)}", header,

@@ -153,6 +153,33 @@ TEST_F(HostileInputs, TraversalNames) {
     EXPECT_THAT(f.path().filename().string(), Not(StartsWith("X."))) << f.path();
 }
 
+// Names in a results database come from whoever wrote it: the report scripts put them into file
+// names only through safe_name, so nothing lands outside --out.
+TEST_F(HostileInputs, TraversalNamesFromADatabaseStayInTheReport) {
+  {
+    mrpb::ResultsDb db(dir / "r.db");
+    for (const char* config : {"c1", "c2"}) {  // two configurations: a sweep, with its files
+      mrpb::EpisodeRecord r;
+      r.key = {"../../../P", config, "s", "/tmp/../../S", "../t", 1};
+      r.params = {{"k", config}};
+      r.result.outcome = mrpb::Outcome::kSuccess;
+      r.result.log = {{0, 1, 1, 0, 0.5, 0, 1, 0.01}, {0.2, 1.1, 1, 0, 0.5, 0, 1, 0.01}};
+      r.result.call_status = {0, 0};
+      db.insert(r, mrpb::currentMachine());
+    }
+  }
+  std::filesystem::create_directories(dir / "a/b/c");
+  const ProcessResult r = mrpb({"report", "r.db", "--out", "a/b/c/report"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = std::filesystem::canonical(dir / "a/b/c/report").string();
+  for (const auto& f : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string path = std::filesystem::canonical(f.path()).string();
+    if (f.is_regular_file() && path.find("/a/") != std::string::npos)
+      EXPECT_THAT(path, StartsWith(report + "/")) << path;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/S__t_trajectories.png"));
+}
+
 TEST_F(HostileInputs, BadFlags) {
   const std::vector<std::string> suite = {"suite",       "--planners",      "pure_pursuit_c",
                                           "--scenarios", corridor.string(), "--quiet"};
