@@ -228,7 +228,8 @@ std::vector<Experiment> experiments(const std::vector<Episode>& episodes) {
     x.planners[labels.at(e.planner_id + "/" + e.config_id)].push_back(&e);
   }
   std::vector<Experiment> out;
-  for (auto& [name, x] : by_scenario) {
+  for (auto& entry : by_scenario) {
+    Experiment& x = entry.second;  // not a structured binding: clang 14 cannot capture one
     std::sort(x.tests.begin(), x.tests.end(), naturalLess);
     for (auto& [label, runs] : x.planners)
       std::sort(runs.begin(), runs.end(), [&x](const Episode* a, const Episode* b) {
