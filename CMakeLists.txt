@@ -15,6 +15,7 @@ endif()
 option(MRPB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRPB_BUILD_BENCHMARKS "Build the Google Benchmark fixtures" ON)
 option(MRPB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(MRPB_FUZZ "Build only mrpb_core and the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -22,6 +23,15 @@ include(MrpbWarnings)
 
 if(MRPB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MRPB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MRPB_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang")
+  endif()
+  # Coverage for libFuzzer everywhere; undefined behaviour stops the run like a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -39,6 +49,10 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+if(MRPB_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(plugins)
 include(MrpbPackage)
 

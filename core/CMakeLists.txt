@@ -31,6 +31,8 @@ foreach(concern common map sim nav metrics plugin episode scenario results analy
   add_subdirectory(src/${concern})
 endforeach()
 
-add_subdirectory(cli)
+if(NOT MRPB_FUZZ)
+  add_subdirectory(cli)
+endif()
 
 install(DIRECTORY include/mrpb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine (packages), builds, and runs every test with CTest.
-#   --sanitize   the same tests on an AddressSanitizer + UBSan build (./build-asan)
+# Sets up a fresh Debian 12 machine (packages), builds, runs every test with CTest, then runs
+# each libFuzzer target for 20 s (scripts/fuzz.sh, its own build in ./build-fuzz).
+#   --sanitize   the same tests on an AddressSanitizer + UBSan build (./build-asan), no fuzzing
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,3 +13,6 @@ if [[ "${1:-}" == "--sanitize" ]]; then
 fi
 bash scripts/build.sh "$@"
 ctest --test-dir "$dir" --output-on-failure --parallel "$(nproc)" --timeout 900
+if [[ "$dir" == build ]]; then
+  bash scripts/fuzz.sh 20
+fi

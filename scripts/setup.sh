@@ -15,6 +15,7 @@ packages=(
   ompl-demos time  # OMPL's ompl_benchmark_statistics (tests of export-ompl); /usr/bin/time -v
   libbenchmark-tools python3-scipy  # compare.py for Google Benchmark JSON
   chromium  # headless, for the test that loads the report's index.html
+  clang libfuzzer-14-dev  # scripts/fuzz.sh: libFuzzer targets of tests/fuzz
 )
 
 missing=()
