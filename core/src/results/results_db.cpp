@@ -290,7 +290,8 @@ std::set<std::string> ResultsDb::doneKeys() {
   std::set<std::string> keys;
   Statement s(db_, "SELECT key FROM episodes", file_);
   while (sqlite3_step(s.get()) == SQLITE_ROW)
-    keys.emplace(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)));
+    if (const auto* key = sqlite3_column_text(s.get(), 0))  // NULL only in a damaged file
+      keys.emplace(reinterpret_cast<const char*>(key));
   return keys;
 }
 
@@ -449,7 +450,8 @@ std::vector<std::string> ResultsDb::columnsOf(const char* table, const char* ski
   bindText(s.get(), 1, table);
   std::vector<std::string> out;
   while (sqlite3_step(s.get()) == SQLITE_ROW) {
-    const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
+    const auto* text = sqlite3_column_text(s.get(), 0);
+    const std::string name = text != nullptr ? reinterpret_cast<const char*>(text) : "";
     if (name != skip) out.push_back(quoted(name));
   }
   return out;

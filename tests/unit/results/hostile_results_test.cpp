@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "as_other_user.hpp"
@@ -224,6 +225,23 @@ TEST(HostileResultsDb, DamagedMetricsAreACleanError) {
       EXPECT_THAT(e.what(), HasSubstr("metrics_json")) << bad;
     }
   }
+}
+
+// A damaged file may hold NULL where our schema says NOT NULL (found by fuzz_results_db).
+TEST(HostileResultsDb, NullKeysAreSkipped) {
+  const auto dir = mrpb::testing::freshDir("hostile");
+  sqlite3* h = nullptr;
+  sqlite3_open((dir / "r.db").c_str(), &h);
+  sqlite3_exec(h,
+               "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT);"
+               "INSERT INTO meta VALUES ('schema_version', '2');"
+               "CREATE TABLE episodes (id INTEGER PRIMARY KEY, key TEXT, planner_id TEXT,"
+               " scenario TEXT, test TEXT);"
+               "INSERT INTO episodes (key) VALUES (NULL), ('a/b');",
+               nullptr, nullptr, nullptr);
+  sqlite3_close(h);
+  mrpb::ResultsDb db(dir / "r.db");
+  EXPECT_EQ(db.doneKeys(), std::set<std::string>{"a/b"});
 }
 
 // YAML keys may be lists or maps; only text names a parameter or a planner.
