@@ -1,7 +1,9 @@
 #include "mrpb/observation_log.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <system_error>
 
 #include "mrpb/error.hpp"
 
@@ -31,7 +33,10 @@ class Writer {
 
 class Reader {
  public:
-  Reader(std::ifstream& in, const std::filesystem::path& file) : in_(in), file_(file) {}
+  Reader(std::ifstream& in, const std::filesystem::path& file) : in_(in), file_(file) {
+    std::error_code ec;
+    size_ = std::filesystem::file_size(file, ec);
+  }
   template <class T>
   void pod(T& v) {
     if (!in_.read(reinterpret_cast<char*>(&v), sizeof(T))) truncated();
@@ -40,9 +45,12 @@ class Reader {
   void vec(std::vector<T>& v) {
     std::uint32_t n = 0;
     pod(n);
-    if (n > (1u << 28))
+    // A length beyond what is left of the file is a corrupt or hostile file: refused before
+    // anything of that length is allocated.
+    const auto at = static_cast<std::uintmax_t>(in_.tellg());
+    if (n > (1u << 28) || static_cast<std::uintmax_t>(n) * sizeof(T) > size_ - std::min(at, size_))
       throw Error(file_.string() + ": corrupt observation log (array of " + std::to_string(n) +
-                  ")");
+                  " beyond the end of the file)");
     v.resize(n);
     if (!in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
       truncated();
@@ -52,6 +60,7 @@ class Reader {
   [[noreturn]] void truncated() { throw Error(file_.string() + ": truncated observation log"); }
   std::ifstream& in_;
   const std::filesystem::path& file_;
+  std::uintmax_t size_ = 0;
 };
 
 }  // namespace
