@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "checked_values.hpp"
 #include "commands.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/scenario_generators.hpp"
@@ -37,15 +38,20 @@ void addGenerateCommand(CLI::App& app) {
   for (std::string_view k : generatorKinds())
     kinds += (kinds.empty() ? "" : " | ") + std::string(k);
   cmd->add_option("kind", opt->kind, kinds)->required();
-  cmd->add_option("--seed", opt->def.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", opt->def.seed, "Random seed")
+      ->check(seedValue())
+      ->capture_default_str();
   cmd->add_option("--out", opt->out, "Scenario file to write (.yaml)")->required();
   cmd->add_option("--map", opt->map, "Map file to write (default: maps/NAME.yaml beside --out)");
   cmd->add_option("--name", opt->def.name, "Scenario name (default: the kind)");
   cmd->add_option("--resolution", opt->def.resolution, "Map cell size (m)")->capture_default_str();
   cmd->add_option("--width", opt->def.width, "Size along x (m; default: the kind's)");
   cmd->add_option("--height", opt->def.height, "Size along y (m; default: the kind's)");
-  cmd->add_option("--tests", opt->def.tests, "Number of start/goal tests")->capture_default_str();
-  cmd->add_option("--people", opt->def.people, "People walking along the corridors (dynamic)");
+  cmd->add_option("--tests", opt->def.tests, "Number of start/goal tests")
+      ->check(countIn(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--people", opt->def.people, "People walking along the corridors (dynamic)")
+      ->check(countIn(0, 1000));
   cmd->add_option("--unknown", opt->unknown, "x0,y0,x1,y1: unknown in the prior (repeatable)");
   cmd->add_option("--detour", opt->def.min_detour,
                   "With --unknown: each random test's true route is at least this many times its "

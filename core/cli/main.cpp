@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     return reportError(app, e.what());
   } catch (const std::filesystem::filesystem_error& e) {
     // A folder or file the user named cannot be made or written (read-only, not a folder, ...).
+    if (e.path1().empty()) return reportError(app, e.what());
     return reportError(app, "cannot use '" + e.path1().string() + "': " + e.code().message());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", commandPath(activeCommand(app)).c_str(),

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../src/common/atomic_file.hpp"
+#include "checked_values.hpp"
 #include "commands.hpp"
 #include "mrpb/claims.hpp"
 #include "mrpb/error.hpp"
@@ -111,10 +112,11 @@ void addReproduceCommand(CLI::App& app) {
   cmd->add_option("--tebs", o->tebs, "Comma list of the planners the claims are about")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", o->jobs, "Episodes run in parallel")
-      ->check(CLI::PositiveNumber)
+      ->check(countIn(1, 256))
       ->capture_default_str();
   cmd->add_option("--wall-limit", o->wall_limit,
                   "Wall-clock seconds per episode before it counts as a hang")
+      ->check(positiveSeconds())
       ->capture_default_str();
   addSetupOptions(*cmd, o->setup);
   cmd->add_flag("--no-run", o->no_run, "Only judge the claims on what the database holds");

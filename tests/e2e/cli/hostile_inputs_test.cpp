@@ -194,6 +194,11 @@ TEST_F(HostileInputs, BadFlags) {
   for (const char* seeds : {"-1", "18446744073709551616", "1,x"})
     expectCleanError(with({"--seeds", seeds}), "expected a whole number from 0 to 2^63 - 1");
   expectCleanError(with({"--jobs", "0"}), "expected a whole number from 1 to 256");
+  expectCleanError({"reproduce", "--jobs", "0"}, "expected a whole number from 1 to 256");
+  expectCleanError({"reproduce", "--wall-limit", "nan"}, "--wall-limit");
+  expectCleanError({"generate", "maze", "--seed", "-1", "--out", "g.yaml"}, "seed '-1'");
+  expectCleanError({"generate", "maze", "--tests", "0", "--out", "g.yaml"}, "from 1 to 1000");
+  expectCleanError({"generate", "maze", "--width", "1e9", "--out", "g.yaml"}, "beyond the limit");
   write("x.db", "");
   expectCleanError({"merge", "--into", "", "x.db"}, "--into '': expected");
   write("params.yaml", "[speed]: 1\n");

@@ -192,6 +192,10 @@ GeneratedScenario generateScenario(std::string_view kind, const GenerateDef& def
   if (def.tests < 1) throw Error("generate: --tests must be at least 1");
   if (!(def.resolution > 0.0)) throw Error("generate: --resolution must be positive");
   if (!def.name.empty()) limits::requirePlainName(def.name, "generate: --name");
+  // Sizes the layouts are drawn at, checked before any layout is made of them.
+  const double w = def.width > 0.0 ? def.width : 1.0, h = def.height > 0.0 ? def.height : 1.0;
+  limits::checkGridShape(std::ceil(w / def.resolution), std::ceil(h / def.resolution),
+                         def.resolution, 0.0, 0.0, "generate: --width, --height, --resolution");
   for (const Rect& r : def.unknown)
     for (double v : {r.x0, r.y0, r.x1, r.y1}) limits::checkedCoordinate(v, "generate: --unknown");
   Rng rng(def.seed);
