@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "checked_values.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/planner_instance.hpp"
 
@@ -23,6 +24,7 @@ double seconds(const std::string& text, const char* option) {
 void addLimitOptions(CLI::App& cmd, LimitOptions& o) {
   cmd.add_option("--wall-limit", o.wall_limit,
                  "Wall-clock seconds per episode before it counts as a hang")
+      ->check(positiveSeconds())
       ->capture_default_str();
   cmd.add_option("--cpu-limit", o.cpu_limit,
                  "CPU seconds per episode, all threads (default: the wall limit; 0: none)");

@@ -1,6 +1,7 @@
 // `mrpb run`: one episode of one planner, printed as a metrics table and written to a folder.
 // The episode runs in a sandboxed worker (as in a suite) unless --in-process is given, so that a
 // crash or hang of the plugin still leaves its output folder with what happened and when.
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -20,13 +21,20 @@ namespace mrpb::cli {
 
 namespace {
 
+// The planner id comes from a plugin: only its plain characters go into the folder name.
+std::string fileNamePart(std::string text) {
+  for (char& c : text)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  return text.substr(0, 64);
+}
+
 std::filesystem::path defaultOutDir(const std::string& planner) {
   std::string stamp = timestampNow().substr(0, 19);
   for (char& c : stamp)
     if (c == ':') c = '-';
   for (int i = 1;; ++i) {
-    std::filesystem::path dir =
-        std::filesystem::path("runs") / (stamp + "-" + planner + "-" + std::to_string(i));
+    std::filesystem::path dir = std::filesystem::path("runs") /
+                                (stamp + "-" + fileNamePart(planner) + "-" + std::to_string(i));
     if (!std::filesystem::exists(dir)) return dir;
   }
 }
@@ -115,14 +123,15 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "Output folder (default: a new folder under ./runs)");
   cmd->callback([o, limits, out, in_process] {
     auto e = prepareEpisode(*o);
+    const std::filesystem::path dir =
+        out->empty() ? defaultOutDir(e->info.planner_id) : std::filesystem::path(*out);
+    std::filesystem::create_directories(dir);  // an unusable --out fails before the episode runs
     const SandboxDef sandbox = applyLimitOptions(*limits, 1);
     RunResult run;
     if (*in_process)
       run.result = runEpisode(e->def, *createPlanner(*e));
     else
       run = runIsolated(*e, sandbox);
-    const std::filesystem::path dir =
-        out->empty() ? defaultOutDir(e->info.planner_id) : std::filesystem::path(*out);
     writeRunOutput(dir, run.result, e->info, run.worker_log);
     std::printf("%s", metricsTable(run.result).c_str());
     std::printf("output: %s\n", dir.c_str());

@@ -29,8 +29,14 @@ constexpr int kOutcomeCount = static_cast<int>(Outcome::kHang) + 1;
 class Query {
  public:
   Query(sqlite3* db, const char* sql, const fs::path& file) : file_(file) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
-      throw Error(file.string() + ": not an mrpb results database (" + sqlite3_errmsg(db) + ")");
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) == SQLITE_OK) return;
+    // Only a readable file without our tables is someone else's; others cannot be read.
+    const int code = sqlite3_errcode(db) & 0xff;
+    const std::string why = sqlite3_errmsg(db);
+    sqlite3_finalize(stmt_);
+    if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
+      throw Error(file.string() + ": not an mrpb results database (" + why + ")");
+    throw Error(file.string() + ": cannot read the results database (" + why + ")");
   }
   ~Query() { sqlite3_finalize(stmt_); }
   Query(const Query&) = delete;
@@ -222,7 +228,8 @@ std::vector<Experiment> experiments(const std::vector<Episode>& episodes) {
     x.planners[labels.at(e.planner_id + "/" + e.config_id)].push_back(&e);
   }
   std::vector<Experiment> out;
-  for (auto& [name, x] : by_scenario) {
+  for (auto& entry : by_scenario) {
+    Experiment& x = entry.second;  // not a structured binding: clang 14 cannot capture one
     std::sort(x.tests.begin(), x.tests.end(), naturalLess);
     for (auto& [label, runs] : x.planners)
       std::sort(runs.begin(), runs.end(), [&x](const Episode* a, const Episode* b) {
