@@ -227,6 +227,7 @@ void readResult(const json& j, EpisodeResult& res) {
   res.time_limit = anyReal(field(j, "time_limit"), "time_limit");
   res.no_command_calls = count(field(j, "no_command_calls"), "no_command_calls");
   res.limit_violations = count(field(j, "limit_violations"), "limit_violations");
+  res.skipped_periods = count(field(j, "skipped_periods"), "skipped_periods");
   readEvents(j, res);
   res.wall_time = anyReal(field(j, "wall_time"), "wall_time");
 }
@@ -271,6 +272,7 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"time_limit", real(res.time_limit)},
             {"no_command_calls", res.no_command_calls},
             {"limit_violations", res.limit_violations},
+            {"skipped_periods", res.skipped_periods},
             {"collisions", collisions},
             {"recoveries", recoveries},
             {"wall_time", real(res.wall_time)},

@@ -69,7 +69,8 @@ CREATE TABLE IF NOT EXISTS episodes (
   cpu_model TEXT NOT NULL,
   cores INTEGER NOT NULL,
   library_sha256 TEXT NOT NULL DEFAULT '',
-  log TEXT NOT NULL DEFAULT ''
+  log TEXT NOT NULL DEFAULT '',
+  skipped_periods INTEGER NOT NULL DEFAULT 0
 );
 CREATE TABLE IF NOT EXISTS calls (
   episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
@@ -253,6 +254,7 @@ void ResultsDb::checkSchemaVersion() {
         "BEGIN IMMEDIATE;"
         " ALTER TABLE episodes ADD COLUMN library_sha256 TEXT NOT NULL DEFAULT '';"
         " ALTER TABLE episodes ADD COLUMN log TEXT NOT NULL DEFAULT '';"
+        " ALTER TABLE episodes ADD COLUMN skipped_periods INTEGER NOT NULL DEFAULT 0;"
         " UPDATE meta SET value = '3' WHERE key = 'schema_version'; COMMIT");
     return;
   }
@@ -332,9 +334,9 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
         " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
         " time_limit, no_command_calls, limit_violations, recoveries, stat_names_json,"
         " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores,"
-        " library_sha256, log) VALUES "
+        " library_sha256, log, skipped_periods) VALUES "
         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,"
-        "?,?,?,?,?,?,?,?,?,?)",
+        "?,?,?,?,?,?,?,?,?,?,?)",
         file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
@@ -375,6 +377,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
     sqlite3_bind_int(s, i++, machine.cores);
     bindText(s, i++, r.library_sha256);
     bindText(s, i++, r.log);
+    sqlite3_bind_int(s, i++, r.result.skipped_periods);
     if (sqlite3_step(s) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
     if (sqlite3_changes(db_) == 0) {  // already stored by an earlier run
       exec("COMMIT");

@@ -66,11 +66,10 @@ std::string summaryJson(const EpisodeResult& r, const RunInfo& info) {
   j["metrics"] = metrics;
   j["extras"] = extras;
   j["units"] = units;
-  j["planner"] = {
-      {"id", info.planner_id},
-      {"version", info.planner_version},
-      {"library_sha256", info.library_sha256},
-      {"params", info.params}};
+  j["planner"] = {{"id", info.planner_id},
+                  {"version", info.planner_version},
+                  {"library_sha256", info.library_sha256},
+                  {"params", info.params}};
   j["scenario"] = {{"name", info.scenario},
                    {"test", info.test},
                    {"map", info.map},

@@ -138,9 +138,10 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
   }
   sqlite3* h = nullptr;  // turn it into what schema 2 wrote
   sqlite3_open((dir / "r.db").c_str(), &h);
-  for (const char* sql : {"ALTER TABLE episodes DROP COLUMN library_sha256",
-                          "ALTER TABLE episodes DROP COLUMN log",
-                          "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
+  for (const char* sql :
+       {"ALTER TABLE episodes DROP COLUMN library_sha256", "ALTER TABLE episodes DROP COLUMN log",
+        "ALTER TABLE episodes DROP COLUMN skipped_periods",
+        "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
     ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
   sqlite3_close(h);
   {
@@ -172,7 +173,9 @@ TEST(RecordCodec, RoundTripsEveryFieldExactlyIncludingInfinities) {
   r.result.stat_names = {"samples"};
   r.result.stats.assign(11, {3.0});
   r.result.collisions.push_back({1.5, mrpb::CollisionEvent::Kind::kPedestrian, 2, {0.25, -1.0}});
+  r.result.skipped_periods = 4;
   mrpb::EpisodeRecord back = mrpb::decodeRecord(mrpb::encodeRecord(r), {});
+  EXPECT_EQ(back.result.skipped_periods, 4);
   EXPECT_EQ(back.key.text(), r.key.text());
   EXPECT_EQ(back.params, r.params);
   ASSERT_EQ(back.result.log.size(), r.result.log.size());
