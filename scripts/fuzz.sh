@@ -35,9 +35,10 @@ for t in "${targets[@]}"; do
     failed+=("$t")
   fi
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  took=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-  echo "fuzz $t: $status, ${runs:-?} executions in ${seconds} s, cov ${cov:-?}, ft ${ft:-?}"
+  echo "fuzz $t: $status, ${runs:-?} executions in ${took:-?} s, cov ${cov:-?}, ft ${ft:-?}"
 done
 if ((${#failed[@]} > 0)); then
   for t in "${failed[@]}"; do

@@ -11,19 +11,27 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 #include "mrpb/error.hpp"
 
 namespace mrpb::fuzz {
 
-// A folder of this process's own, made once and kept for the run.
+// A folder of this process's own, made once, kept for the run and removed at its normal end
+// (libFuzzer exits through exit() when -max_total_time is up). Never destroyed, so that the
+// exit handler may still use it.
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
+  static const std::filesystem::path* dir = [] {
     std::string tmpl = (std::filesystem::temp_directory_path() / "mrpb-fuzz-XXXXXX").string();
     if (mkdtemp(tmpl.data()) == nullptr) std::abort();
-    return std::filesystem::path(tmpl);
+    return new std::filesystem::path(tmpl);
   }();
-  return dir;
+  static const bool cleanup = std::atexit([] {
+                                std::error_code ignored;
+                                std::filesystem::remove_all(*dir, ignored);
+                              }) == 0;
+  (void)cleanup;
+  return *dir;
 }
 
 inline void writeFile(const std::filesystem::path& file, std::string_view bytes) {
