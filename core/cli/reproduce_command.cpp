@@ -11,12 +11,12 @@
 #include "../src/common/atomic_file.hpp"
 #include "checked_values.hpp"
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "mrpb/claims.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/scenario_import.hpp"
 #include "mrpb/suite.hpp"
-#include "limit_options.hpp"
 #include "runner_options.hpp"
 
 namespace mrpb::cli {

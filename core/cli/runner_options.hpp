@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "mrpb/suite.hpp"
 #include "limit_options.hpp"
+#include "mrpb/suite.hpp"
 #include "setup_options.hpp"
 
 namespace mrpb::cli {

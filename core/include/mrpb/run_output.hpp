@@ -16,7 +16,7 @@ namespace mrpb {
 struct RunInfo {
   std::string planner_id;
   std::string planner_version;
-  std::string library_sha256;  // of the planner's library
+  std::string library_sha256;                 // of the planner's library
   std::map<std::string, std::string> params;  // full set
   std::string scenario;                       // empty when run on a map
   std::string test;

@@ -32,8 +32,8 @@ struct SuiteDef {
   std::vector<std::filesystem::path> plugin_files;  // loaded besides the search path
   std::filesystem::path db = "mrpb-results.db";
   int jobs = 1;
-  int shard_index = 1;                // K of --shard K/N, 1-based
-  int shard_count = 1;                // N
+  int shard_index = 1;  // K of --shard K/N, 1-based
+  int shard_count = 1;  // N
   // Each episode's worker: wall clock (hang past it), CPU time (hang), address space (oom).
   SandboxDef limits;
   // On resume, keep episodes whose planner library changed since they ran (default: rerun).
@@ -43,8 +43,8 @@ struct SuiteDef {
 };
 
 struct SuiteSummary {
-  int total = 0;    // episodes of this shard
-  int skipped = 0;  // already in the database
+  int total = 0;            // episodes of this shard
+  int skipped = 0;          // already in the database
   int rerun_for_build = 0;  // stored, but their planner's library has changed since
   int ran = 0;
   int succeeded = 0;

@@ -140,8 +140,8 @@ std::unique_ptr<PlannerInstance> createPlanner(
     const mrpb_robot& robot, std::string log_tag) {
   PluginRegistry registry;
   registry.loadFile(planner.library);
-  auto instance = std::make_unique<PlannerInstance>(registry.get(planner.id), robot,
-                                                    std::move(log_tag));
+  auto instance =
+      std::make_unique<PlannerInstance>(registry.get(planner.id), robot, std::move(log_tag));
   for (const auto& [k, v] : params) instance->setParam(k, v);
   return instance;
 }

@@ -191,8 +191,8 @@ PluginCatalog PluginCatalog::discover(const std::vector<std::filesystem::path>& 
       const SandboxOutcome& out = outcomes[i];
       if (out.end == SandboxEnd::kError) throw Error(out.message);
       if (out.end != SandboxEnd::kReported)
-        throw Error(files[i].string() + ": loading it failed: " +
-                    out.describe(limits, "the loader"));
+        throw Error(files[i].string() +
+                    ": loading it failed: " + out.describe(limits, "the loader"));
       std::vector<PlannerInfo> infos = decodePlannerInfos(out.report);
       const std::string sha = fileSha256(files[i]);
       for (PlannerInfo& info : infos) {
