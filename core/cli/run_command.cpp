@@ -16,6 +16,7 @@
 #include "mrpb/metric_fields.hpp"
 #include "mrpb/record_codec.hpp"
 #include "mrpb/sandbox.hpp"
+#include "mrpb/suite.hpp"
 
 namespace mrpb::cli {
 
@@ -94,11 +95,8 @@ RunResult runIsolated(const PreparedEpisode& e, const SandboxDef& limits) {
     r.log.push_back(row);
     r.call_status.push_back(status);
   }
-  r.outcome = out.end == SandboxEnd::kOutOfMemory ? Outcome::kOom
-              : out.end == SandboxEnd::kWallLimit || out.end == SandboxEnd::kCpuLimit
-                  ? Outcome::kHang
-              : out.end == SandboxEnd::kError ? Outcome::kPlannerError
-                                              : Outcome::kCrash;
+  // A report that does not decode is a crash, as in a suite.
+  r.outcome = out.end == SandboxEnd::kReported ? Outcome::kCrash : outcomeOfSandbox(out.end);
   if (r.detail.empty()) r.detail = out.describe(limits);
   r.detail += r.log.empty() ? ", before its first call"
                             : " after call " + std::to_string(r.log.size()) +

@@ -54,6 +54,10 @@ struct SuiteSummary {
 // Throws mrpb::Error before anything runs when a planner, parameter or scenario is invalid.
 SuiteSummary runSuite(const SuiteDef& def);
 
+// The outcome of an episode whose worker ended so: kSuccess for kReported (the report decides),
+// planner_error, oom, hang or crash otherwise.
+Outcome outcomeOfSandbox(SandboxEnd end);
+
 // "12 episodes in this shard, 3 already done, 9 run: 8 succeeded, 1 failed", with the reruns of
 // rebuilt planners when there are any.
 std::string describe(const SuiteSummary& summary);

@@ -52,25 +52,6 @@ std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, const PluginCat
   return out;
 }
 
-Outcome outcomeOf(SandboxEnd end) {
-  switch (end) {
-    case SandboxEnd::kReported:
-      return Outcome::kSuccess;
-    case SandboxEnd::kError:
-      return Outcome::kPlannerError;
-    case SandboxEnd::kOutOfMemory:
-      return Outcome::kOom;
-    case SandboxEnd::kWallLimit:
-    case SandboxEnd::kCpuLimit:
-      return Outcome::kHang;
-    case SandboxEnd::kSignaled:
-    case SandboxEnd::kExitedWithoutReport:
-    case SandboxEnd::kReportTooLarge:
-      return Outcome::kCrash;
-  }
-  return Outcome::kCrash;
-}
-
 // Creates every configuration's planner once, each in a sandbox with an episode's limits. A
 // parameter the planner rejects stops the suite before anything runs (the user's input is
 // wrong); a planner that crashes, hangs or fails in create() fails its own episodes only.
@@ -99,7 +80,8 @@ void probeConfigs(const SuiteDef& def, std::vector<ResolvedConfig>& configs) {
       ResolvedConfig& c = configs[config_of.at(id)];
       if (out.end == SandboxEnd::kError) throw Error(out.message);
       if (out.end == SandboxEnd::kReported && out.report == "ok") continue;
-      c.failure = out.end == SandboxEnd::kReported ? Outcome::kPlannerError : outcomeOf(out.end);
+      c.failure =
+          out.end == SandboxEnd::kReported ? Outcome::kPlannerError : outcomeOfSandbox(out.end);
       c.failure_detail = out.end == SandboxEnd::kReported
                              ? out.report.substr(7)
                              : "while creating the planner, " + out.describe(limits);
@@ -226,7 +208,7 @@ class Pool {
         r.result.detail = std::string("the worker's report is invalid: ") + e.what();
       }
     } else {
-      r.result.outcome = outcomeOf(out.end);
+      r.result.outcome = outcomeOfSandbox(out.end);
       r.result.detail = out.describe(limits_);
     }
     r.finished = timestampNow();
@@ -311,6 +293,25 @@ SuiteSummary runSuite(const SuiteDef& def) {
   if (!todo.empty()) probeConfigs(def, configs);
   Pool(def, configs, todo, db, summary).run();
   return summary;
+}
+
+Outcome outcomeOfSandbox(SandboxEnd end) {
+  switch (end) {
+    case SandboxEnd::kReported:
+      return Outcome::kSuccess;
+    case SandboxEnd::kError:
+      return Outcome::kPlannerError;
+    case SandboxEnd::kOutOfMemory:
+      return Outcome::kOom;
+    case SandboxEnd::kWallLimit:
+    case SandboxEnd::kCpuLimit:
+      return Outcome::kHang;
+    case SandboxEnd::kSignaled:
+    case SandboxEnd::kExitedWithoutReport:
+    case SandboxEnd::kReportTooLarge:
+      return Outcome::kCrash;
+  }
+  return Outcome::kCrash;
 }
 
 std::string describe(const SuiteSummary& s) {
