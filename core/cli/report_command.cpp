@@ -18,6 +18,7 @@
 #include "mrpb/error.hpp"
 #include "mrpb/input_limits.hpp"
 #include "mrpb/map_io.hpp"
+#include "mrpb/results_db.hpp"
 #include "mrpb/scenario.hpp"
 
 namespace mrpb::cli {
@@ -38,15 +39,13 @@ std::set<std::string> scenarioFiles(const std::string& db_file) {
     if (file != nullptr) files.emplace(reinterpret_cast<const char*>(file));
     rc = SQLITE_OK;
   }
-  const int code = sqlite3_errcode(db) & 0xff;
-  const std::string why = sqlite3_errmsg(db);
   sqlite3_finalize(s);
-  sqlite3_close(db);
-  if (rc == SQLITE_DONE) return files;
-  // Only a readable file without our tables is someone else's; anything else cannot be read.
-  if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
-    throw Error(db_file + ": not an mrpb results database (" + why + ")");
-  throw Error(db_file + ": cannot read the results database (" + why + ")");
+  if (rc == SQLITE_DONE) {
+    sqlite3_close(db);
+    return files;
+  }
+  std::unique_ptr<sqlite3, decltype(&sqlite3_close)> closer(db, &sqlite3_close);
+  throwReadError(db, db_file);
 }
 
 // Each scenario's truth as <name>.pgm/.yaml plus <name>.json (resolution, origin) for plotting.

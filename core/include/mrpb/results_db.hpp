@@ -51,6 +51,12 @@ struct EpisodeRecord {
 // A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
 std::string configId(const std::map<std::string, std::string>& params);
 
+// After an SQLite call on a results database failed: throws mrpb::Error saying "not an mrpb
+// results database" for a readable file without our tables, and "cannot read the results
+// database" for a file SQLite could not read (permissions; a WAL file whose folder is not
+// writable, as SQLite must create its -shm file there; a damaged page).
+[[noreturn]] void throwReadError(sqlite3* db, const std::filesystem::path& file);
+
 class ResultsDb {
  public:
   // Opens or creates the database file and its schema, and writes the metric registry into its

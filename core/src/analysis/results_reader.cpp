@@ -6,6 +6,7 @@
 
 #include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/results_db.hpp"
 
 namespace mrpb {
 
@@ -22,22 +23,11 @@ Db openReadOnly(const std::filesystem::path& file) {
   return db;
 }
 
-// A file that SQLite cannot read (permissions, a WAL file whose folder cannot be written, a
-// damaged page) is said to be unreadable; only a readable file without our tables is "not an
-// mrpb results database".
-[[noreturn]] void failRead(sqlite3* db, const std::filesystem::path& file) {
-  const int code = sqlite3_errcode(db) & 0xff;
-  const std::string why = sqlite3_errmsg(db);
-  if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
-    throw Error(file.string() + ": not an mrpb results database (" + why + ")");
-  throw Error(file.string() + ": cannot read the results database (" + why + ")");
-}
-
 Query prepare(sqlite3* db, const std::string& sql, const std::filesystem::path& file) {
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     sqlite3_finalize(s);
-    failRead(db, file);
+    throwReadError(db, file);
   }
   return Query(s, &sqlite3_finalize);
 }
@@ -63,7 +53,7 @@ std::vector<Row> readRows(sqlite3* db, const std::string& sql, const std::filesy
   std::vector<Row> out;
   int rc = 0;
   while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) fill(q.get(), out.emplace_back());
-  if (rc != SQLITE_DONE) failRead(db, file);
+  if (rc != SQLITE_DONE) throwReadError(db, file);
   return out;
 }
 

@@ -14,6 +14,7 @@
 
 #include "mrpb/episode.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/results_db.hpp"
 #include "mrpb/version.hpp"
 
 namespace mrpb {
@@ -30,13 +31,8 @@ class Query {
  public:
   Query(sqlite3* db, const char* sql, const fs::path& file) : file_(file) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) == SQLITE_OK) return;
-    // Only a readable file without our tables is someone else's; others cannot be read.
-    const int code = sqlite3_errcode(db) & 0xff;
-    const std::string why = sqlite3_errmsg(db);
     sqlite3_finalize(stmt_);
-    if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
-      throw Error(file.string() + ": not an mrpb results database (" + why + ")");
-    throw Error(file.string() + ": cannot read the results database (" + why + ")");
+    throwReadError(db, file);
   }
   ~Query() { sqlite3_finalize(stmt_); }
   Query(const Query&) = delete;

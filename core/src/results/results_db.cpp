@@ -174,6 +174,18 @@ std::string joined(const std::vector<std::string>& columns, const std::string& p
 
 }  // namespace
 
+void throwReadError(sqlite3* db, const std::filesystem::path& file) {
+  const int code = sqlite3_errcode(db) & 0xff;
+  const std::string why = sqlite3_errmsg(db);
+  if (code == SQLITE_ERROR || code == SQLITE_NOTADB)
+    throw Error(file.string() + ": not an mrpb results database (" + why + ")");
+  const bool folder = code == SQLITE_READONLY || code == SQLITE_CANTOPEN;
+  throw Error(file.string() + ": cannot read the results database (" + why + ")" +
+              (folder ? "; SQLite needs to create its -shm file beside it: check the folder's "
+                        "permissions"
+                      : ""));
+}
+
 std::string EpisodeKey::text() const {
   return planner_id + "/" + config_id + "/" + setup_id + "/" + scenario + "/" + test + "/" +
          std::to_string(seed);
