@@ -48,6 +48,9 @@ find_package(pugixml REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 of plugin libraries
 find_package(Threads REQUIRED)
+if(NOT MRPB_FUZZ)
+  find_package(benchmark REQUIRED)  # `mrpb bench` is built on Google Benchmark
+endif()
 
 add_subdirectory(core)
 if(MRPB_FUZZ)
@@ -63,6 +66,5 @@ if(MRPB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(MRPB_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()

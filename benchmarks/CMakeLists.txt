@@ -7,7 +7,7 @@ add_executable(mrpb_bench ${bench_sources}
   support/bench_registration.cpp
   support/mrpb_scenes.cpp
   support/observation_recordings.cpp)
-target_link_libraries(mrpb_bench PRIVATE mrpb::core benchmark::benchmark)
+target_link_libraries(mrpb_bench PRIVATE mrpb::core mrpb::planner_bench benchmark::benchmark)
 target_include_directories(mrpb_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mrpb_bench PRIVATE
   MRPB_DATA_DEFAULT_DIR="${PROJECT_SOURCE_DIR}/../shared/mrpb"

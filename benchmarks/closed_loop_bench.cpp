@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bench_registration.hpp"
+#include "mrpb/bench_runner.hpp"
 #include "mrpb/episode.hpp"
 #include "mrpb_scenes.hpp"
 
@@ -38,7 +39,7 @@ void registerClosedLoop() {
     for (const char* id : {"dwa", "teb_nlopt"}) {
       const std::string name =
           "ClosedLoop/" + std::string(id) + "/" + mrpb::bench::sceneName(scene);
-      if (!mrpb::bench::selectedByFilter(name)) continue;
+      if (!mrpb::selectedByFilter(name)) continue;
       try {
         auto def = std::make_shared<const mrpb::EpisodeDef>(mrpb::bench::mrpbEpisode(scene));
         auto type = mrpb::bench::buildPlugins().get(id);

@@ -19,12 +19,13 @@
 #include <vector>
 
 #include "bench_registration.hpp"
+#include "mrpb/bench_runner.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/param_file.hpp"
+#include "mrpb/planner_bench.hpp"
 #include "mrpb/planner_instance.hpp"
 #include "mrpb_scenes.hpp"
 #include "observation_recordings.hpp"
-#include "percentile.hpp"
 
 namespace {
 
@@ -94,8 +95,8 @@ void replay(benchmark::State& state, mrpb::PlannerInstance& planner,
     state.SetIterationTime(total / static_cast<double>(last - first));
   }
   state.counters["calls"] = static_cast<double>(seconds.size());
-  state.counters["p50_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.50);
-  state.counters["p95_ms"] = 1e3 * mrpb::bench::percentile(seconds, 0.95);
+  state.counters["p50_ms"] = 1e3 * mrpb::percentile(seconds, 0.50);
+  state.counters["p95_ms"] = 1e3 * mrpb::percentile(seconds, 0.95);
   state.counters["not_ok_share"] = not_ok / static_cast<double>(seconds.size());
 }
 
@@ -124,7 +125,7 @@ void registerParamScaling() {
   const std::vector<Axis> all = axes();
   const auto selected = [](const Axis& axis) {
     return std::any_of(axis.values.begin(), axis.values.end(), [&](const std::string& v) {
-      return mrpb::bench::selectedByFilter(benchName(axis, v));
+      return mrpb::selectedByFilter(benchName(axis, v));
     });
   };
   if (std::none_of(all.begin(), all.end(), selected)) return;

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "bench_registration.hpp"
+#include "mrpb/bench_runner.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/planner_bench.hpp"
 #include "mrpb/teb/band_ldlt.hpp"
 #include "mrpb/teb/corridor_scene.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
@@ -21,7 +23,6 @@
 #include "mrpb/teb/problem.hpp"
 #include "mrpb/teb/teb_planner.hpp"
 #include "observation_recordings.hpp"
-#include "percentile.hpp"
 
 namespace {
 
@@ -90,7 +91,7 @@ void runColdCalls(benchmark::State& state, const mrpb::ObservationLog& log) {
     band_sizes.push_back(planner.stats()[3].value);
     i = (i + 1) % log.size();
   }
-  state.counters["band_p50"] = mrpb::bench::percentile(band_sizes, 0.5);
+  state.counters["band_p50"] = mrpb::percentile(band_sizes, 0.5);
   state.counters["band_max"] = *std::max_element(band_sizes.begin(), band_sizes.end());
 }
 
@@ -165,8 +166,8 @@ void registerRounds() {
     const std::string value = "TebEvaluate/value/" + recording.name;
     const std::string derivatives = "TebEvaluate/derivatives/" + recording.name;
     const std::string factor = "TebBandFactor/" + recording.name;
-    if (!mrpb::bench::selectedByFilter(value) && !mrpb::bench::selectedByFilter(derivatives) &&
-        !mrpb::bench::selectedByFilter(factor))
+    if (!mrpb::selectedByFilter(value) && !mrpb::selectedByFilter(derivatives) &&
+        !mrpb::selectedByFilter(factor))
       continue;
     std::shared_ptr<const RecordedRound> round;
     try {
@@ -193,7 +194,7 @@ void registerColdCalls() {
   for (const auto& recording : mrpb::bench::recordings()) {
     const std::string nlopt = "TebColdCall/teb_nlopt/" + recording.name;
     const std::string ipopt = "TebColdCall/teb_ipopt/" + recording.name;
-    if (!mrpb::bench::selectedByFilter(nlopt) && !mrpb::bench::selectedByFilter(ipopt)) continue;
+    if (!mrpb::selectedByFilter(nlopt) && !mrpb::selectedByFilter(ipopt)) continue;
     std::shared_ptr<const mrpb::ObservationLog> log;
     try {
       log = std::make_shared<const mrpb::ObservationLog>(mrpb::bench::loadRecording(recording));

@@ -31,7 +31,9 @@
 #include <vector>
 
 #include "bench_registration.hpp"
+#include "mrpb/bench_runner.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/planner_bench.hpp"
 #include "mrpb/teb/command.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
@@ -39,7 +41,6 @@
 #include "mrpb/teb/reference_solve.hpp"
 #include "mrpb/teb/teb_planner.hpp"
 #include "observation_recordings.hpp"
-#include "percentile.hpp"
 
 namespace {
 
@@ -249,7 +250,7 @@ void runSolver(benchmark::State& state, const ProblemSet& set, const Configurati
     dw.push_back(std::abs(cmd.omega - r.cmd_ref.omega));
   }
   state.counters["gap_rel"] = mean(gaps);
-  state.counters["gap_rel_p50"] = mrpb::bench::percentile(gaps, 0.5);
+  state.counters["gap_rel_p50"] = mrpb::percentile(gaps, 0.5);
   state.counters["gap_rel_max"] = *std::max_element(gaps.begin(), gaps.end());
   state.counters["gap_rel_min"] = *std::min_element(gaps.begin(), gaps.end());
   state.counters["gap_rel_start"] = mean(start_gaps);
@@ -281,7 +282,7 @@ std::string benchName(const char* limits_name, const Configuration& c, int budge
 bool anySelected(const char* limits_name, const std::string& recording) {
   for (const Configuration& c : configurations())
     for (int budget : kBudgets)
-      if (mrpb::bench::selectedByFilter(benchName(limits_name, c, budget, recording))) return true;
+      if (mrpb::selectedByFilter(benchName(limits_name, c, budget, recording))) return true;
   return false;
 }
 
@@ -300,7 +301,7 @@ void registerSet(const mrpb::bench::Recording& recording, const char* limits_nam
   for (const Configuration& c : configurations())
     for (int budget : kBudgets) {
       const std::string name = benchName(limits_name, c, budget, recording.name);
-      if (!mrpb::bench::selectedByFilter(name)) continue;
+      if (!mrpb::selectedByFilter(name)) continue;
       benchmark::RegisterBenchmark(name.c_str(), [set, &c, budget](benchmark::State& s) {
         runSolver(s, *set, c, budget);
       })->Unit(benchmark::kMillisecond);

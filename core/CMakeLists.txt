@@ -32,6 +32,7 @@ foreach(concern common sandbox map sim nav metrics plugin episode scenario resul
 endforeach()
 
 if(NOT MRPB_FUZZ)
+  add_subdirectory(src/bench)
   add_subdirectory(cli)
 endif()
 

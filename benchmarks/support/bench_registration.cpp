@@ -2,7 +2,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <regex>
 #include <vector>
 
 namespace mrpb::bench {
@@ -23,15 +22,6 @@ bool registerAtStartup(Registrar registrar) {
 
 void runStartupRegistrars() {
   for (Registrar r : registrars()) r();
-}
-
-bool selectedByFilter(const std::string& name) {
-  std::string filter = benchmark::GetBenchmarkFilter();
-  if (filter.empty() || filter == "all") return true;
-  const bool negated = filter.front() == '-';
-  if (negated) filter.erase(0, 1);
-  const bool found = std::regex_search(name, std::regex(filter, std::regex::extended));
-  return found != negated;
 }
 
 void registerSkipped(const std::string& name, const std::string& why) {

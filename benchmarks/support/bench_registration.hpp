@@ -14,10 +14,6 @@ bool registerAtStartup(Registrar registrar);
 // Runs the queued registrars in order (bench_main only).
 void runStartupRegistrars();
 
-// Whether a benchmark of this name would run under --benchmark_filter (a POSIX extended regex
-// searched in the name; a leading '-' negates it, as in Google Benchmark).
-bool selectedByFilter(const std::string& name);
-
 // A benchmark that only reports why it cannot run (missing data or plugin).
 void registerSkipped(const std::string& name, const std::string& why);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mrpb/error.hpp"
+#include "mrpb/planner_bench.hpp"
 
 namespace mrpb::bench {
 
@@ -28,10 +29,8 @@ void addUserFiles(const fs::path& entry, std::vector<Recording>& out) {
 void record(const SceneRef& scene, const std::string& recorder, const fs::path& file) {
   const EpisodeDef def = mrpbEpisode(scene);
   PlannerInstance planner(buildPlugins().get(recorder), toPluginRobot(def));
-  ObservationLog log(toPluginRobot(def));
-  EpisodeHooks hooks;
-  hooks.on_call = [&](const CallView& call) { log.add(call); };
-  const EpisodeResult result = runEpisode(def, planner, hooks);
+  EpisodeResult result;
+  const ObservationLog log = recordObservations(def, planner, &result);
   fs::create_directories(file.parent_path());
   log.save(file);
   std::fprintf(stderr, "recorded %zu observations of %s with %s (%s) -> %s\n", log.size(),

@@ -2,7 +2,7 @@
 add_executable(mrpb)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 target_sources(mrpb PRIVATE ${cli_sources})
-target_link_libraries(mrpb PRIVATE mrpb::core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(mrpb PRIVATE mrpb::core mrpb::planner_bench CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(mrpb PRIVATE MRPB_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   MRPB_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/mrpb/scripts")
 mrpb_warnings(mrpb)

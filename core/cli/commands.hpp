@@ -24,6 +24,7 @@ void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addExportOmplCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 // What `mrpb report` writes, for the commands that end in a report.
 struct ReportDef {

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "episode_options.hpp"
-#include "mrpb/observation_log.hpp"
+#include "mrpb/planner_bench.hpp"
 
 namespace mrpb::cli {
 
@@ -19,10 +19,8 @@ void addRecordCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "Observation log file to write")->required();
   cmd->callback([o, out] {
     auto e = prepareEpisode(*o);
-    ObservationLog log(toPluginRobot(e->def));
-    EpisodeHooks hooks;
-    hooks.on_call = [&](const CallView& call) { log.add(call); };
-    const EpisodeResult result = runEpisode(e->def, *createPlanner(*e), hooks);
+    EpisodeResult result;
+    const ObservationLog log = recordObservations(e->def, *createPlanner(*e), &result);
     log.save(*out);
     std::printf("%zu observations (episode: %s) -> %s\n", log.size(),
                 std::string(outcomeName(result.outcome)).c_str(), out->c_str());

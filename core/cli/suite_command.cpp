@@ -10,6 +10,7 @@
 #include "mrpb/results_db.hpp"
 #include "mrpb/scenario.hpp"
 #include "mrpb/suite.hpp"
+#include "planner_options.hpp"
 #include "runner_options.hpp"
 
 namespace mrpb::cli {
@@ -17,48 +18,13 @@ namespace mrpb::cli {
 namespace {
 
 struct SuiteOptions {
-  std::string planners;
-  std::vector<std::string> params;
-  std::vector<std::string> params_files;
+  PlannerOptions planners;
   RunnerOptions runner{.db = "mrpb-results.db", .name = "suite"};
 };
 
-// "[planner:]rest": the planner prefix is optional when the suite has one planner.
-std::pair<std::string, std::string> splitPlannerPrefix(const std::string& text, const SuiteDef& def,
-                                                       const char* option) {
-  auto colon = text.find(':');
-  auto eq = text.find('=');
-  if (colon != std::string::npos && (eq == std::string::npos || colon < eq))
-    return {text.substr(0, colon), text.substr(colon + 1)};
-  if (def.planners.size() != 1)
-    throw Error(std::string(option) + " '" + text + "': name the planner as PLANNER:" +
-                (std::string(option) == "--param" ? "key=value" : "FILE") +
-                " when the suite has several");
-  return {def.planners.front().planner_id, text};
-}
-
-PlannerConfig& configOf(SuiteDef& def, const std::string& planner, const std::string& text) {
-  for (auto& c : def.planners)
-    if (c.planner_id == planner) return c;
-  throw Error("'" + text + "': planner '" + planner + "' is not in --planners");
-}
-
 SuiteDef suiteDef(const SuiteOptions& o) {
   SuiteDef def;
-  for (const auto& id : splitList(o.planners)) def.planners.push_back({id, {}});
-  if (def.planners.empty())
-    throw Error("--planners: expected a comma-separated list of planner ids");
-  for (const auto& f : o.params_files) {
-    auto [planner, file] = splitPlannerPrefix(f, def, "--params");
-    std::string named = planner;
-    ParamList list = loadParamFile(file, &named);
-    auto& c = configOf(def, planner, f);
-    c.params.insert(c.params.end(), list.begin(), list.end());
-  }
-  for (const auto& p : o.params) {
-    auto [planner, kv] = splitPlannerPrefix(p, def, "--param");
-    configOf(def, planner, p).params.push_back(parseParamAssignment(kv));
-  }
+  def.planners = plannerConfigs(o.planners);
   applyRunnerOptions(o.runner, def);
   return def;
 }
@@ -69,9 +35,7 @@ void addSuiteCommand(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
   auto* cmd = app.add_subcommand(
       "suite", "Run every planner on every test of the scenarios, into a results database");
-  cmd->add_option("--planners", o->planners, "Comma-separated planner ids")->required();
-  cmd->add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
-  cmd->add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
+  addPlannerOptions(*cmd, o->planners);
   addRunnerOptions(*cmd, o->runner);
   cmd->callback([o] {
     const SuiteDef def = suiteDef(*o);

@@ -42,6 +42,8 @@ SandboxDef catalogSandbox();
 
 // The SHA-256 of a file's bytes as 64 hex digits. Throws mrpb::Error if it cannot be read.
 std::string fileSha256(const std::filesystem::path& file);
+// The SHA-256 of `bytes` as 64 hex digits.
+std::string sha256Hex(std::string_view bytes);
 
 // PlannerInfo lists as JSON, the catalog's report from its sandboxes. The decoder checks every
 // field, bounds every string and list, and throws mrpb::Error on anything else.

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -48,6 +49,26 @@ struct EpisodeRecord {
   EpisodeResult result;
 };
 
+// One `mrpb bench` benchmark: a planner configuration's recorded calls on one test, replayed
+// through plan(); the times are over every call of every repetition (docs/bench.md).
+struct BenchRecord {
+  std::string name;  // the benchmark's name, e.g. PlannerCall/dwa/office02/test1
+  std::string planner_id, planner_version, config_id;
+  std::map<std::string, std::string> params;  // full parameter set, defaults included
+  std::string preset, setup_id;
+  std::string scenario, test;
+  std::uint64_t seed = 1;
+  std::string library_sha256;
+  std::string recording;         // the recording's cache key
+  std::string recorded_outcome;  // how the recorded episode ended
+  int passes = 0;         // replays of the recording timed, Google Benchmark's calibration included
+  std::size_t calls = 0;  // per pass
+  double mean_ms = 0, median_ms = 0, p95_ms = 0, p99_ms = 0, max_ms = 0;
+  int no_command = 0, errors = 0;
+  std::map<std::string, double> stats;  // the planner's own statistics, mean per call
+  std::string started;                  // ISO 8601
+};
+
 // A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
 std::string configId(const std::map<std::string, std::string>& params);
 
@@ -78,6 +99,12 @@ class ResultsDb {
   // calls; returns how many.
   int mergeFrom(const std::filesystem::path& other);
   int episodeCount();
+  // Appends one benchmark result (a run of `mrpb bench` adds rows, never replaces them).
+  void insertBench(const BenchRecord& record, const MachineInfo& machine);
+  // The median plan() time (ms) of this build and configuration of a planner: the median of
+  // its newest benchmarks' medians, one per test; nullopt when it was never benchmarked.
+  std::optional<double> benchMedianMs(const std::string& library_sha256,
+                                      const std::string& planner_id, const std::string& config_id);
 
  private:
   void exec(const char* sql);

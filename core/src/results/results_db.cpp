@@ -82,6 +82,35 @@ CREATE TABLE IF NOT EXISTS calls (
   PRIMARY KEY (episode_id, i)
 ) WITHOUT ROWID;
 CREATE INDEX IF NOT EXISTS episodes_by_planner ON episodes(planner_id, scenario, test);
+CREATE TABLE IF NOT EXISTS bench_runs (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL,
+  planner_id TEXT NOT NULL,
+  planner_version TEXT NOT NULL,
+  config_id TEXT NOT NULL,
+  params_json TEXT NOT NULL,
+  preset TEXT NOT NULL,
+  setup_id TEXT NOT NULL,
+  scenario TEXT NOT NULL,
+  test TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  library_sha256 TEXT NOT NULL,
+  recording TEXT NOT NULL,
+  recorded_outcome TEXT NOT NULL,
+  passes INTEGER NOT NULL,
+  calls INTEGER NOT NULL,
+  mean_ms REAL, median_ms REAL, p95_ms REAL, p99_ms REAL, max_ms REAL,
+  no_command INTEGER NOT NULL,
+  errors INTEGER NOT NULL,
+  stats_json TEXT NOT NULL,
+  started TEXT NOT NULL,
+  mrpb_version TEXT NOT NULL,
+  git_revision TEXT NOT NULL,
+  hostname TEXT NOT NULL,
+  cpu_model TEXT NOT NULL,
+  cores INTEGER NOT NULL,
+  UNIQUE (name, library_sha256, started)
+);
 )sql";
 
 // SQLite has no infinity literal in JSON or REAL columns we want to read back portably: store
@@ -136,11 +165,14 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-// The file's tables; throws mrpb::Error for a file that is not an SQLite database at all.
-std::vector<std::string> tableNames(sqlite3* db, const std::filesystem::path& file) {
+// The tables of `schema` ("main", or an attached database's name: ours, never user input);
+// throws mrpb::Error for a file that is not an SQLite database at all.
+std::vector<std::string> tableNames(sqlite3* db, const std::filesystem::path& file,
+                                    const std::string& schema = "main") {
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name",
-                         -1, &s, nullptr) != SQLITE_OK) {
+  const std::string sql =
+      "SELECT name FROM " + schema + ".sqlite_master WHERE type = 'table' ORDER BY name";
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string why = sqlite3_errmsg(db);
     sqlite3_finalize(s);
     throw Error(file.string() + ": not an mrpb results database (" + why + ")");
@@ -423,6 +455,58 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine) {
   }
 }
 
+void ResultsDb::insertBench(const BenchRecord& r, const MachineInfo& machine) {
+  Statement st(
+      db_,
+      "INSERT OR REPLACE INTO bench_runs (name, planner_id, planner_version, config_id,"
+      " params_json, preset, setup_id, scenario, test, seed, library_sha256, recording,"
+      " recorded_outcome, passes, calls, mean_ms, median_ms, p95_ms, p99_ms, max_ms,"
+      " no_command, errors, stats_json, started, mrpb_version, git_revision, hostname,"
+      " cpu_model, cores) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+      file_);
+  sqlite3_stmt* s = st.get();
+  int i = 1;
+  for (const std::string* t : {&r.name, &r.planner_id, &r.planner_version, &r.config_id})
+    bindText(s, i++, *t);
+  bindText(s, i++, nlohmann::json(r.params).dump());
+  for (const std::string* t : {&r.preset, &r.setup_id, &r.scenario, &r.test}) bindText(s, i++, *t);
+  sqlite3_bind_int64(s, i++, static_cast<sqlite3_int64>(r.seed));
+  for (const std::string* t : {&r.library_sha256, &r.recording, &r.recorded_outcome})
+    bindText(s, i++, *t);
+  sqlite3_bind_int(s, i++, r.passes);
+  sqlite3_bind_int64(s, i++, static_cast<sqlite3_int64>(r.calls));
+  for (double v : {r.mean_ms, r.median_ms, r.p95_ms, r.p99_ms, r.max_ms}) bindReal(s, i++, v);
+  sqlite3_bind_int(s, i++, r.no_command);
+  sqlite3_bind_int(s, i++, r.errors);
+  bindText(s, i++, nlohmann::json(r.stats).dump());
+  bindText(s, i++, r.started);
+  bindText(s, i++, std::string(version()));
+  bindText(s, i++, std::string(gitRevision()));
+  bindText(s, i++, machine.hostname);
+  bindText(s, i++, machine.cpu_model);
+  sqlite3_bind_int(s, i++, machine.cores);
+  if (sqlite3_step(s) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
+}
+
+std::optional<double> ResultsDb::benchMedianMs(const std::string& library_sha256,
+                                               const std::string& planner_id,
+                                               const std::string& config_id) {
+  Statement st(db_,
+               "SELECT b.median_ms FROM bench_runs b WHERE b.library_sha256 = ?1"
+               " AND b.planner_id = ?2 AND b.config_id = ?3 AND b.median_ms IS NOT NULL"
+               " AND b.started = (SELECT max(started) FROM bench_runs o WHERE o.name = b.name"
+               " AND o.library_sha256 = ?1) ORDER BY b.median_ms",
+               file_);
+  for (int k = 0; const std::string* t : {&library_sha256, &planner_id, &config_id})
+    bindText(st.get(), ++k, *t);
+  std::vector<double> medians;
+  while (sqlite3_step(st.get()) == SQLITE_ROW)
+    medians.push_back(sqlite3_column_double(st.get(), 0));
+  if (medians.empty()) return std::nullopt;
+  const std::size_t n = medians.size();
+  return n % 2 == 1 ? medians[n / 2] : 0.5 * (medians[n / 2 - 1] + medians[n / 2]);
+}
+
 int ResultsDb::mergeFrom(const std::filesystem::path& other) {
   if (!std::filesystem::exists(other)) throw Error(other.string() + ": no such results database");
   checkMergeSource(other);
@@ -453,6 +537,12 @@ int ResultsDb::mergeFrom(const std::filesystem::path& other) {
           " FROM other.calls oc JOIN other.episodes oe ON oe.id = oc.episode_id"
           " JOIN main.episodes me ON me.key = oe.key WHERE oe.key IN (SELECT key FROM new_keys)")
              .c_str());
+    if (contains(tableNames(db_, other, "other"), "bench_runs")) {
+      const std::string bench_columns = joined(columnsOf("bench_runs", "id"), "");
+      exec(("INSERT OR IGNORE INTO bench_runs (" + bench_columns + ") SELECT " + bench_columns +
+            " FROM other.bench_runs")
+               .c_str());
+    }
     exec("DROP TABLE new_keys; COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
