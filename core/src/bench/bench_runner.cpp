@@ -81,6 +81,7 @@ json summaryJson(const CallSummary& s, std::size_t passes) {
 
 // The sandbox's body: record what is missing, replay every case, report JSON.
 std::string benchGroup(const BenchDef& def, const Group& g, bool show_context, bool color) {
+  benchmark::ClearRegisteredBenchmarks();  // only this configuration's cases run here
   std::vector<CaseRecording> recordings;
   std::vector<CallTimes> times(g.end - g.first);
   for (std::size_t i = g.first; i < g.end; ++i) {

@@ -20,8 +20,8 @@ const std::string kCli = MRPB_CLI;
 const std::string kTwoPlanners = std::string(MRPB_TEST_PLUGIN_DIR) + "/libtest_two_planners.so";
 
 const std::vector<std::string> kSubcommands = {
-    "scenarios", "import-mrpb", "generate", "plugins",     "run",     "record",   "suite",
-    "sweep",     "report",      "merge",    "export-ompl", "presets", "reproduce"};
+    "scenarios", "import-mrpb", "generate", "plugins",     "run",     "record",    "suite",
+    "sweep",     "report",      "merge",    "export-ompl", "presets", "reproduce", "bench"};
 
 std::vector<std::string> linesOf(const std::string& text) {
   std::vector<std::string> lines;
@@ -91,6 +91,15 @@ TEST_F(Cli, AnUnknownOptionIsAUsageError) {
 }
 
 TEST_F(Cli, AnUnknownSubcommandIsAUsageError) { expectUsageError({"fly"}, "mrpb", "fly"); }
+
+TEST_F(Cli, BenchTakesOnlyGoogleBenchmarksFlagsBesideItsOwnAndWritesJsonOnly) {
+  expectUsageError({"bench", "--planners", "pure_pursuit_c", "--frobnicate"}, "mrpb bench",
+                   "unknown option '--frobnicate'");
+  expectUsageError({"bench", "--planners", "pure_pursuit_c", "--benchmark_out_format=csv"},
+                   "mrpb bench", "json only");
+  expectUsageError({"bench", "--planners", "pure_pursuit_c", "--benchmark_bogus=1"}, "mrpb bench",
+                   "--benchmark_bogus=1");
+}
 
 TEST_F(Cli, AMissingRequiredOptionIsAUsageError) {
   expectUsageError({"run", "--scenario", "office"}, "mrpb run", "--planner");

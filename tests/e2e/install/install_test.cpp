@@ -149,4 +149,29 @@ TEST_F(Installed, ItListsTheBuiltInScenariosFromShare) {
   EXPECT_EQ(listed, expected);
 }
 
+// The promise: a planner built out of tree against the installed package is timed by
+// the installed `mrpb bench`, and its JSON goes through Google Benchmark's compare.py.
+TEST_F(Installed, ItBenchmarksAnOutOfTreePluginBuiltAgainstTheInstalledPackage) {
+  const fs::path plugin_dir = buildExample(scratch, prefix() / MRPB_INSTALL_LIBDIR / "cmake/mrpb");
+  const fs::path plugin = plugin_dir / "libmy_planner.so";
+  ASSERT_TRUE(fs::exists(plugin));
+  const fs::path scenario = mrpb::testing::writeCorridorScenario(scratch);
+  for (const char* json : {"a.json", "b.json"}) {
+    const ProcessResult r = installedMrpb(
+        {"bench", "--planners", "my_planner", "--plugin", plugin.string(), "--scenarios",
+         scenario.string(), "--cache", (scratch / "cache").string(), "--benchmark_min_time=0.05",
+         "--benchmark_out=" + (scratch / json).string()});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr("PlannerCall/my_planner/corridor/"));
+  }
+  const fs::path compare = "/usr/share/benchmark/compare.py";
+  if (!fs::exists(compare)) GTEST_SKIP() << compare << " missing (libbenchmark-tools)";
+  const ProcessResult cmp =
+      runProcess({"/usr/bin/python3", compare.string(), "benchmarks", (scratch / "a.json").string(),
+                  (scratch / "b.json").string()},
+                 scratch);
+  ASSERT_EQ(cmp.status, 0) << cmp.out << cmp.err;
+  EXPECT_THAT(cmp.out, HasSubstr("PlannerCall/my_planner/corridor/"));
+}
+
 }  // namespace

@@ -1,0 +1,71 @@
+// `mrpb bench` as a user runs it: each planner timed on its own recorded episode, names that
+// stay the same from run to run, the recording cached, JSON that Google Benchmark's compare.py
+// reads, and rows in the database's bench_runs table.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "mrpb/results_db.hpp"
+#include "process.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mrpb::testing::ProcessResult;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const fs::path kComparePy = "/usr/share/benchmark/compare.py";
+
+class BenchCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = mrpb::testing::freshDir("bench-command");
+    scenario = mrpb::testing::writeCorridorScenario(dir);
+  }
+  ProcessResult bench(const std::string& json) {
+    return mrpb::testing::runProcess(
+        {MRPB_CLI, "bench", "--planners", "pure_pursuit_c,dwa", "--scenarios", scenario.string(),
+         "--cache", (dir / "cache").string(), "--db", (dir / "bench.db").string(),
+         "--benchmark_min_time=0.05", "--benchmark_out=" + (dir / json).string()},
+        dir);
+  }
+  fs::path dir, scenario;
+};
+
+TEST_F(BenchCommand, TimesEachPlannerOnItsCachedRecordingInJsonThatCompareReads) {
+  const ProcessResult first = bench("a.json");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_THAT(first.out, HasSubstr("PlannerCall/pure_pursuit_c/corridor/"));
+  EXPECT_THAT(first.out, HasSubstr("PlannerCall/dwa/corridor/"));
+  EXPECT_THAT(first.out, HasSubstr("median_ms"));
+  EXPECT_THAT(first.out, Not(HasSubstr("iterations:")));
+  EXPECT_THAT(first.err, HasSubstr("2 benchmarks, 2 recorded now, 0 failed"));
+
+  const ProcessResult second = bench("b.json");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_THAT(second.out, HasSubstr("recording from the cache"));
+  EXPECT_THAT(second.err, HasSubstr("2 benchmarks, 0 recorded now, 0 failed"));
+
+  const auto a = nlohmann::json::parse(mrpb::testing::readWholeFile(dir / "a.json"));
+  const auto b = nlohmann::json::parse(mrpb::testing::readWholeFile(dir / "b.json"));
+  ASSERT_EQ(a["benchmarks"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a["benchmarks"][i]["name"], b["benchmarks"][i]["name"]);
+    EXPECT_GT(a["benchmarks"][i]["calls"].get<double>(), 10.0);
+    EXPECT_EQ(a["benchmarks"][i]["calls"], b["benchmarks"][i]["calls"]);
+  }
+
+  if (!fs::exists(kComparePy)) GTEST_SKIP() << kComparePy << " missing (libbenchmark-tools)";
+  const ProcessResult cmp =
+      mrpb::testing::runProcess({"/usr/bin/python3", kComparePy.string(), "benchmarks",
+                                 (dir / "a.json").string(), (dir / "b.json").string()},
+                                dir);
+  ASSERT_EQ(cmp.status, 0) << cmp.out << cmp.err;
+  EXPECT_THAT(cmp.out, HasSubstr("PlannerCall/dwa/corridor/"));
+  EXPECT_THAT(cmp.out, HasSubstr("OVERALL_GEOMEAN"));
+}
+
+}  // namespace
