@@ -382,6 +382,11 @@ def main():
         figures = report_plots.write(a.out, con, episodes, labels, metrics, a.maps)
     parts.append(Part("Plots", "Metric distributions, compute time, then trajectories and velocities per test.",
                       figures))
+    import compute_report
+    compute = compute_report.write(a.out, con, episodes, not a.no_plots)
+    if compute:
+        parts.append(Part("Compute time", "Per-call benchmarks beside the closed loop, and what latency costs.",
+                          compute))
     import sweep_report  # imports this module's helpers, so not at the top
     if sweep_report.sweep_planners(episodes) or a.bench_json:
         tables, sweep_figures = sweep_report.write(a.out, episodes, metrics, a.objectives.split(","), a.bench_json,

@@ -10,4 +10,4 @@ install(TARGETS mrpb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)
 # Modules the scripts import from their own folder.
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/pgm.py ${PROJECT_SOURCE_DIR}/scripts/report_tables.py
-  ${PROJECT_SOURCE_DIR}/scripts/report_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)
+  ${PROJECT_SOURCE_DIR}/scripts/report_plots.py ${PROJECT_SOURCE_DIR}/scripts/compute_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)

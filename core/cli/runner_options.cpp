@@ -52,8 +52,17 @@ void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def) {
   std::tie(def.shard_index, def.shard_count) = parseShard(o.shard);
   def.limits = applyLimitOptions(o.limits, o.jobs);
   def.keep_old_builds = o.keep_old_builds;
-  def.setup = resolveSetup(o.setup);
+  def.setup = resolveSuiteSetup(o.setup);
   def.progress = !o.quiet;
+}
+
+std::vector<SuiteDef> suitesPerLatency(const RunnerOptions& o, const SuiteDef& def) {
+  std::vector<SuiteDef> out;
+  for (const LatencyDef& l : parseLatencies(o.setup.latency)) {
+    out.push_back(def);
+    out.back().setup.latency = l;
+  }
+  return out;
 }
 
 std::vector<std::string> splitList(const std::string& text) {

@@ -36,6 +36,9 @@ void addRunnerOptions(CLI::App& cmd, RunnerOptions& o);
 // setup option.
 void applyRunnerOptions(const RunnerOptions& o, SuiteDef& def);
 
+// The suite once per --latency value, in the order given (one value: `def` itself).
+std::vector<SuiteDef> suitesPerLatency(const RunnerOptions& o, const SuiteDef& def);
+
 // "a,b,c" without empty items.
 std::vector<std::string> splitList(const std::string& text);
 // --shard K/N.

@@ -1,7 +1,9 @@
 #include "setup_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 #include "mrpb/error.hpp"
 #include "runner_options.hpp"
@@ -35,7 +37,8 @@ void addSetupOptions(CLI::App& cmd, SetupOptions& o) {
                "Give planners the pedestrians as moving obstacles");
   cmd.add_option("--latency", o.latency,
                  "When a command takes effect: none (at once, as MRPB), fixed=SECONDS after its "
-                 "observation, or measured (each call's own time; not deterministic)")
+                 "observation, scaled=K (K x the planner's median call in `mrpb bench`), or "
+                 "measured (each call's own time; not deterministic); suites take a comma list")
       ->capture_default_str();
 }
 
@@ -48,16 +51,53 @@ LatencyDef parseLatency(const std::string& text) {
   }
   const char* end = text.data() + text.size();
   double value = -1.0;
-  if (text.starts_with("fixed=")) {
-    const auto r = std::from_chars(text.data() + 6, end, value);
+  const bool scaled = text.starts_with("scaled=");
+  if (text.starts_with("fixed=") || scaled) {
+    const auto r = std::from_chars(text.data() + text.find('=') + 1, end, value);
     if (r.ec != std::errc() || r.ptr != end) value = -1.0;
   }
-  if (!(value >= 0.0 && value <= 60.0))
+  if (scaled && value > 0.0 && value <= 1000.0) {
+    l.kind = LatencyDef::Kind::kScaled;
+    l.factor = value;
+    return l;
+  }
+  if (scaled || !(value >= 0.0 && value <= 60.0))
     throw Error("--latency '" + text +
-                "': expected none, measured, or fixed=SECONDS with 0 <= SECONDS <= 60");
+                "': expected none, measured, fixed=SECONDS with 0 <= SECONDS <= 60, or scaled=K "
+                "with 0 < K <= 1000");
   l.kind = value > 0.0 ? LatencyDef::Kind::kFixed : LatencyDef::Kind::kNone;
   l.seconds = value;
   return l;
+}
+
+std::vector<LatencyDef> parseLatencies(const std::string& text) {
+  std::vector<LatencyDef> out;
+  std::vector<std::string> seen;
+  for (const std::string& item : splitList(text)) {
+    if (std::find(seen.begin(), seen.end(), item) != seen.end())
+      throw Error("--latency '" + text + "': '" + item + "' is listed twice");
+    seen.push_back(item);
+    out.push_back(parseLatency(item));
+  }
+  if (out.empty()) throw Error("--latency '" + text + "': expected at least one latency");
+  return out;
+}
+
+std::string latencyText(const LatencyDef& l) {
+  std::ostringstream s;
+  switch (l.kind) {
+    case LatencyDef::Kind::kNone:
+      return "none";
+    case LatencyDef::Kind::kMeasured:
+      return "measured";
+    case LatencyDef::Kind::kFixed:
+      s << "fixed=" << l.seconds;
+      break;
+    case LatencyDef::Kind::kScaled:
+      s << "scaled=" << l.factor;
+      break;
+  }
+  return s.str();
 }
 
 NoiseDef parseNoise(const std::string& text) {
@@ -88,13 +128,25 @@ NoiseDef parseNoise(const std::string& text) {
   return n;
 }
 
-EpisodeSetup resolveSetup(const SetupOptions& o) {
+EpisodeSetup resolveSuiteSetup(const SetupOptions& o) {
   EpisodeSetup s;
   s.preset = loadPreset(o.preset);
   if (!o.supervision.empty()) s.supervision = o.supervision == "on";
   s.noise = parseNoise(o.noise);
   s.track_pedestrians = o.track_pedestrians;
-  s.latency = parseLatency(o.latency);
+  s.latency = parseLatencies(o.latency).front();
+  return s;
+}
+
+EpisodeSetup resolveSetup(const SetupOptions& o) {
+  if (parseLatencies(o.latency).size() > 1)
+    throw Error("--latency '" + o.latency +
+                "': one latency here (suite and sweep take a comma list)");
+  EpisodeSetup s = resolveSuiteSetup(o);
+  if (s.latency.kind == LatencyDef::Kind::kScaled)
+    throw Error("--latency '" + o.latency +
+                "': scaled=K reads `mrpb bench` results from a suite's --db; use it with "
+                "suite or sweep, or give fixed=SECONDS");
   return s;
 }
 

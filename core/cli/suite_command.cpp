@@ -38,10 +38,13 @@ void addSuiteCommand(CLI::App& app) {
   addPlannerOptions(*cmd, o->planners);
   addRunnerOptions(*cmd, o->runner);
   cmd->callback([o] {
-    const SuiteDef def = suiteDef(*o);
-    const SuiteSummary s = runSuite(def);
-    std::printf("suite '%s': %s\n", def.name.c_str(), describe(s).c_str());
-    std::printf("results: %s\n", def.db.c_str());
+    const SuiteDef all = suiteDef(*o);
+    for (const SuiteDef& def : suitesPerLatency(o->runner, all)) {
+      const SuiteSummary s = runSuite(def);
+      std::printf("suite '%s', latency %s: %s\n", def.name.c_str(),
+                  latencyText(def.setup.latency).c_str(), describe(s).c_str());
+    }
+    std::printf("results: %s\n", all.db.c_str());
   });
 }
 

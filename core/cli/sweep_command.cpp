@@ -93,9 +93,11 @@ void addSweepCommand(CLI::App& app) {
     const SuiteDef def = suiteDef(*o, design);
     printDesign(type, design, def.setup.preset);
     if (o->dry_run) return;
-    const SuiteSummary s = runSuite(def);
-    std::printf("sweep '%s': %zu configurations, %s\n", def.name.c_str(), design.configs.size(),
-                describe(s).c_str());
+    for (const SuiteDef& d : suitesPerLatency(o->runner, def)) {
+      const SuiteSummary s = runSuite(d);
+      std::printf("sweep '%s', latency %s: %zu configurations, %s\n", d.name.c_str(),
+                  latencyText(d.setup.latency).c_str(), design.configs.size(), describe(s).c_str());
+    }
     std::printf("results: %s\n", def.db.c_str());
   });
 }

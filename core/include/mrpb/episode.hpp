@@ -86,11 +86,15 @@ struct NoiseDef {
 // observation at t is applied at t + L and the previous command holds meanwhile; when L exceeds
 // the control period, the periods it spans are skipped (no call), as a controller thread that is
 // still busy would. kNone (the default) applies it at once, as MRPB's simulation did.
+// kScaled is kFixed with L = factor x the planner configuration's median plan() time from
+// `mrpb bench` (the suite resolves `seconds` from its database before anything runs).
 struct LatencyDef {
-  enum class Kind { kNone, kFixed, kMeasured };
+  enum class Kind { kNone, kFixed, kMeasured, kScaled };
   Kind kind = Kind::kNone;
-  double seconds = 0.0;  // kFixed: L; kMeasured uses each call's own wall-clock time (not
-                         // deterministic)
+  double seconds = 0.0;    // kFixed, kScaled: L; kMeasured uses each call's own wall-clock time
+                           // (not deterministic)
+  double factor = 0.0;     // kScaled: K
+  double median_ms = 0.0;  // kScaled: the benchmark median L was scaled from
 };
 
 struct EpisodeDef {

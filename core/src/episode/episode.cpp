@@ -390,9 +390,9 @@ class EpisodeRunner {
   // World steps from a call to its command taking effect.
   int latencySteps(double call_seconds) const {
     const LatencyDef& l = def_.latency;
-    const double seconds = l.kind == LatencyDef::Kind::kFixed      ? l.seconds
-                           : l.kind == LatencyDef::Kind::kMeasured ? call_seconds
-                                                                   : 0.0;
+    const double seconds = l.kind == LatencyDef::Kind::kMeasured ? call_seconds
+                           : l.kind == LatencyDef::Kind::kNone   ? 0.0
+                                                                 : l.seconds;
     return static_cast<int>(std::lround(seconds / def_.sim_step));
   }
 

@@ -60,6 +60,11 @@ std::string EpisodeSetup::canonicalJson() const {
     j["latency"] = {{"kind", "fixed"}, {"seconds", latency.seconds}};
   if (latency.kind == LatencyDef::Kind::kMeasured)
     j["latency"] = {{"kind", "measured"}, {"deterministic", false}};
+  if (latency.kind == LatencyDef::Kind::kScaled)
+    j["latency"] = {{"kind", "scaled"},
+                    {"factor", latency.factor},
+                    {"median_ms", latency.median_ms},
+                    {"seconds", latency.seconds}};
   return j.dump();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 #include "mrpb/episode_setup.hpp"
 #include "mrpb/error.hpp"
@@ -29,12 +30,30 @@ struct Job {
 
 struct ResolvedConfig {
   PlannerInfo info;
-  ParamList params;                         // the preset's, then the configuration's
+  EpisodeSetup setup;  // the suite's, with a scaled latency resolved for this configuration
+  ParamList params;    // the preset's, then the configuration's
   std::map<std::string, std::string> full;  // every parameter's value
   // Set when creating the planner failed in its probe: every episode of it fails so.
   Outcome failure = Outcome::kSuccess;
   std::string failure_detail;
 };
+
+// L = K x the median plan() time `mrpb bench` measured for this build and configuration,
+// read from the suite's own database.
+void scaleLatency(const SuiteDef& def, ResolvedConfig& r) {
+  const std::string config = configId(r.full);
+  const auto median = ResultsDb(def.db).benchMedianMs(r.info.library_sha256, r.info.id, config);
+  std::ostringstream factor;
+  factor << r.setup.latency.factor;
+  if (!median)
+    throw Error("--latency scaled=" + factor.str() + ": " + def.db.string() +
+                " holds no `mrpb bench` result of planner '" + r.info.id + "' (config " + config +
+                ", this build of " + r.info.library.filename().string() +
+                "): run `mrpb bench --planners " + r.info.id + " ... --db " + def.db.string() +
+                "` with the same parameters and preset first");
+  r.setup.latency.median_ms = *median;
+  r.setup.latency.seconds = r.setup.latency.factor * *median / 1e3;
+}
 
 // Each planner's parameters are checked against what it declares here; creating it, which
 // runs its code, happens in a probe sandbox (see probeConfigs).
@@ -42,11 +61,12 @@ std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, const PluginCat
   std::vector<ResolvedConfig> out;
   for (const PlannerConfig& c : def.planners) {
     std::string note;
-    ResolvedConfig r{catalog.get(c.planner_id, &note), {}, {}, Outcome::kSuccess, {}};
+    ResolvedConfig r{catalog.get(c.planner_id, &note), def.setup, {}, {}, Outcome::kSuccess, {}};
     if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
     r.params = presetParams(def.setup.preset, c.planner_id);
     r.params.insert(r.params.end(), c.params.begin(), c.params.end());
     r.full = resolveParamValues(r.info, r.params);
+    if (r.setup.latency.kind == LatencyDef::Kind::kScaled) scaleLatency(def, r);
     out.push_back(std::move(r));
   }
   return out;
@@ -91,7 +111,6 @@ void probeConfigs(const SuiteDef& def, std::vector<ResolvedConfig>& configs) {
 
 std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedConfig>& configs) {
   std::vector<Job> jobs;
-  const std::string setup_id = def.setup.id();
   for (const auto& file : def.scenarios) {
     const Scenario s = loadScenario(file);
     for (std::size_t c = 0; c < configs.size(); ++c)
@@ -101,8 +120,8 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
                           file,
                           std::string(toString(s.family)),
                           t,
-                          {configs[c].info.id, configId(configs[c].full), setup_id, s.name,
-                           s.tests[t].name, seed}});
+                          {configs[c].info.id, configId(configs[c].full), configs[c].setup.id(),
+                           s.name, s.tests[t].name, seed}});
   }
   std::sort(jobs.begin(), jobs.end(),
             [](const Job& a, const Job& b) { return a.key.text() < b.key.text(); });
@@ -122,8 +141,8 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   r.suite = def.name;
   r.planner_version = config.info.version;
   r.params = config.full;
-  r.preset = def.setup.preset.name;
-  r.setup_json = def.setup.canonicalJson();
+  r.preset = config.setup.preset.name;
+  r.setup_json = config.setup.canonicalJson();
   r.scenario_file = job.scenario_file.string();
   r.family = job.family;
   r.library_sha256 = config.info.library_sha256;
@@ -133,10 +152,9 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
 
 // Runs in the worker: the episode, with the planner's library loaded only here. The report
 // leaves before the planner's destroy() runs, so that a crash there loses nothing.
-std::string runJob(const SuiteDef& def, const ResolvedConfig& config, const Job& job,
-                   SandboxChannel& channel) {
+std::string runJob(const ResolvedConfig& config, const Job& job, SandboxChannel& channel) {
   const Scenario s = loadScenario(job.scenario_file);
-  EpisodeDef ed = episodeFromScenario(s, job.test, def.setup);
+  EpisodeDef ed = episodeFromScenario(s, job.test, config.setup);
   ed.seed = job.key.seed;
   auto planner = createPlanner(config.info, config.params, toPluginRobot(ed), jobLabel(job));
   EpisodeRecord r;
@@ -190,7 +208,7 @@ class Pool {
       return;
     }
     job_of_[set_.start(limits_, [this, &job, &config](SandboxChannel& channel) {
-      return runJob(def_, config, job, channel);
+      return runJob(config, job, channel);
     })] = j;
   }
 

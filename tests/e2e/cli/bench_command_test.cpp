@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
+
 #include <nlohmann/json.hpp>
 
 #include "mrpb/results_db.hpp"
@@ -66,6 +68,46 @@ TEST_F(BenchCommand, TimesEachPlannerOnItsCachedRecordingInJsonThatCompareReads)
   ASSERT_EQ(cmp.status, 0) << cmp.out << cmp.err;
   EXPECT_THAT(cmp.out, HasSubstr("PlannerCall/dwa/corridor/"));
   EXPECT_THAT(cmp.out, HasSubstr("OVERALL_GEOMEAN"));
+}
+
+// scaled=K: L is K times the median call `mrpb bench` stored for that build and configuration,
+// resolved when the suite starts and recorded with each episode; no benchmark, no suite.
+TEST_F(BenchCommand, AScaledLatencyIsKTimesTheStoredMedianAndNeedsABenchmark) {
+  const std::string db = (dir / "suite.db").string();
+  auto suite = [&](const std::string& latency) {
+    return mrpb::testing::runProcess(
+        {MRPB_CLI, "suite", "--planners", "pure_pursuit_c", "--scenarios", scenario.string(),
+         "--db", db, "--latency", latency, "--quiet"},
+        dir);
+  };
+  const ProcessResult refused = suite("scaled=2");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("holds no `mrpb bench` result of planner 'pure_pursuit_c'"));
+
+  const ProcessResult b = mrpb::testing::runProcess(
+      {MRPB_CLI, "bench", "--planners", "pure_pursuit_c", "--scenarios", scenario.string(),
+       "--cache", (dir / "cache").string(), "--db", db, "--benchmark_min_time=0.05"},
+      dir);
+  ASSERT_EQ(b.status, 0) << b.err;
+  const ProcessResult ran = suite("none,scaled=1000");
+  ASSERT_EQ(ran.status, 0) << ran.err;
+  EXPECT_THAT(ran.out, HasSubstr("latency none: "));
+  EXPECT_THAT(ran.out, HasSubstr("latency scaled=1000: "));
+
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(h,
+                               "SELECT json_extract(setup_json, '$.latency.seconds'),"
+                               " (SELECT median_ms FROM bench_runs) FROM episodes"
+                               " WHERE json_extract(setup_json, '$.latency.kind') = 'scaled'",
+                               -1, &st, nullptr),
+            SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+  EXPECT_DOUBLE_EQ(sqlite3_column_double(st, 0), 1000 * sqlite3_column_double(st, 1) / 1e3);
+  EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);  // one test, one scaled episode
+  sqlite3_finalize(st);
+  sqlite3_close(h);
 }
 
 }  // namespace

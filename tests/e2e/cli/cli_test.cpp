@@ -92,6 +92,22 @@ TEST_F(Cli, AnUnknownOptionIsAUsageError) {
 
 TEST_F(Cli, AnUnknownSubcommandIsAUsageError) { expectUsageError({"fly"}, "mrpb", "fly"); }
 
+TEST_F(Cli, ALatencyListIsForSuitesAndScaledLatencyNeedsTheirDatabase) {
+  const auto scenario = mrpb::testing::writeCorridorScenario(dir).string();
+  expectUsageError(
+      {"run", "--planner", "pure_pursuit_c", "--scenario", scenario, "--latency", "none,fixed=0.1"},
+      "mrpb run", "one latency here");
+  expectUsageError(
+      {"run", "--planner", "pure_pursuit_c", "--scenario", scenario, "--latency", "scaled=2"},
+      "mrpb run", "scaled=K reads `mrpb bench` results");
+  expectUsageError({"suite", "--planners", "pure_pursuit_c", "--scenarios", scenario, "--latency",
+                    "fixed=0.1,fixed=0.1"},
+                   "mrpb suite", "'fixed=0.1' is listed twice");
+  expectUsageError(
+      {"suite", "--planners", "pure_pursuit_c", "--scenarios", scenario, "--latency", "scaled=0"},
+      "mrpb suite", "scaled=K with 0 < K <= 1000");
+}
+
 TEST_F(Cli, BenchTakesOnlyGoogleBenchmarksFlagsBesideItsOwnAndWritesJsonOnly) {
   expectUsageError({"bench", "--planners", "pure_pursuit_c", "--frobnicate"}, "mrpb bench",
                    "unknown option '--frobnicate'");
