@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <string>
+
+#include "mrpb/suite.hpp"
 
 namespace mrpb::cli {
 
@@ -24,6 +27,14 @@ void addGenerateCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addExportOmplCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
+void addSlurmCommand(CLI::App& app);
+
+// The options of `mrpb suite` and of `mrpb sweep`, registered on `cmd` (also by `mrpb slurm`,
+// which passes them on to its tasks). The function returned builds the suite they say once the
+// command line is parsed, throwing mrpb::Error on bad input.
+using SuiteOfOptions = std::function<SuiteDef()>;
+SuiteOfOptions addSuiteOptions(CLI::App& cmd);
+SuiteOfOptions addSweepOptions(CLI::App& cmd);
 
 // What `mrpb report` writes, for the commands that end in a report.
 struct ReportDef {

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addMergeCommand(app);
   mrpb::cli::addExportOmplCommand(app);
   mrpb::cli::addReproduceCommand(app);
+  mrpb::cli::addSlurmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

@@ -65,16 +65,21 @@ SuiteDef suiteDef(const SuiteOptions& o) {
 
 }  // namespace
 
-void addSuiteCommand(CLI::App& app) {
+SuiteOfOptions addSuiteOptions(CLI::App& cmd) {
   auto o = std::make_shared<SuiteOptions>();
+  cmd.add_option("--planners", o->planners, "Comma-separated planner ids")->required();
+  cmd.add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
+  cmd.add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
+  addRunnerOptions(cmd, o->runner);
+  return [o] { return suiteDef(*o); };
+}
+
+void addSuiteCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "suite", "Run every planner on every test of the scenarios, into a results database");
-  cmd->add_option("--planners", o->planners, "Comma-separated planner ids")->required();
-  cmd->add_option("--param", o->params, "[PLANNER:]key=value (repeatable)");
-  cmd->add_option("--params", o->params_files, "[PLANNER:]FILE of parameters (repeatable)");
-  addRunnerOptions(*cmd, o->runner);
-  cmd->callback([o] {
-    const SuiteDef def = suiteDef(*o);
+  const SuiteOfOptions suite = addSuiteOptions(*cmd);
+  cmd->callback([suite] {
+    const SuiteDef def = suite();
     const SuiteSummary s = runSuite(def);
     std::printf("suite '%s': %s\n", def.name.c_str(), describe(s).c_str());
     std::printf("results: %s\n", def.db.c_str());

@@ -38,11 +38,21 @@ PlannerInfo plannerInfo(const SweepOptions& o) {
   return PluginCatalog::discover(named, PluginRegistry::defaultSearchPath()).get(o.planner);
 }
 
-SuiteDef suiteDef(const SweepOptions& o, const SweepDesign& design) {
+struct Sweep {
+  PlannerInfo type;
+  SweepDesign design;
   SuiteDef def;
-  for (const auto& c : design.configs) def.planners.push_back({o.planner, c});
-  applyRunnerOptions(o.runner, def);
-  return def;
+};
+
+Sweep sweepOf(const SweepOptions& o) {
+  Sweep s{plannerInfo(o), {}, {}};
+  SweepDesignDef d = o.design;
+  if (!o.params_file.empty()) d.fixed = loadParamFile(o.params_file);
+  for (const auto& p : o.params) d.fixed.push_back(parseParamAssignment(p));
+  s.design = makeSweepDesign(s.type, d);
+  for (const auto& c : s.design.configs) s.def.planners.push_back({o.planner, c});
+  applyRunnerOptions(o.runner, s.def);
+  return s;
 }
 
 // One line per configuration: its stable id (of the full parameter set, the preset's included)
@@ -61,41 +71,47 @@ void printDesign(const PlannerInfo& type, const SweepDesign& design, const Prese
   }
 }
 
+void registerSweepOptions(CLI::App& cmd, SweepOptions& o) {
+  cmd.add_option("--planner", o.planner, "Planner id (see `mrpb plugins`)")->required();
+  cmd.add_option("--grid", o.design.grid,
+                 "key=v1,v2,...: an axis of values (repeatable; axes multiply)");
+  cmd.add_option("--range", o.design.ranges,
+                 "key=lo:hi:step (an axis), or for --random/--lhs key=lo:hi or key (repeatable)");
+  cmd.add_option("--random", o.design.random, "Draw N configurations uniformly")
+      ->check(countIn(1, kMaxDraws));
+  cmd.add_option("--lhs", o.design.lhs, "Draw N configurations as a Latin hypercube")
+      ->check(countIn(1, kMaxDraws));
+  cmd.add_option("--seed", o.design.seed, "Seed of the random and LHS draws")
+      ->check(seedValue())
+      ->capture_default_str();
+  cmd.add_option("--param", o.params, "key=value set in every configuration (repeatable)");
+  cmd.add_option("--params", o.params_file, "YAML file of parameters set in every configuration")
+      ->check(CLI::ExistingFile);
+  addRunnerOptions(cmd, o.runner);
+}
+
 }  // namespace
+
+SuiteOfOptions addSweepOptions(CLI::App& cmd) {
+  auto o = std::make_shared<SweepOptions>();
+  registerSweepOptions(cmd, *o);
+  return [o] { return sweepOf(*o).def; };
+}
 
 void addSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   auto* cmd = app.add_subcommand(
       "sweep", "Run a grid, random or Latin-hypercube design of one planner's parameters");
-  cmd->add_option("--planner", o->planner, "Planner id (see `mrpb plugins`)")->required();
-  cmd->add_option("--grid", o->design.grid,
-                  "key=v1,v2,...: an axis of values (repeatable; axes multiply)");
-  cmd->add_option("--range", o->design.ranges,
-                  "key=lo:hi:step (an axis), or for --random/--lhs key=lo:hi or key (repeatable)");
-  cmd->add_option("--random", o->design.random, "Draw N configurations uniformly")
-      ->check(countIn(1, kMaxDraws));
-  cmd->add_option("--lhs", o->design.lhs, "Draw N configurations as a Latin hypercube")
-      ->check(countIn(1, kMaxDraws));
-  cmd->add_option("--seed", o->design.seed, "Seed of the random and LHS draws")
-      ->check(seedValue())
-      ->capture_default_str();
-  cmd->add_option("--param", o->params, "key=value set in every configuration (repeatable)");
-  cmd->add_option("--params", o->params_file, "YAML file of parameters set in every configuration")
-      ->check(CLI::ExistingFile);
-  addRunnerOptions(*cmd, o->runner);
+  registerSweepOptions(*cmd, *o);
   cmd->add_flag("--dry-run", o->dry_run, "Print the configurations and their ids; run nothing");
   cmd->callback([o] {
-    const PlannerInfo type = plannerInfo(*o);
-    SweepDesignDef d = o->design;
-    if (!o->params_file.empty()) d.fixed = loadParamFile(o->params_file);
-    for (const auto& p : o->params) d.fixed.push_back(parseParamAssignment(p));
-    const SweepDesign design = makeSweepDesign(type, d);
-    const SuiteDef def = suiteDef(*o, design);
-    printDesign(type, design, def.setup.preset);
+    const Sweep sweep = sweepOf(*o);
+    const SuiteDef& def = sweep.def;
+    printDesign(sweep.type, sweep.design, def.setup.preset);
     if (o->dry_run) return;
     const SuiteSummary s = runSuite(def);
-    std::printf("sweep '%s': %zu configurations, %s\n", def.name.c_str(), design.configs.size(),
-                describe(s).c_str());
+    std::printf("sweep '%s': %zu configurations, %s\n", def.name.c_str(),
+                sweep.design.configs.size(), describe(s).c_str());
     std::printf("results: %s\n", def.db.c_str());
   });
 }

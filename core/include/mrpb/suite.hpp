@@ -54,6 +54,10 @@ struct SuiteSummary {
 // Throws mrpb::Error before anything runs when a planner, parameter or scenario is invalid.
 SuiteSummary runSuite(const SuiteDef& def);
 
+// How many episodes each of `shards` shards of the suite holds (element K-1 for --shard K/N),
+// as runSuite divides them; def's own shard is ignored. Runs no planner code.
+std::vector<int> shardSizes(const SuiteDef& def, int shards);
+
 // The outcome of an episode whose worker ended so: kSuccess for kReported (the report decides),
 // planner_error, oom, hang or crash otherwise.
 Outcome outcomeOfSandbox(SandboxEnd end);

@@ -109,6 +109,12 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
   return jobs;
 }
 
+// Episode i of the sorted list belongs to shard i mod N (0-based), so every shard gets every
+// N-th episode of every planner and scenario.
+int shardOf(std::size_t i, int shard_count) {
+  return static_cast<int>(i % static_cast<std::size_t>(shard_count));
+}
+
 std::string jobLabel(const Job& job) {
   return job.key.planner_id + " " + job.key.scenario + "/" + job.key.test + " seed " +
          std::to_string(job.key.seed);
@@ -276,8 +282,7 @@ SuiteSummary runSuite(const SuiteDef& def) {
   SuiteSummary summary;
   std::vector<Job> todo;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(def.shard_count)) != def.shard_index - 1)
-      continue;
+    if (shardOf(i, def.shard_count) != def.shard_index - 1) continue;
     ++summary.total;
     const auto it = done.find(all[i].key.text());
     if (it != done.end()) {
@@ -293,6 +298,17 @@ SuiteSummary runSuite(const SuiteDef& def) {
   if (!todo.empty()) probeConfigs(def, configs);
   Pool(def, configs, todo, db, summary).run();
   return summary;
+}
+
+std::vector<int> shardSizes(const SuiteDef& def, int shards) {
+  if (shards < 1) throw Error("shards: expected at least 1, got " + std::to_string(shards));
+  const PluginCatalog catalog =
+      PluginCatalog::discover(def.plugin_files, PluginRegistry::defaultSearchPath());
+  const std::vector<Job> all = enumerateJobs(def, resolvePlanners(def, catalog));
+  std::vector<int> sizes(static_cast<std::size_t>(shards), 0);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    ++sizes[static_cast<std::size_t>(shardOf(i, shards))];
+  return sizes;
 }
 
 Outcome outcomeOfSandbox(SandboxEnd end) {

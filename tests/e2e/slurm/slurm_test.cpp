@@ -1,0 +1,111 @@
+// `mrpb slurm sweep --submit` on a real single-node Slurm started by the test: a sweep in 4
+// array tasks, one of them cancelled midway and requeued; once the merge job has run, the
+// merged database holds the same episodes, outcomes and metrics as a local `--jobs 2` run.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+#include "slurm_cluster.hpp"
+#include "sqlite_rows.hpp"
+#include "test_scenes.hpp"
+
+namespace {
+
+using mrpb::testing::SlurmCluster;
+
+// 4 configurations x 3 tests x 8 noise seeds: 24 episodes a shard, a few seconds each.
+const std::vector<std::string> kSweep = {"--planner",   "dwa",
+                                         "--scenarios", "house_a",
+                                         "--grid",      "sim_time=1.0,1.7",
+                                         "--grid",      "max_vel_x=0.3,0.5",
+                                         "--seeds",     "1,2,3,4,5,6,7,8",
+                                         "--noise",     "default",
+                                         "--quiet"};
+
+// What must not depend on where an episode ran: its identity, outcome, metrics and trajectory.
+const char* const kSameEverywhere =
+    "SELECT key, outcome, detail, d_o, p_o, T, f_ps, f_vs, S, shortest_path_length, "
+    "no_command_calls, limit_violations, recoveries, params_json, "
+    "(SELECT COUNT(*) || ' ' || SUM(x) || ' ' || SUM(y) FROM calls WHERE episode_id = e.id) "
+    "FROM episodes e ORDER BY key";
+
+std::vector<std::string> mrpb(std::vector<std::string> args) {
+  args.insert(args.begin(), MRPB_CLI);
+  return args;
+}
+
+std::vector<std::string> withArgs(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The value after "as job " on the line that starts with `prefix`.
+std::string jobId(const std::string& out, const std::string& prefix) {
+  const auto line = out.find(prefix);
+  if (line == std::string::npos) return {};
+  const auto at = out.find("as job ", line) + 7;
+  return out.substr(at, out.find('\n', at) - at);
+}
+
+int storedEpisodes(const std::filesystem::path& db) {
+  if (!std::filesystem::exists(db)) return 0;
+  const auto rows = mrpb::testing::queryRows(db, "SELECT COUNT(*) FROM episodes");
+  return rows.empty() ? 0 : std::stoi(rows.front());
+}
+
+TEST(Slurm, SweepArrayWithARequeuedTaskMergesToTheLocalRun) {
+  if (const std::string p = SlurmCluster::missingProgram(); !p.empty())
+    GTEST_SKIP() << p << " is not installed: scripts/setup.sh installs slurmctld, slurmd, "
+                 << "slurm-client and munge";
+  const auto dir = mrpb::testing::freshDir("slurm");
+  SlurmCluster cluster(dir / "cluster");
+  if (const std::string error = cluster.start(); !error.empty())
+    GTEST_SKIP() << "a local Slurm cannot be started here: " << error;
+
+  const auto run = dir / "run";
+  const auto submitted = mrpb::testing::runProcess(
+      withArgs(mrpb({"slurm", "sweep", "--array", "4", "--dir", run.string(), "--submit"}), kSweep),
+      dir);
+  ASSERT_EQ(submitted.status, 0) << submitted.err;
+  const std::string array = jobId(submitted.out, "submitted shards 1,2,3,4");
+  const std::string merge = jobId(submitted.out, "submitted the merge");
+  ASSERT_FALSE(array.empty() || merge.empty()) << submitted.out;
+
+  // Shard 1 runs first; cancelled once it has stored a few episodes, then requeued.
+  const auto shard1 = run / "shard-1.db";
+  ASSERT_TRUE(
+      SlurmCluster::waitFor([&] { return storedEpisodes(shard1) >= 3; }, std::chrono::seconds(60)))
+      << cluster.queue();
+  ASSERT_EQ(cluster.run({"/usr/bin/scancel", array + "_1"}).status, 0);
+  ASSERT_TRUE(SlurmCluster::waitFor(
+      [&] { return cluster.queue().find(array + "_1 RUNNING") == std::string::npos; },
+      std::chrono::seconds(30)));
+  const auto killed = mrpb::testing::runProcess(mrpb({"slurm", "status", run.string()}), dir);
+  EXPECT_NE(killed.out.find("episodes, missing"), std::string::npos) << killed.out;
+  EXPECT_LT(storedEpisodes(shard1), 24) << "shard 1 ended before it was cancelled";
+  ASSERT_EQ(cluster.run({"/usr/bin/scontrol", "requeue", array + "_1"}).status, 0);
+  // A requeued job waits two minutes to be eligible again; this test need not.
+  cluster.run({"/usr/bin/scontrol", "update", "JobId=" + array + "_1", "StartTime=now"});
+
+  ASSERT_TRUE(
+      SlurmCluster::waitFor([&] { return cluster.queue().empty(); }, std::chrono::seconds(150)))
+      << cluster.queue();
+  const std::string merge_log = mrpb::testing::readWholeFile(run / "logs" / "merge.log");
+  EXPECT_NE(merge_log.find("4 done, 0 running, 0 missing: 96/96 episodes"), std::string::npos)
+      << merge_log;
+  EXPECT_TRUE(std::filesystem::exists(run / "report" / "index.html")) << merge_log;
+  EXPECT_NE(mrpb::testing::readWholeFile(run / "logs" / "shard-1.log").find("restart 1"),
+            std::string::npos);
+
+  const auto local = dir / "local.db";
+  const auto ran = mrpb::testing::runProcess(
+      withArgs(mrpb({"sweep", "--jobs", "2", "--db", local.string()}), kSweep), dir);
+  ASSERT_EQ(ran.status, 0) << ran.err;
+  const auto merged = mrpb::testing::queryRows(run / "mrpb-sweep.db", kSameEverywhere);
+  EXPECT_EQ(merged.size(), 96u);
+  EXPECT_EQ(merged, mrpb::testing::queryRows(local, kSameEverywhere));
+}
+
+}  // namespace
