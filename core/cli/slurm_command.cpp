@@ -93,8 +93,6 @@ int total(const std::vector<int>& sizes) {
 
 ClusterRun clusterRun(const CLI::App& cmd, const SuiteDef& def, const SlurmArgs& a,
                       const std::set<std::string>& own) {
-  if (cmd.count("--shard") > 0)
-    throw Error("--shard: each task of the array sets its own; give --array N instead");
   ClusterRun run;
   run.command = cmd.get_name();
   std::set<std::string> skip = own;
@@ -165,6 +163,8 @@ void addArrayCommand(CLI::App& slurm, const char* name, const char* what,
   auto a = std::make_shared<SlurmArgs>();
   const std::set<std::string> own = addSlurmOptions(*cmd, *a);
   cmd->callback([cmd, suite, a, own] {
+    if (cmd->count("--shard") > 0)
+      throw Error("--shard: each task of the array sets its own; give --array N instead");
     const ClusterRun run = clusterRun(*cmd, suite(), *a, own);
     writeClusterRun(run, a->slurm);
     printWritten(run);

@@ -108,4 +108,35 @@ TEST(Slurm, SweepArrayWithARequeuedTaskMergesToTheLocalRun) {
   EXPECT_EQ(merged, mrpb::testing::queryRows(local, kSameEverywhere));
 }
 
+// Without a scheduler: each bad input ends with one error line naming the option, exit 2.
+TEST(Slurm, BadInputNamesTheOptionAndExitsTwo) {
+  const auto dir = mrpb::testing::freshDir("slurm");
+  const std::vector<std::string> sweep = {"slurm",       "sweep",   "--planner", "dwa",
+                                          "--scenarios", "house_a", "--grid",    "sim_time=1.0"};
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--array", "0"}, "--array: '0': expected a whole number from 1"},
+      {{"--array", "4"}, "--array 4: more tasks than the 3 episodes to run"},
+      {{"--array", "2", "--shard", "1/2"}, "--shard: each task of the array sets its own"},
+      {{"--array", "2", "--time", "1h"}, "--time: '1h': expected minutes, MM:SS"},
+      {{"--array", "2", "--partition", "a b"}, "--partition: 'a b': expected a partition name"},
+      {{"--array", "2", "--dir", "a b"}, "--dir '" + (dir / "a b").string() + "': expected a path"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = mrpb::testing::runProcess(mrpb(withArgs(sweep, args)), dir, {}, dir);
+    EXPECT_EQ(r.status, 2) << args[1];
+    EXPECT_NE(r.err.find("mrpb slurm sweep: error: " + message), std::string::npos) << r.err;
+  }
+  // In the current folder's mrpb-slurm, as --dir is not given.
+  ASSERT_EQ(mrpb::testing::runProcess(mrpb(withArgs(sweep, {"--array", "2"})), dir, {}, dir).status,
+            0);
+  const auto other =
+      mrpb::testing::runProcess(mrpb(withArgs(sweep, {"--array", "3"})), dir, {}, dir);
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("holds another run"), std::string::npos) << other.err;
+  const auto status = mrpb::testing::runProcess(mrpb({"slurm", "status", dir.string()}), dir);
+  EXPECT_EQ(status.status, 2);
+  EXPECT_NE(status.err.find((dir / "manifest.json").string() + ": cannot read"), std::string::npos)
+      << status.err;
+}
+
 }  // namespace
