@@ -16,6 +16,7 @@ packages=(
   libbenchmark-tools python3-scipy  # compare.py for Google Benchmark JSON
   chromium  # headless, for the test that loads the report's index.html
   clang libfuzzer-14-dev  # scripts/fuzz.sh: libFuzzer targets of tests/fuzz
+  slurmctld slurmd slurm-client munge  # the e2e test of `mrpb slurm` starts a one-node Slurm
 )
 
 missing=()
