@@ -83,7 +83,10 @@ TEST(Slurm, SweepArrayWithARequeuedTaskMergesToTheLocalRun) {
       [&] { return cluster.queue().find(array + "_1 RUNNING") == std::string::npos; },
       std::chrono::seconds(30)));
   const auto killed = mrpb::testing::runProcess(mrpb({"slurm", "status", run.string()}), dir);
-  EXPECT_NE(killed.out.find("episodes, missing"), std::string::npos) << killed.out;
+  const auto line1 = killed.out.find("shard 1/4: ");
+  EXPECT_NE(killed.out.substr(line1, killed.out.find('\n', line1) - line1).find(", missing"),
+            std::string::npos)
+      << killed.out;
   EXPECT_LT(storedEpisodes(shard1), 24) << "shard 1 ended before it was cancelled";
   ASSERT_EQ(cluster.run({"/usr/bin/scontrol", "requeue", array + "_1"}).status, 0);
   // A requeued job waits two minutes to be eligible again; this test need not.
