@@ -38,6 +38,7 @@ PlannerInfo plannerInfo(const SweepOptions& o) {
   return PluginCatalog::discover(named, PluginRegistry::defaultSearchPath()).get(o.planner);
 }
 
+// A sweep as its options say: the planner, its design and the suite that runs the design.
 struct Sweep {
   PlannerInfo type;
   SweepDesign design;

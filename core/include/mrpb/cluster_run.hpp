@@ -14,7 +14,7 @@ namespace mrpb {
 struct ClusterRun {
   std::string command;            // "suite" or "sweep"
   std::vector<std::string> args;  // its options as given, without --shard, --db and --jobs
-  std::filesystem::path mrpb;     // the executable the tasks run (absolute)
+  std::filesystem::path mrpb;     // the executable the tasks run (absolute; not in the manifest)
   std::filesystem::path workdir;  // where the command was given: relative paths resolve there
   std::filesystem::path dir;      // shared storage: scripts, shard databases, logs, report
   std::filesystem::path db;       // the merged database (absolute)
@@ -51,7 +51,7 @@ inline constexpr const char* kMergeScriptName = "merge.sbatch";
 // Writes the manifest and both scripts into run.dir (made if missing). Throws mrpb::Error when
 // run.dir's manifest is of another run: its shard databases would not be this run's.
 void writeClusterRun(const ClusterRun& run, const SlurmOptions& slurm);
-// The run whose manifest is in `dir` (jobs left at 1). Throws mrpb::Error naming the file.
+// The run whose manifest is in `dir` (mrpb empty, jobs 1). Throws mrpb::Error naming the file.
 ClusterRun readClusterRun(const std::filesystem::path& dir);
 
 enum class ShardState { kDone, kRunning, kMissing };

@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "../common/atomic_file.hpp"
 #include "mrpb/error.hpp"
@@ -39,7 +38,6 @@ nlohmann::json manifestJson(const ClusterRun& run) {
   return {{"mrpb_cluster_run", kManifestVersion},
           {"command", run.command},
           {"args", run.args},
-          {"mrpb", run.mrpb.string()},
           {"workdir", run.workdir.string()},
           {"db", run.db.string()},
           {"shard_sizes", run.shard_sizes}};
@@ -134,7 +132,6 @@ ClusterRun readClusterRun(const std::filesystem::path& dir) {
     ClusterRun run;
     run.command = j.at("command").get<std::string>();
     run.args = j.at("args").get<std::vector<std::string>>();
-    run.mrpb = j.at("mrpb").get<std::string>();
     run.workdir = j.at("workdir").get<std::string>();
     run.db = j.at("db").get<std::string>();
     run.shard_sizes = j.at("shard_sizes").get<std::vector<int>>();
