@@ -79,14 +79,16 @@ TEST(Slurm, SweepArrayWithARequeuedTaskMergesToTheLocalRun) {
       SlurmCluster::waitFor([&] { return storedEpisodes(shard1) >= 3; }, std::chrono::seconds(60)))
       << cluster.queue();
   ASSERT_EQ(cluster.run({"/usr/bin/scancel", array + "_1"}).status, 0);
-  ASSERT_TRUE(SlurmCluster::waitFor(
-      [&] { return cluster.queue().find(array + "_1 RUNNING") == std::string::npos; },
-      std::chrono::seconds(30)));
-  const auto killed = mrpb::testing::runProcess(mrpb({"slurm", "status", run.string()}), dir);
-  const auto line1 = killed.out.find("shard 1/4: ");
-  EXPECT_NE(killed.out.substr(line1, killed.out.find('\n', line1) - line1).find(", missing"),
-            std::string::npos)
-      << killed.out;
+  // Its processes may outlive the RUNNING state by a few seconds; the lock goes with the last.
+  std::string status;
+  const bool released = SlurmCluster::waitFor(
+      [&] {
+        status = mrpb::testing::runProcess(mrpb({"slurm", "status", run.string()}), dir).out;
+        return status.find("shard 1/4: ") != std::string::npos &&
+               status.find(", missing", status.find("shard 1/4: ")) < status.find("shard 2/4: ");
+      },
+      std::chrono::seconds(60));
+  EXPECT_TRUE(released) << status;
   EXPECT_LT(storedEpisodes(shard1), 24) << "shard 1 ended before it was cancelled";
   ASSERT_EQ(cluster.run({"/usr/bin/scontrol", "requeue", array + "_1"}).status, 0);
   // A requeued job waits two minutes to be eligible again; this test need not.
