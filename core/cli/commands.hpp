@@ -4,7 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <string>
+#include <vector>
+
+#include "mrpb/suite.hpp"
 
 namespace mrpb::cli {
 
@@ -25,6 +29,14 @@ void addSweepCommand(CLI::App& app);
 void addExportOmplCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addSlurmCommand(CLI::App& app);
+
+// The options of `mrpb suite` and of `mrpb sweep`, registered on `cmd` (also by `mrpb slurm`,
+// which passes them on to its tasks). The function returned builds the suite they say once the
+// command line is parsed, one per --latency value, throwing mrpb::Error on bad input.
+using SuiteOfOptions = std::function<std::vector<SuiteDef>()>;
+SuiteOfOptions addSuiteOptions(CLI::App& cmd);
+SuiteOfOptions addSweepOptions(CLI::App& cmd);
 
 // What `mrpb report` writes, for the commands that end in a report.
 struct ReportDef {

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   mrpb::cli::addExportOmplCommand(app);
   mrpb::cli::addReproduceCommand(app);
   mrpb::cli::addBenchCommand(app);
+  mrpb::cli::addSlurmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

@@ -31,20 +31,25 @@ SuiteDef suiteDef(const SuiteOptions& o) {
 
 }  // namespace
 
-void addSuiteCommand(CLI::App& app) {
+SuiteOfOptions addSuiteOptions(CLI::App& cmd) {
   auto o = std::make_shared<SuiteOptions>();
+  addPlannerOptions(cmd, o->planners);
+  addRunnerOptions(cmd, o->runner);
+  return [o] { return suitesPerLatency(o->runner, suiteDef(*o)); };
+}
+
+void addSuiteCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "suite", "Run every planner on every test of the scenarios, into a results database");
-  addPlannerOptions(*cmd, o->planners);
-  addRunnerOptions(*cmd, o->runner);
-  cmd->callback([o] {
-    const SuiteDef all = suiteDef(*o);
-    for (const SuiteDef& def : suitesPerLatency(o->runner, all)) {
+  const SuiteOfOptions suite = addSuiteOptions(*cmd);
+  cmd->callback([suite] {
+    const std::vector<SuiteDef> defs = suite();
+    for (const SuiteDef& def : defs) {
       const SuiteSummary s = runSuite(def);
       std::printf("suite '%s', latency %s: %s\n", def.name.c_str(),
                   latencyText(def.setup.latency).c_str(), describe(s).c_str());
     }
-    std::printf("results: %s\n", all.db.c_str());
+    std::printf("results: %s\n", defs.front().db.c_str());
   });
 }
 

@@ -21,7 +21,8 @@ const std::string kTwoPlanners = std::string(MRPB_TEST_PLUGIN_DIR) + "/libtest_t
 
 const std::vector<std::string> kSubcommands = {
     "scenarios", "import-mrpb", "generate", "plugins",     "run",     "record",    "suite",
-    "sweep",     "report",      "merge",    "export-ompl", "presets", "reproduce", "bench"};
+    "sweep",     "report",      "merge",    "export-ompl", "presets", "reproduce", "bench",
+    "slurm"};
 
 std::vector<std::string> linesOf(const std::string& text) {
   std::vector<std::string> lines;
