@@ -1,0 +1,48 @@
+// The MPPI planner as an mrpb plugin class (see mrpb/planner.hpp).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "mrpb/mppi/critic_manager.hpp"
+#include "mrpb/mppi/local_map.hpp"
+#include "mrpb/mppi/optimizer.hpp"
+#include "mrpb/mppi/params.hpp"
+#include "mrpb/planner.hpp"
+
+namespace mrpb::mppi {
+
+class Mppi {
+ public:
+  static constexpr const char* kId = "mppi";
+  static constexpr const char* kName = "MPPI (Nav2 MPPI controller)";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Model predictive path integral control with Nav2's critics, adapted to the MRPB robot.";
+
+  using Params = mrpb::mppi::Params;
+  static const mrpb::ParamSchema<Params>& schema() { return paramSchema(); }
+
+  Mppi(const mrpb_robot& robot, const mrpb::Host& host);
+  void reset(std::uint64_t seed);
+  void setGlobalPath(const mrpb_path_view& path);
+  // Throws mrpb::NoCommand when there is no path yet or every rollout collides.
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
+  void onParamsChanged();
+  // retries (resets after an all-colliding batch), min_cost, local path length (m).
+  std::span<const mrpb::Stat> stats() const { return stats_; }
+
+  Params params;
+
+ private:
+  mrpb_robot robot_;
+  Optimizer optimizer_;
+  std::unique_ptr<CriticManager> critics_;
+  LocalMap map_;
+  std::array<mrpb::Stat, 3> stats_{{{"retries", 0.0}, {"min_cost", 0.0}, {"path_length", 0.0}}};
+};
+
+}  // namespace mrpb::mppi

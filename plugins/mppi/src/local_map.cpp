@@ -1,0 +1,31 @@
+#include "mrpb/mppi/local_map.hpp"
+
+#include <cmath>
+
+namespace mrpb::mppi {
+
+std::uint8_t inflatedCost(double distance, const InflationParams& inflation) {
+  if (distance <= 0.0) return MRPB_COST_LETHAL;
+  if (distance <= inflation.inscribed_radius) return MRPB_COST_INSCRIBED;
+  if (distance > inflation.inflation_radius) return MRPB_COST_FREE;
+  const double factor =
+      std::exp(-inflation.cost_scaling_factor * (distance - inflation.inscribed_radius));
+  return static_cast<std::uint8_t>((MRPB_COST_INSCRIBED - 1) * factor);
+}
+
+void LocalMap::update(const mrpb_costmap_view& map, const InflationParams& inflation) {
+  inflation_ = inflation;
+  grid_.compute(map);
+  const std::size_t n = grid_.distances().size();
+  cost_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t inflated = inflatedCost(grid_.distances()[i], inflation);
+    // As costmap_2d's inflation layer: unknown stays unknown unless the robot would touch an
+    // obstacle there.
+    cost_[i] = map.data[i] == MRPB_COST_UNKNOWN && inflated < MRPB_COST_INSCRIBED
+                   ? std::uint8_t{MRPB_COST_UNKNOWN}
+                   : inflated;
+  }
+}
+
+}  // namespace mrpb::mppi
