@@ -11,6 +11,6 @@ target_include_directories(mrpb_planner_api INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 add_subdirectory(common)
-foreach(plugin dwa teb ompl mppi examples)
+foreach(plugin dwa teb ompl mppi rpp examples)
   add_subdirectory(${plugin})
 endforeach()

@@ -1,0 +1,23 @@
+# Plugin: rpp. The planner lives in a static library that the module, the unit tests and the
+# benchmark link.
+add_library(mrpb_rpp_core STATIC
+  src/regulation.cpp
+  src/collision_check.cpp
+  src/rpp_plugin.cpp)
+add_library(mrpb::rpp_core ALIAS mrpb_rpp_core)
+target_include_directories(mrpb_rpp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrpb_rpp_core PUBLIC mrpb::plugin_common)
+# Hidden, so that the module exports nothing but its entry function.
+set_target_properties(mrpb_rpp_core PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mrpb_warnings(mrpb_rpp_core)
+
+mrpb_add_planner_plugin(mrpb_rpp SOURCES src/rpp_module.cpp LIBS mrpb::rpp_core)
+
+# The benchmark binary is defined after plugins/, so link it once the whole tree is read.
+function(mrpb_rpp_link_bench)
+  if(TARGET mrpb_bench)
+    target_link_libraries(mrpb_bench PRIVATE mrpb::rpp_core)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_rpp_link_bench)

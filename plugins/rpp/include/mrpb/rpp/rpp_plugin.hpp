@@ -1,0 +1,46 @@
+// The Regulated Pure Pursuit planner as an mrpb plugin class (see mrpb/planner.hpp).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "mrpb/planner.hpp"
+#include "mrpb/plugin/distance_grid.hpp"
+#include "mrpb/rpp/params.hpp"
+
+namespace mrpb::rpp {
+
+class Rpp {
+ public:
+  static constexpr const char* kId = "rpp";
+  static constexpr const char* kName = "Regulated Pure Pursuit (Nav2)";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kSummary =
+      "Pure pursuit with curvature, proximity and approach speed regulation and a forward "
+      "collision check, as Nav2's controller.";
+
+  using Params = mrpb::rpp::Params;
+  static const mrpb::ParamSchema<Params>& schema();
+
+  Rpp(const mrpb_robot& robot, const mrpb::Host& host);
+  void reset(std::uint64_t seed);
+  void setGlobalPath(const mrpb_path_view& path);
+  // Throws mrpb::NoCommand without a path, or when the command would collide soon.
+  mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
+  // mode (0 tracking, 1 turning to the path, 2 turning to the goal's yaw), lookahead (m),
+  // curvature (1/m).
+  std::span<const mrpb::Stat> stats() const { return stats_; }
+
+  Params params;
+
+ private:
+  enum class Mode { kTrack = 0, kRotateToPath = 1, kRotateToGoal = 2 };
+  mrpb_twist2 command(const mrpb_observation& obs, Mode& mode, double& carrot_distance);
+
+  mrpb_robot robot_;
+  plugin::DistanceGrid grid_;
+  std::array<mrpb::Stat, 3> stats_{{{"mode", 0.0}, {"lookahead", 0.0}, {"curvature", 0.0}}};
+};
+
+}  // namespace mrpb::rpp

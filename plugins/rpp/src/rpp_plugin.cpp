@@ -1,0 +1,117 @@
+#include "mrpb/rpp/rpp_plugin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "mrpb/rpp/collision_check.hpp"
+#include "mrpb/rpp/regulation.hpp"
+
+namespace mrpb::rpp {
+
+const mrpb::ParamSchema<Params>& Rpp::schema() {
+  using S = mrpb::ParamSchema<Params>;
+  static const S schema{
+      S::real("max_linear_vel", &Params::max_linear_vel, 0.0, 10.0, "m/s",
+              "Cruise speed before regulation (capped by the robot's limit)."),
+      S::real("lookahead_dist", &Params::lookahead_dist, 0.01, 10.0, "m",
+              "Carrot distance when the lookahead is not velocity scaled."),
+      S::real("min_lookahead_dist", &Params::min_lookahead_dist, 0.01, 10.0, "m",
+              "Smallest velocity-scaled lookahead."),
+      S::real("max_lookahead_dist", &Params::max_lookahead_dist, 0.01, 10.0, "m",
+              "Largest velocity-scaled lookahead."),
+      S::real("lookahead_time", &Params::lookahead_time, 0.0, 100.0, "s",
+              "Velocity-scaled lookahead: the distance covered in this time."),
+      S::flag("use_velocity_scaled_lookahead_dist", &Params::use_velocity_scaled_lookahead_dist,
+              "Scale the lookahead with the measured speed."),
+      S::real("rotate_to_heading_angular_vel", &Params::rotate_to_heading_angular_vel, 0.0, 20.0,
+              "rad/s", "Turn rate in place (capped by the robot's limit)."),
+      S::flag("use_rotate_to_heading", &Params::use_rotate_to_heading,
+              "Turn in place toward a carrot far off the heading, and to the goal's yaw."),
+      S::real("rotate_to_heading_min_angle", &Params::rotate_to_heading_min_angle, 0.0, 3.1416,
+              "rad", "Bearing of the carrot above which the robot turns in place."),
+      S::real("goal_dist_tolerance", &Params::goal_dist_tolerance, 0.0, 10.0, "m",
+              "Distance to the goal below which the robot only turns to the goal's yaw."),
+      S::real("min_approach_linear_velocity", &Params::min_approach_linear_velocity, 0.0, 10.0,
+              "m/s", "Slowest speed of the approach to the goal."),
+      S::real("approach_velocity_scaling_dist", &Params::approach_velocity_scaling_dist, 0.0, 10.0,
+              "m", "Remaining path length below which the robot slows toward the goal."),
+      S::flag("use_regulated_linear_velocity_scaling",
+              &Params::use_regulated_linear_velocity_scaling, "Slow down on tight arcs."),
+      S::real("regulated_linear_scaling_min_radius", &Params::regulated_linear_scaling_min_radius,
+              0.0, 100.0, "m", "Arc radius below which the speed is scaled down."),
+      S::real("regulated_linear_scaling_min_speed", &Params::regulated_linear_scaling_min_speed,
+              0.0, 10.0, "m/s", "Floor of the curvature and proximity regulations."),
+      S::flag("use_cost_regulated_linear_velocity_scaling",
+              &Params::use_cost_regulated_linear_velocity_scaling, "Slow down near obstacles."),
+      S::real("cost_scaling_dist", &Params::cost_scaling_dist, 0.01, 10.0, "m",
+              "Obstacle distance (from the robot's centre) below which the speed is scaled."),
+      S::real("cost_scaling_gain", &Params::cost_scaling_gain, 0.0, 10.0, "",
+              "Gain of the proximity regulation."),
+      S::flag("use_collision_detection", &Params::use_collision_detection,
+              "Refuse a command whose arc hits an obstacle within the horizon."),
+      S::real("max_allowed_time_to_collision_up_to_carrot",
+              &Params::max_allowed_time_to_collision_up_to_carrot, 0.0, 100.0, "s",
+              "Horizon of the forward collision check.")};
+  return schema;
+}
+
+Rpp::Rpp(const mrpb_robot& robot, const mrpb::Host&) : robot_(robot) {}
+
+void Rpp::reset(std::uint64_t) {}
+
+// The plan arrives with every observation, already pruned to the robot.
+void Rpp::setGlobalPath(const mrpb_path_view&) {}
+
+mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot_distance) {
+  const double period = robot_.control_period;
+  const double turn_speed = std::min(params.rotate_to_heading_angular_vel, robot_.max_omega);
+  const std::vector<Point> path = toRobotFrame(obs.global_path, obs.pose);
+  const double lookahead = lookaheadDistance(params, obs.velocity.vx);
+  const Point target = carrot(path, lookahead);
+  carrot_distance = std::hypot(target.x, target.y);
+  stats_[1].value = lookahead;
+  const double to_goal = std::hypot(obs.goal.x - obs.pose.x, obs.goal.y - obs.pose.y);
+  const double bearing = std::atan2(target.y, target.x);
+  if (params.use_rotate_to_heading && to_goal < params.goal_dist_tolerance) {
+    mode = Mode::kRotateToGoal;
+    const double angle = std::remainder(obs.goal.theta - obs.pose.theta, 2.0 * std::numbers::pi);
+    return {0.0, 0.0,
+            rotateToHeading(angle, obs.velocity.omega, turn_speed, robot_.acc_omega, period)};
+  }
+  if (params.use_rotate_to_heading && std::abs(bearing) > params.rotate_to_heading_min_angle) {
+    mode = Mode::kRotateToPath;
+    return {0.0, 0.0,
+            rotateToHeading(bearing, obs.velocity.omega, turn_speed, robot_.acc_omega, period)};
+  }
+  mode = Mode::kTrack;
+  const double kappa = curvature(target);
+  stats_[2].value = kappa;
+  const int cell = grid_.index(obs.pose.x, obs.pose.y);
+  const double clearance = cell >= 0 ? grid_.distance(cell) : INFINITY;
+  double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa,
+                            clearance, pathLength(path), std::hypot(path.back().x, path.back().y));
+  // Keep the arc when the turn rate saturates: slow down rather than leave the path.
+  if (std::abs(v * kappa) > robot_.max_omega) v = robot_.max_omega / std::abs(kappa);
+  // mrpb counts commands beyond one period's acceleration; Nav2 leaves this to its smoother.
+  v = std::clamp(v, obs.velocity.vx - robot_.acc_vx * period,
+                 obs.velocity.vx + robot_.acc_vx * period);
+  return {v, 0.0, v * kappa};
+}
+
+mrpb_status Rpp::plan(const mrpb_observation& obs, mrpb_command& cmd) {
+  if (obs.global_path.count == 0) throw mrpb::NoCommand("no global path yet");
+  grid_.compute(obs.local_costmap);
+  Mode mode = Mode::kTrack;
+  double carrot_distance = 0.0;
+  const mrpb_twist2 out = command(obs, mode, carrot_distance);
+  stats_[0].value = static_cast<double>(mode);
+  const Projection proj{out.vx, out.omega, params.max_allowed_time_to_collision_up_to_carrot,
+                        carrot_distance};
+  if (params.use_collision_detection && collisionImminent(obs.pose, proj, robot_.radius, grid_))
+    throw mrpb::NoCommand("collision ahead on the commanded arc");
+  cmd.velocity = out;
+  return MRPB_STATUS_OK;
+}
+
+}  // namespace mrpb::rpp

@@ -1,0 +1,37 @@
+#include "mrpb/rpp/collision_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planner_scene.hpp"
+
+namespace mrpb::rpp {
+namespace {
+
+class CollisionCheck : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int my = 0; my < 40; ++my) map.set(30, my, MRPB_COST_LETHAL);  // a wall at x = 1.05
+    grid.compute(map.view());
+  }
+  bool imminent(double v, double omega, double horizon, double carrot) const {
+    return collisionImminent({0.0, 0.0, 0.0}, {v, omega, horizon, carrot}, 0.17, grid);
+  }
+
+  mrpb::testing::TestMap map{40, 40, 0.1, -2.0, -2.0};
+  plugin::DistanceGrid grid;
+};
+
+TEST_F(CollisionCheck, SeesTheWallAheadWithinTheHorizon) {
+  EXPECT_TRUE(imminent(0.5, 0.0, 3.0, 2.0));   // the disc touches it after about 1.8 s
+  EXPECT_FALSE(imminent(0.5, 0.0, 1.0, 2.0));  // not within 1 s
+  EXPECT_FALSE(imminent(0.5, 0.0, 3.0, 0.6));  // not before the carrot
+  EXPECT_FALSE(imminent(0.5, 2.0, 3.0, 2.0));  // a tight circle stays clear of it
+}
+
+TEST_F(CollisionCheck, TurningInPlaceBesideAWallIsSafe) {
+  EXPECT_FALSE(imminent(0.0, 1.0, 1.0, 0.5));
+  EXPECT_FALSE(imminent(0.0, 0.0, 1.0, 0.5));
+}
+
+}  // namespace
+}  // namespace mrpb::rpp
