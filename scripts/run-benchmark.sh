@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mrpb=build/core/cli/mrpb
-planners=dwa,teb_nlopt,teb_ipopt,ompl_geometric,ompl_control,teb_ompl,pure_pursuit_c
+planners=dwa,teb_nlopt,teb_ipopt,ompl_geometric,ompl_control,teb_ompl,mppi,rpp,pure_pursuit_c
 "$mrpb" suite --planners "$planners" --scenarios builtin --jobs "$(nproc)" \
   --db results/builtin.db --name builtin --wall-limit 120 "$@"
 "$mrpb" report results/builtin.db --out reports/builtin

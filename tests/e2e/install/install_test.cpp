@@ -121,7 +121,7 @@ TEST_F(Installed, ItListsTheInstalledPlugins) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   for (const char* id : {"dwa", "teb_ipopt", "teb_nlopt", "ompl_geometric", "ompl_control",
-                         "teb_ompl", "pure_pursuit_c"})
+                         "teb_ompl", "mppi", "rpp", "pure_pursuit_c"})
     EXPECT_THAT(r.out, HasSubstr(std::string(id) + "  ")) << id;
   const fs::path plugins = prefix() / MRPB_INSTALL_LIBDIR / "mrpb/plugins";
   int from = 0;
@@ -130,7 +130,7 @@ TEST_F(Installed, ItListsTheInstalledPlugins) {
     EXPECT_THAT(line, ::testing::StartsWith("  from " + plugins.string() + "/")) << line;
     ++from;
   }
-  EXPECT_EQ(from, 7);
+  EXPECT_EQ(from, 9);
 }
 
 TEST_F(Installed, ItListsTheBuiltInScenariosFromShare) {
