@@ -6,10 +6,10 @@ namespace mrpb::mppi {
 
 namespace {
 
-// The control clamped to [lo, hi] and to within `delta` of the previous velocity.
+// The control clamped to within `delta` of the previous velocity.
 template <class Control, class Previous>
-auto reachable(const Control& control, const Previous& previous, float delta, float lo, float hi) {
-  return control.min(previous + delta).max(previous - delta).min(hi).max(lo);
+auto reachable(const Control& control, const Previous& previous, float delta) {
+  return control.min(previous + delta).max(previous - delta);
 }
 
 }  // namespace
@@ -18,11 +18,12 @@ void predictVelocities(Rollouts& r, float v0, float w0, const Limits& limits, fl
   const float dv = limits.acc_vx * dt, dw = limits.acc_wz * dt;
   const Eigen::ArrayXf v_start = Eigen::ArrayXf::Constant(r.batch(), v0);
   const Eigen::ArrayXf w_start = Eigen::ArrayXf::Constant(r.batch(), w0);
-  r.vx.col(0) = reachable(r.cvx.col(0), v_start, dv, limits.min_vx, limits.max_vx);
-  r.wz.col(0) = reachable(r.cwz.col(0), w_start, dw, -limits.max_wz, limits.max_wz);
+  r.vx.col(0) = reachable(r.cvx.col(0), v_start, dv);
+  r.wz.col(0) = reachable(r.cwz.col(0), w_start, dw).min(limits.max_wz).max(-limits.max_wz);
   for (int j = 1; j < r.steps(); ++j) {
-    r.vx.col(j) = reachable(r.cvx.col(j), r.vx.col(j - 1), dv, limits.min_vx, limits.max_vx);
-    r.wz.col(j) = reachable(r.cwz.col(j), r.wz.col(j - 1), dw, -limits.max_wz, limits.max_wz);
+    r.vx.col(j) = reachable(r.cvx.col(j), r.vx.col(j - 1), dv);
+    r.wz.col(j) =
+        reachable(r.cwz.col(j), r.wz.col(j - 1), dw).min(limits.max_wz).max(-limits.max_wz);
   }
 }
 

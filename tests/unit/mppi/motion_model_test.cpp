@@ -26,14 +26,14 @@ TEST(MotionModel, VelocitiesRampAtTheAccelerationLimits) {
   }
 }
 
-TEST(MotionModel, VelocitiesStayWithinTheRobotsLimits) {
+TEST(MotionModel, TurnRatesStayWithinTheRobotsLimit) {
   Rollouts r = testing::restingRollouts(2, 3);
   r.cvx.row(0).setConstant(2.0f);
   r.cvx.row(1).setConstant(-2.0f);
   r.cwz.row(0).setConstant(5.0f);
   r.cwz.row(1).setConstant(-5.0f);
   predictVelocities(r, 0.5f, 0.9f, kLimits, kDt);
-  EXPECT_FLOAT_EQ(r.vx(0, 2), 0.55f);
+  EXPECT_FLOAT_EQ(r.vx(0, 2), 0.875f);  // beyond max_vx: the Constraint critic's business
   EXPECT_FLOAT_EQ(r.vx(1, 2), 0.125f);  // 0.5 - 3 x 0.125: still braking
   EXPECT_FLOAT_EQ(r.wz(0, 0), 1.0f);
   EXPECT_FLOAT_EQ(r.wz(1, 2), 0.9f - 3 * 0.16f);

@@ -1,5 +1,8 @@
-// The differential-drive motion model: velocities within the robot's limits and reachable from
-// the previous step under its acceleration limits, then poses by Euler integration.
+// The differential-drive motion model: velocities reachable from the previous step under the
+// robot's acceleration limits, turn rates within its limit, then poses by Euler integration.
+// Forward speed beyond its limits is left to the Constraint critic, as in Nav2: a rollout that
+// would drive faster than the robot can is charged for it, not made identical to one at the
+// limit (which would charge nothing, or, charging the samples, hold the mean well below it).
 #pragma once
 
 #include "mrpb/mppi/rollouts.hpp"
@@ -8,8 +11,8 @@
 namespace mrpb::mppi {
 
 // Fills r.vx, r.wz from the sampled controls r.cvx, r.cwz, starting from the measured
-// velocity (v0, w0): step j's velocity is its control clamped to the limits and to what the
-// accelerations allow from step j-1's (step -1 being the measured one).
+// velocity (v0, w0): step j's velocity is its control clamped to what the accelerations allow
+// from step j-1's (step -1 being the measured one), and the turn rate to +-max_wz.
 void predictVelocities(Rollouts& r, float v0, float w0, const Limits& limits, float dt);
 
 // Fills r.x, r.y, r.yaw: yaw_j = yaw0 + dt * sum_{i<=j} wz_i and

@@ -1,6 +1,5 @@
-// Constraint: the sampled controls beyond the robot's velocity limits, integrated over time.
-// The motion model already clamps what the rollouts drive, so this is what keeps the averaged
-// sequence (a mean of sampled controls) inside the limits before the final clamp.
+// Constraint: a rollout's forward speed beyond the robot's limits, integrated over time (the
+// motion model clamps the turn rate itself).
 #pragma once
 
 #include <array>
@@ -23,8 +22,7 @@ class ConstraintCritic : public Critic {
   static auto schema() {
     using S = mrpb::ParamSchema<P>;
     return std::array{S::real("constraint.weight", &ConstraintCriticParams::constraint_weight, 0.0,
-                              1e4, "s^-1",
-                              "Weight of the controls' excess over the velocity limits.")};
+                              1e4, "s^-1", "Weight of the speed beyond the velocity limits.")};
   }
 
  private:
