@@ -33,15 +33,15 @@ class Critics : public ::testing::Test {
   bool fail = false;
 };
 
-TEST_F(Critics, ConstraintChargesControlsBeyondTheLimits) {
+TEST_F(Critics, ConstraintChargesSpeedBeyondTheLimits) {
   Rollouts r = testing::restingRollouts(3, kSteps);
-  r.cvx.row(0).setConstant(0.65f);   // 0.1 over max_vx
-  r.cvx.row(1).setConstant(-0.25f);  // 0.05 under min_vx
-  r.cwz.row(2).setConstant(-1.5f);   // 0.5 over max_wz
+  r.vx.row(0).setConstant(0.65f);   // 0.1 over max_vx
+  r.vx.row(1).setConstant(-0.25f);  // 0.05 under min_vx
+  r.vx.row(2).setConstant(0.5f);
   const Eigen::ArrayXf c = costsOf("constraint", r);
   EXPECT_NEAR(c[0], 4.0 * 0.1 * kDt * kSteps, 1e-5);
   EXPECT_NEAR(c[1], 4.0 * 0.05 * kDt * kSteps, 1e-5);
-  EXPECT_NEAR(c[2], 4.0 * 0.5 * kDt * kSteps, 1e-5);
+  EXPECT_FLOAT_EQ(c[2], 0.0f);
 }
 
 TEST_F(Critics, CostSeesCollisionsUnknownSpaceAndInflation) {
@@ -99,7 +99,7 @@ TEST_F(Critics, GoalIsTheMeanDistanceToTheGoalOnceItIsNear) {
   Eigen::ArrayXf c = costsOf("goal", r, {}, {0.5, 0.0, 0.0});
   float mean = 0.0f;
   for (int j = 0; j < kSteps; ++j) mean += std::hypot(r.x(0, j) - 0.5f, 0.5f) / kSteps;
-  EXPECT_NEAR(c[0], 5.0f * mean, 1e-5);
+  EXPECT_NEAR(c[0], params.goal_weight * mean, 1e-5);
   scene.straightPath(0.0, 3.0);  // 3 m left: not yet
   EXPECT_FLOAT_EQ(costsOf("goal", r)[0], 0.0f);
 }

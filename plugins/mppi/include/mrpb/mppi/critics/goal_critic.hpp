@@ -9,7 +9,7 @@
 namespace mrpb::mppi {
 
 struct GoalCriticParams {
-  double goal_weight = 5.0;
+  double goal_weight = 15.0;
   double goal_threshold_to_consider = 1.4;
 };
 
