@@ -63,9 +63,41 @@ void Rpp::reset(std::uint64_t) {}
 // The plan arrives with every observation, already pruned to the robot.
 void Rpp::setGlobalPath(const mrpb_path_view&) {}
 
-mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot_distance) {
-  const double period = robot_.control_period;
+Rpp::Window Rpp::reachable(const mrpb_observation& obs) const {
+  const double dv = robot_.acc_vx * robot_.control_period;
+  const double dw = robot_.acc_omega * robot_.control_period;
+  return {obs.velocity.vx - dv, obs.velocity.vx + dv,
+          std::max(-robot_.max_omega, obs.velocity.omega - dw),
+          std::min(robot_.max_omega, obs.velocity.omega + dw)};
+}
+
+mrpb_twist2 Rpp::turnInPlace(double angle, const mrpb_observation& obs) const {
   const double turn_speed = std::min(params.rotate_to_heading_angular_vel, robot_.max_omega);
+  // The forward speed falls as fast as the robot brakes: Nav2 commands 0 and leaves the braking
+  // to its velocity smoother, mrpb would count it as a limit violation.
+  const Window w = reachable(obs);
+  return {std::clamp(0.0, w.v_lo, w.v_hi), 0.0,
+          rotateToHeading(angle, obs.velocity.omega, turn_speed, robot_.acc_omega,
+                          robot_.control_period)};
+}
+
+mrpb_twist2 Rpp::track(const mrpb_observation& obs, const std::vector<Point>& path,
+                       const Point& target) {
+  const double kappa = curvature(target);
+  stats_[2].value = kappa;
+  const int cell = grid_.index(obs.pose.x, obs.pose.y);
+  const double clearance = cell >= 0 ? grid_.distance(cell) : INFINITY;
+  double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa,
+                            clearance, pathLength(path), std::hypot(path.back().x, path.back().y));
+  // Within one period's acceleration, for the same reason as turnInPlace.
+  const Window w = reachable(obs);
+  const double omega = std::clamp(v * kappa, w.w_lo, w.w_hi);
+  // Keep the arc when the turn rate is cut: slow down rather than leave the path.
+  if (std::abs(omega) < std::abs(v * kappa)) v = std::abs(omega / kappa);
+  return {std::clamp(v, w.v_lo, w.v_hi), 0.0, omega};
+}
+
+mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot_distance) {
   const std::vector<Point> path = toRobotFrame(obs.global_path, obs.pose);
   const double lookahead = lookaheadDistance(params, obs.velocity.vx);
   const Point target = carrot(path, lookahead);
@@ -75,28 +107,15 @@ mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot
   const double bearing = std::atan2(target.y, target.x);
   if (params.use_rotate_to_heading && to_goal < params.goal_dist_tolerance) {
     mode = Mode::kRotateToGoal;
-    const double angle = std::remainder(obs.goal.theta - obs.pose.theta, 2.0 * std::numbers::pi);
-    return {0.0, 0.0,
-            rotateToHeading(angle, obs.velocity.omega, turn_speed, robot_.acc_omega, period)};
+    return turnInPlace(std::remainder(obs.goal.theta - obs.pose.theta, 2.0 * std::numbers::pi),
+                       obs);
   }
   if (params.use_rotate_to_heading && std::abs(bearing) > params.rotate_to_heading_min_angle) {
     mode = Mode::kRotateToPath;
-    return {0.0, 0.0,
-            rotateToHeading(bearing, obs.velocity.omega, turn_speed, robot_.acc_omega, period)};
+    return turnInPlace(bearing, obs);
   }
   mode = Mode::kTrack;
-  const double kappa = curvature(target);
-  stats_[2].value = kappa;
-  const int cell = grid_.index(obs.pose.x, obs.pose.y);
-  const double clearance = cell >= 0 ? grid_.distance(cell) : INFINITY;
-  double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa,
-                            clearance, pathLength(path), std::hypot(path.back().x, path.back().y));
-  // Keep the arc when the turn rate saturates: slow down rather than leave the path.
-  if (std::abs(v * kappa) > robot_.max_omega) v = robot_.max_omega / std::abs(kappa);
-  // mrpb counts commands beyond one period's acceleration; Nav2 leaves this to its smoother.
-  v = std::clamp(v, obs.velocity.vx - robot_.acc_vx * period,
-                 obs.velocity.vx + robot_.acc_vx * period);
-  return {v, 0.0, v * kappa};
+  return track(obs, path, target);
 }
 
 mrpb_status Rpp::plan(const mrpb_observation& obs, mrpb_command& cmd) {

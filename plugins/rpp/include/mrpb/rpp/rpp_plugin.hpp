@@ -4,10 +4,12 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "mrpb/planner.hpp"
 #include "mrpb/plugin/distance_grid.hpp"
 #include "mrpb/rpp/params.hpp"
+#include "mrpb/rpp/regulation.hpp"
 
 namespace mrpb::rpp {
 
@@ -36,7 +38,15 @@ class Rpp {
 
  private:
   enum class Mode { kTrack = 0, kRotateToPath = 1, kRotateToGoal = 2 };
+  // The velocities reachable within one control period from the measured ones.
+  struct Window {
+    double v_lo, v_hi, w_lo, w_hi;
+  };
+  Window reachable(const mrpb_observation& obs) const;
   mrpb_twist2 command(const mrpb_observation& obs, Mode& mode, double& carrot_distance);
+  mrpb_twist2 turnInPlace(double angle, const mrpb_observation& obs) const;
+  mrpb_twist2 track(const mrpb_observation& obs, const std::vector<Point>& path,
+                    const Point& target);
 
   mrpb_robot robot_;
   plugin::DistanceGrid grid_;
