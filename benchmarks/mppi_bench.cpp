@@ -125,9 +125,10 @@ BENCHMARK_CAPTURE(BM_MppiCritic, twirling, "twirling")->Unit(benchmark::kMicrose
 
 void BM_MppiNoise(benchmark::State& state) {
   mrpb::mppi::Batch noise(1000, 56);
+  mrpb::mppi::GaussianNoise generator;
   std::uint64_t call = 0;
   for (auto _ : state) {
-    mrpb::mppi::fillGaussian(noise, 0.2f, mrpb::mppi::callSeed(1, call++));
+    generator.fill(noise, 0.2f, mrpb::mppi::callSeed(1, call++));
     benchmark::DoNotOptimize(noise.data());
   }
 }

@@ -16,6 +16,11 @@ std::uint8_t inflatedCost(double distance, const InflationParams& inflation) {
 void LocalMap::update(const mrpb_costmap_view& map, const InflationParams& inflation) {
   inflation_ = inflation;
   grid_.compute(map);
+  origin_x_ = static_cast<float>(map.origin_x);
+  origin_y_ = static_cast<float>(map.origin_y);
+  inverse_resolution_ = static_cast<float>(1.0 / map.resolution);
+  width_ = static_cast<float>(map.width);
+  height_ = static_cast<float>(map.height);
   const std::size_t n = grid_.distances().size();
   cost_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -53,16 +53,17 @@ std::uint64_t callSeed(std::uint64_t seed, std::uint64_t call) {
   return splitmix64(mixed);
 }
 
-void fillGaussian(Batch& out, float sigma, std::uint64_t seed) {
+void GaussianNoise::fill(Batch& out, float sigma, std::uint64_t seed) {
   const Eigen::Index n = out.size(), half = (n + 1) / 2;
-  Eigen::ArrayXf u1(half), u2(half);
+  radius_.resize(half);
+  angle_.resize(half);
   Xoshiro256Plus rng(seed);
-  for (Eigen::Index i = 0; i < half; ++i) uniformPair(rng, u1[i], u2[i]);
-  const Eigen::ArrayXf radius = sigma * (-2.0f * u1.log()).sqrt();
-  const Eigen::ArrayXf angle = (2.0f * std::numbers::pi_v<float>)*u2;
+  for (Eigen::Index i = 0; i < half; ++i) uniformPair(rng, radius_[i], angle_[i]);
+  radius_ = sigma * (-2.0f * radius_.log()).sqrt();
+  angle_ *= 2.0f * std::numbers::pi_v<float>;
   Eigen::Map<Eigen::ArrayXf> flat(out.data(), n);
-  flat.head(half) = radius * angle.cos();
-  flat.tail(n - half) = (radius * angle.sin()).head(n - half);
+  flat.head(half) = radius_ * angle_.cos();
+  flat.tail(n - half) = (radius_ * angle_.sin()).head(n - half);
 }
 
 }  // namespace mrpb::mppi

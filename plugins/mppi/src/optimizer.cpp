@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "mrpb/mppi/motion_model.hpp"
-#include "mrpb/mppi/noise.hpp"
 
 namespace mrpb::mppi {
 
@@ -96,8 +95,8 @@ bool Optimizer::iterate(const StepInput& in, const CriticManager& critics, const
 }
 
 void Optimizer::sample(const OptimizerParams& p, std::uint64_t seed) {
-  fillGaussian(rollouts_.cvx, static_cast<float>(p.vx_std), callSeed(seed, 0));
-  fillGaussian(rollouts_.cwz, static_cast<float>(p.wz_std), callSeed(seed, 1));
+  noise_.fill(rollouts_.cvx, static_cast<float>(p.vx_std), callSeed(seed, 0));
+  noise_.fill(rollouts_.cwz, static_cast<float>(p.wz_std), callSeed(seed, 1));
   rollouts_.cvx.rowwise() += u_.vx.transpose();
   rollouts_.cwz.rowwise() += u_.wz.transpose();
 }

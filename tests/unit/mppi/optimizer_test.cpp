@@ -65,9 +65,10 @@ TEST(SavitzkyGolay, HistoryEndsWithTheExecutedControls) {
 
 TEST(Noise, IsSeededAndGaussian) {
   Batch a(1000, 56), b(1000, 56), c(1000, 56);
-  fillGaussian(a, 0.2f, callSeed(1, 0));
-  fillGaussian(b, 0.2f, callSeed(1, 0));
-  fillGaussian(c, 0.2f, callSeed(1, 1));
+  GaussianNoise noise;
+  noise.fill(a, 0.2f, callSeed(1, 0));
+  noise.fill(c, 0.2f, callSeed(1, 1));
+  noise.fill(b, 0.2f, callSeed(1, 0));  // whatever came before
   EXPECT_TRUE((a == b).all());
   EXPECT_FALSE((a == c).all());
   EXPECT_NEAR(a.mean(), 0.0f, 0.005f);

@@ -41,10 +41,12 @@ void PathAlignCritic::score(CriticData& data) const {
     float travelled = 0.0f, summed = 0.0f;
     int samples = 0, nearest = 0;
     for (int j = step; j < r.steps(); j += step) {
-      travelled += std::hypot(r.x(k, j) - r.x(k, j - step), r.y(k, j) - r.y(k, j - step));
+      const float dx = r.x(k, j) - r.x(k, j - step), dy = r.y(k, j) - r.y(k, j - step);
+      travelled += std::sqrt(dx * dx + dy * dy);
       nearest = nearestByArc(path, last, travelled, nearest);
       if (!valid[nearest]) continue;
-      summed += std::hypot(path.x[nearest] - r.x(k, j), path.y[nearest] - r.y(k, j));
+      const float ex = path.x[nearest] - r.x(k, j), ey = path.y[nearest] - r.y(k, j);
+      summed += std::sqrt(ex * ex + ey * ey);
       ++samples;
     }
     if (samples > 0) data.costs[k] += weight * summed / static_cast<float>(samples);

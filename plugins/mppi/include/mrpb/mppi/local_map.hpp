@@ -3,6 +3,7 @@
 // itself, with costmap_2d's formula, from the exact distance to the nearest lethal cell.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,8 +23,14 @@ class LocalMap {
   // Recomputes distances and inflated costs for `map`.
   void update(const mrpb_costmap_view& map, const InflationParams& inflation);
 
-  // The cell index of a world point, or -1 off the map.
-  int index(float x, float y) const { return grid_.index(x, y); }
+  // The cell index of a world point, or -1 off the map. In floats with the inverse resolution:
+  // the critics look up every rollout point, and a double division each was a third of them.
+  int index(float x, float y) const {
+    const float fx = std::floor((x - origin_x_) * inverse_resolution_);
+    const float fy = std::floor((y - origin_y_) * inverse_resolution_);
+    if (!(fx >= 0.0f && fy >= 0.0f && fx < width_ && fy < height_)) return -1;
+    return static_cast<int>(fy) * grid_.width() + static_cast<int>(fx);
+  }
   // Inflated cost of cell i: 254 lethal, 253 within the inscribed radius, 252..1 decaying to
   // the inflation radius, 0 beyond; unknown cells stay 255 unless within the inscribed radius.
   std::uint8_t cost(int i) const { return cost_[static_cast<std::size_t>(i)]; }
@@ -38,6 +45,8 @@ class LocalMap {
 
  private:
   plugin::DistanceGrid grid_;
+  float origin_x_ = 0.0f, origin_y_ = 0.0f, inverse_resolution_ = 1.0f, width_ = 0.0f,
+        height_ = 0.0f;
   std::vector<std::uint8_t> cost_;
   InflationParams inflation_{};
 };

@@ -8,6 +8,7 @@
 #include "mrpb/mppi/critic_manager.hpp"
 #include "mrpb/mppi/local_map.hpp"
 #include "mrpb/mppi/local_path.hpp"
+#include "mrpb/mppi/noise.hpp"
 #include "mrpb/mppi/params.hpp"
 #include "mrpb/mppi/rollouts.hpp"
 #include "mrpb/mppi/savitzky_golay.hpp"
@@ -54,6 +55,7 @@ class Optimizer {
   ControlSequence u_;
   ControlHistory history_;
   Rollouts rollouts_;
+  GaussianNoise noise_;
   Eigen::ArrayXf costs_;
   std::uint64_t seed_ = 0;
   std::uint64_t calls_ = 0;
