@@ -1,5 +1,6 @@
 #include "mrpb/rpp/collision_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mrpb::rpp {
@@ -14,16 +15,25 @@ double projectionStep(const Projection& proj, double radius, double resolution) 
   return std::abs(proj.v) > 0.0 ? resolution / std::abs(proj.v) : INFINITY;
 }
 
-bool discOnObstacle(double x, double y, double radius, const plugin::DistanceGrid& grid) {
-  const int cell = grid.index(x, y);
-  return cell >= 0 && grid.distance(cell) < radius;
-}
-
 }  // namespace
 
+double clearance(const plugin::CostmapView& map, double x, double y, double max_distance) {
+  int cx, cy;
+  if (!map.worldToMap(x, y, cx, cy)) return max_distance;
+  const int reach = static_cast<int>(std::ceil(max_distance / map.resolution()));
+  double best2 = max_distance * max_distance;
+  for (int my = std::max(0, cy - reach); my <= std::min(map.height() - 1, cy + reach); ++my)
+    for (int mx = std::max(0, cx - reach); mx <= std::min(map.width() - 1, cx + reach); ++mx) {
+      if (map.cost(mx, my) != MRPB_COST_LETHAL) continue;
+      const double dx = map.mapToWorldX(mx) - x, dy = map.mapToWorldY(my) - y;
+      best2 = std::min(best2, dx * dx + dy * dy);
+    }
+  return std::sqrt(best2);
+}
+
 bool collisionImminent(const mrpb_pose2& pose, const Projection& proj, double radius,
-                       const plugin::DistanceGrid& grid) {
-  const double step = projectionStep(proj, radius, grid.resolution());
+                       const plugin::CostmapView& map) {
+  const double step = projectionStep(proj, radius, map.resolution());
   double x = pose.x, y = pose.y, theta = pose.theta;
   for (int i = 1; i * step < proj.horizon; ++i) {
     x += step * proj.v * std::cos(theta);
@@ -31,7 +41,7 @@ bool collisionImminent(const mrpb_pose2& pose, const Projection& proj, double ra
     theta += step * proj.omega;
     // Beyond the carrot the command no longer means anything.
     if (std::hypot(x - pose.x, y - pose.y) > proj.max_distance) return false;
-    if (discOnObstacle(x, y, radius, grid)) return true;
+    if (clearance(map, x, y, radius) < radius) return true;
   }
   return false;
 }

@@ -85,10 +85,10 @@ mrpb_twist2 Rpp::track(const mrpb_observation& obs, const std::vector<Point>& pa
                        const Point& target) {
   const double kappa = curvature(target);
   stats_[2].value = kappa;
-  const int cell = grid_.index(obs.pose.x, obs.pose.y);
-  const double clearance = cell >= 0 ? grid_.distance(cell) : INFINITY;
-  double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa,
-                            clearance, pathLength(path), std::hypot(path.back().x, path.back().y));
+  const double free = clearance(plugin::CostmapView(obs.local_costmap), obs.pose.x, obs.pose.y,
+                                params.cost_scaling_dist);
+  double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa, free,
+                            pathLength(path), std::hypot(path.back().x, path.back().y));
   // Within one period's acceleration, for the same reason as turnInPlace.
   const Window w = reachable(obs);
   const double omega = std::clamp(v * kappa, w.w_lo, w.w_hi);
@@ -120,14 +120,14 @@ mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot
 
 mrpb_status Rpp::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   if (obs.global_path.count == 0) throw mrpb::NoCommand("no global path yet");
-  grid_.compute(obs.local_costmap);
   Mode mode = Mode::kTrack;
   double carrot_distance = 0.0;
   const mrpb_twist2 out = command(obs, mode, carrot_distance);
   stats_[0].value = static_cast<double>(mode);
   const Projection proj{out.vx, out.omega, params.max_allowed_time_to_collision_up_to_carrot,
                         carrot_distance};
-  if (params.use_collision_detection && collisionImminent(obs.pose, proj, robot_.radius, grid_))
+  if (params.use_collision_detection &&
+      collisionImminent(obs.pose, proj, robot_.radius, plugin::CostmapView(obs.local_costmap)))
     throw mrpb::NoCommand("collision ahead on the commanded arc");
   cmd.velocity = out;
   return MRPB_STATUS_OK;

@@ -11,15 +11,21 @@ class CollisionCheck : public ::testing::Test {
  protected:
   void SetUp() override {
     for (int my = 0; my < 40; ++my) map.set(30, my, MRPB_COST_LETHAL);  // a wall at x = 1.05
-    grid.compute(map.view());
   }
   bool imminent(double v, double omega, double horizon, double carrot) const {
-    return collisionImminent({0.0, 0.0, 0.0}, {v, omega, horizon, carrot}, 0.17, grid);
+    return collisionImminent({0.0, 0.0, 0.0}, {v, omega, horizon, carrot}, 0.17,
+                             plugin::CostmapView(map.view()));
   }
 
   mrpb::testing::TestMap map{40, 40, 0.1, -2.0, -2.0};
-  plugin::DistanceGrid grid;
 };
+
+TEST_F(CollisionCheck, ClearanceIsTheDistanceToTheNearestLethalCellWithinReach) {
+  const plugin::CostmapView view(map.view());
+  EXPECT_NEAR(clearance(view, 0.45, 0.35, 1.0), 0.6, 1e-9);
+  EXPECT_NEAR(clearance(view, 0.45, 0.35, 0.5), 0.5, 1e-9);  // none within 0.5 m
+  EXPECT_NEAR(clearance(view, 9.0, 0.0, 0.5), 0.5, 1e-9);    // off the map
+}
 
 TEST_F(CollisionCheck, SeesTheWallAheadWithinTheHorizon) {
   EXPECT_TRUE(imminent(0.5, 0.0, 3.0, 2.0));   // the disc touches it after about 1.8 s

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "mrpb/planner.hpp"
-#include "mrpb/plugin/distance_grid.hpp"
 #include "mrpb/rpp/params.hpp"
 #include "mrpb/rpp/regulation.hpp"
 
@@ -49,7 +48,6 @@ class Rpp {
                     const Point& target);
 
   mrpb_robot robot_;
-  plugin::DistanceGrid grid_;
   std::array<mrpb::Stat, 3> stats_{{{"mode", 0.0}, {"lookahead", 0.0}, {"curvature", 0.0}}};
 };
 
