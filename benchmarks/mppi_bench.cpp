@@ -1,11 +1,13 @@
 // MPPI's plan() through the plugin's C ABI at its defaults (1000 x 56), each of its critics
-// alone on the batch that call rolled out, its noise and its motion model; and one RPP plan().
+// alone on the batch that call rolled out (the goal critics with the plan cut short, as near
+// the goal), its noise and its motion model; and one RPP plan().
 // The scene: the paper preset's local costmap (5.5 m at 0.1 m) with corridor walls and a
 // doorway, a curved 5 m global plan, the robot moving at 0.4 m/s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mrpb/mppi/critic_manager.hpp"
@@ -85,6 +87,8 @@ struct RolledOutBatch {
   mrpb::mppi::Params params;
   mrpb::mppi::LocalMap map;
   mrpb::mppi::LocalPath path;
+  // The same plan cut to its first 0.4 m, as near the goal: the goal critics score only there.
+  mrpb::mppi::LocalPath near_goal_path;
   mrpb::mppi::Optimizer optimizer{mrpb_robot_default()};
 
   RolledOutBatch() {
@@ -92,6 +96,8 @@ struct RolledOutBatch {
                {0.17, params.inflation_radius, params.cost_scaling_factor});
     path = mrpb::mppi::makeLocalPath(scene.obs.global_path, scene.obs.pose, params.path_step,
                                      params.prune_distance);
+    near_goal_path =
+        mrpb::mppi::makeLocalPath(scene.obs.global_path, scene.obs.pose, params.path_step, 0.4);
     optimizer.reset(1);
     optimizer.step({scene.obs, path, map}, mrpb::mppi::CriticManager(params.critics, params),
                    params);
@@ -103,11 +109,16 @@ const mrpb::mppi::Limits kLimits{-0.2f, 0.55f, 1.0f, 2.5f, 3.2f};
 void BM_MppiCritic(benchmark::State& state, const char* name) {
   const RolledOutBatch batch;
   const auto critic = mrpb::mppi::makeCritic(name, batch.params);
+  const bool goal_critic = std::string(name).starts_with("goal");
+  const mrpb::mppi::LocalPath& path = goal_critic ? batch.near_goal_path : batch.path;
+  const mrpb_pose2 goal = path.size() > 0
+                              ? mrpb_pose2{path.x[path.size() - 1], path.y[path.size() - 1], 0.0}
+                              : batch.scene.obs.goal;
   Eigen::ArrayXf costs = Eigen::ArrayXf::Zero(batch.params.batch_size);
   for (auto _ : state) {
     // Fresh data each time: the furthest point and the path's validity are cached in it.
-    mrpb::mppi::CriticData data(batch.optimizer.rollouts(), batch.path, batch.map,
-                                batch.scene.obs.pose, batch.scene.obs.goal, kLimits, 0.05f, costs);
+    mrpb::mppi::CriticData data(batch.optimizer.rollouts(), path, batch.map, batch.scene.obs.pose,
+                                goal, kLimits, 0.05f, costs);
     critic->score(data);
     benchmark::DoNotOptimize(costs.data());
   }
