@@ -23,7 +23,7 @@ add_library(mrpb_mppi_core STATIC
   src/mppi_plugin.cpp)
 add_library(mrpb::mppi_core ALIAS mrpb_mppi_core)
 target_include_directories(mrpb_mppi_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrpb_mppi_core PUBLIC mrpb::plugin_common Eigen3::Eigen)
+target_link_libraries(mrpb_mppi_core PUBLIC mrpb::plugin_distance_field Eigen3::Eigen)
 # Hidden, so that the module exports nothing but its entry function.
 set_target_properties(mrpb_mppi_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -4,7 +4,6 @@ find_package(ompl REQUIRED)
 # The testable planner code; the MODULE, the unit tests and the benchmark link it.
 # Only ompl_runtime, geometric_solver and control_solver include OMPL headers.
 add_library(mrpb_ompl_local STATIC
-  src/distance_field.cpp
   src/clearance_checker.cpp
   src/unicycle.cpp
   src/local_path.cpp
@@ -18,7 +17,8 @@ add_library(mrpb_ompl_local STATIC
   src/teb_ompl_planner.cpp)
 target_include_directories(mrpb_ompl_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mrpb_ompl_local SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api mrpb::teb_core PRIVATE ${OMPL_LIBRARIES})
+target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api mrpb::teb_core mrpb::plugin_distance_field
+  PRIVATE ${OMPL_LIBRARIES})
 set_target_properties(mrpb_ompl_local PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 mrpb_warnings(mrpb_ompl_local)

@@ -15,22 +15,26 @@ std::uint8_t inflatedCost(double distance, const InflationParams& inflation) {
 
 void LocalMap::update(const mrpb_costmap_view& map, const InflationParams& inflation) {
   inflation_ = inflation;
-  grid_.compute(map);
+  field_.build(map, {MRPB_COST_LETHAL, false});
   origin_x_ = static_cast<float>(map.origin_x);
   origin_y_ = static_cast<float>(map.origin_y);
   inverse_resolution_ = static_cast<float>(1.0 / map.resolution);
   width_ = static_cast<float>(map.width);
   height_ = static_cast<float>(map.height);
-  const std::size_t n = grid_.distances().size();
-  cost_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t inflated = inflatedCost(grid_.distances()[i], inflation);
-    // As costmap_2d's inflation layer: unknown stays unknown unless the robot would touch an
-    // obstacle there.
-    cost_[i] = map.data[i] == MRPB_COST_UNKNOWN && inflated < MRPB_COST_INSCRIBED
-                   ? std::uint8_t{MRPB_COST_UNKNOWN}
-                   : inflated;
-  }
+  const int w = static_cast<int>(map.width), h = static_cast<int>(map.height);
+  cost_.resize(static_cast<std::size_t>(w) * h);
+  distance_.resize(cost_.size());
+  for (int my = 0; my < h; ++my)
+    for (int mx = 0; mx < w; ++mx) {
+      const std::size_t i = static_cast<std::size_t>(my) * w + mx;
+      distance_[i] = static_cast<float>(field_.cellDistance(mx, my));
+      const std::uint8_t inflated = inflatedCost(distance_[i], inflation);
+      // As costmap_2d's inflation layer: unknown stays unknown unless the robot would touch an
+      // obstacle there.
+      cost_[i] = map.data[i] == MRPB_COST_UNKNOWN && inflated < MRPB_COST_INSCRIBED
+                     ? std::uint8_t{MRPB_COST_UNKNOWN}
+                     : inflated;
+    }
 }
 
 }  // namespace mrpb::mppi

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrpb/ompl_local/clearance_checker.hpp"
-#include "mrpb/ompl_local/distance_field.hpp"
+#include "mrpb/plugin/distance_field.hpp"
 
 namespace mrpb::ompl_local {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mrpb/planner.h"
-#include "mrpb/plugin/distance_grid.hpp"
+#include "mrpb/plugin/distance_field.hpp"
 
 namespace mrpb::mppi {
 
@@ -29,7 +29,7 @@ class LocalMap {
     const float fx = std::floor((x - origin_x_) * inverse_resolution_);
     const float fy = std::floor((y - origin_y_) * inverse_resolution_);
     if (!(fx >= 0.0f && fy >= 0.0f && fx < width_ && fy < height_)) return -1;
-    return static_cast<int>(fy) * grid_.width() + static_cast<int>(fx);
+    return static_cast<int>(fy) * static_cast<int>(width_) + static_cast<int>(fx);
   }
   // Inflated cost of cell i: 254 lethal, 253 within the inscribed radius, 252..1 decaying to
   // the inflation radius, 0 beyond; unknown cells stay 255 unless within the inscribed radius.
@@ -40,11 +40,12 @@ class LocalMap {
     return i < 0 ? std::uint8_t{MRPB_COST_UNKNOWN} : cost(i);
   }
   // Metres from cell i's centre to the nearest lethal cell's centre.
-  float distance(int i) const { return grid_.distance(i); }
+  float distance(int i) const { return distance_[static_cast<std::size_t>(i)]; }
   const InflationParams& inflation() const { return inflation_; }
 
  private:
-  plugin::DistanceGrid grid_;
+  plugin::DistanceField field_;
+  std::vector<float> distance_;
   float origin_x_ = 0.0f, origin_y_ = 0.0f, inverse_resolution_ = 1.0f, width_ = 0.0f,
         height_ = 0.0f;
   std::vector<std::uint8_t> cost_;

@@ -2,9 +2,13 @@
 // must reach the robot radius plus a margin.
 #pragma once
 
-#include "mrpb/ompl_local/distance_field.hpp"
+#include "mrpb/plugin/distance_field.hpp"
 
 namespace mrpb::ompl_local {
+
+// The local costmap's distance field is a planner-side helper of plugins/common.
+using plugin::DistanceField;
+using plugin::ObstacleRuleDef;
 
 class ClearanceChecker {
  public:

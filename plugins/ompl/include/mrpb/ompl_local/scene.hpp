@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "mrpb/ompl_local/clearance_checker.hpp"
-#include "mrpb/ompl_local/distance_field.hpp"
 #include "mrpb/ompl_local/local_path.hpp"
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/distance_field.hpp"
 
 namespace mrpb::ompl_local {
 

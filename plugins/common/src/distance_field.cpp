@@ -1,9 +1,9 @@
-#include "mrpb/ompl_local/distance_field.hpp"
+#include "mrpb/plugin/distance_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace mrpb::ompl_local {
+namespace mrpb::plugin {
 
 void squaredDistance1d(std::span<const double> f, std::span<double> d) {
   const int n = static_cast<int>(f.size());
@@ -108,4 +108,4 @@ double DistanceField::clearance(double wx, double wy) const {
   return std::max(0.0, (1 - ty) * bottom + ty * top - kHalfDiagonal * resolution_);
 }
 
-}  // namespace mrpb::ompl_local
+}  // namespace mrpb::plugin

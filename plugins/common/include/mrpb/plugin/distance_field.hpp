@@ -1,5 +1,5 @@
 // Euclidean distance from every local-costmap cell to the nearest obstacle cell, for the
-// clearance checks of the OMPL planners (Felzenszwalb & Huttenlocher, ToC 8(19), 2012).
+// clearance checks of the planners (OMPL, MPPI) (Felzenszwalb & Huttenlocher, ToC 8(19), 2012).
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include "mrpb/planner.h"
 
-namespace mrpb::ompl_local {
+namespace mrpb::plugin {
 
 // Which costmap cells count as obstacles.
 struct ObstacleRuleDef {
@@ -54,4 +54,4 @@ class DistanceField {
   std::vector<double> distance_;
 };
 
-}  // namespace mrpb::ompl_local
+}  // namespace mrpb::plugin
