@@ -103,9 +103,9 @@ void Optimizer::sample(const OptimizerParams& p, std::uint64_t seed) {
 
 void Optimizer::update(const OptimizerParams& p) {
   // The control cost gamma/sigma^2 u^T (v - u) of each rollout, per axis.
-  auto controlCost = [&](const Batch& sampled, const Eigen::ArrayXf& u, double std) {
-    if (std == 0.0) return Eigen::ArrayXf(Eigen::ArrayXf::Zero(sampled.rows()));
-    const float scale = static_cast<float>(p.gamma / (std * std));
+  auto controlCost = [&](const Batch& sampled, const Eigen::ArrayXf& u, double sigma) {
+    if (sigma == 0.0) return Eigen::ArrayXf(Eigen::ArrayXf::Zero(sampled.rows()));
+    const float scale = static_cast<float>(p.gamma / (sigma * sigma));
     return Eigen::ArrayXf(
         scale * ((sampled.rowwise() - u.transpose()).rowwise() * u.transpose()).rowwise().sum());
   };
