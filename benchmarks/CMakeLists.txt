@@ -14,5 +14,5 @@ target_compile_definitions(mrpb_bench PRIVATE
   MRPB_PLUGIN_BUILD_DIR="${MRPB_PLUGIN_BUILD_DIR}"
   MRPB_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench_cache")
 # The per-call and closed-loop benchmarks load every planner plugin of the build tree.
-add_dependencies(mrpb_bench mrpb_dwa mrpb_teb mrpb_ompl mrpb_pure_pursuit_c)
+add_dependencies(mrpb_bench mrpb_dwa mrpb_teb mrpb_ompl mrpb_mppi mrpb_rpp mrpb_pure_pursuit_c)
 mrpb_warnings(mrpb_bench)

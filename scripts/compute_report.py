@@ -44,15 +44,27 @@ def bench_table(con):
                    "episodes of the same planner build, configuration and test without latency ('-': none)."])]
 
 
+def setup_of(setup_json):
+    """The episode's setup as a dict; {} for text that is not a JSON object (a damaged or foreign
+    database: its episodes then count as without latency)."""
+    try:
+        setup = json.loads(setup_json)
+    except (TypeError, ValueError):
+        return {}
+    return setup if isinstance(setup, dict) else {}
+
+
 def latency_of(setup_json):
-    """(seconds, label) of an episode's latency; (0, "none") when commands act at once."""
-    lat = json.loads(setup_json).get("latency")
+    """(seconds, label) of an episode's latency; (0, "none") when commands act at once, (None, why)
+    when it is not a fixed number."""
+    lat = setup_of(setup_json).get("latency")
     if lat is None:
         return 0.0, "none"
-    if lat["kind"] == "measured":
+    seconds = lat.get("seconds") if isinstance(lat, dict) else None
+    if not isinstance(seconds, (int, float)) or lat.get("kind") == "measured":
         return None, "measured"
-    label = f'{1e3 * lat["seconds"]:g} ms' + (f' (scaled={lat["factor"]:g})' if lat["kind"] == "scaled" else "")
-    return lat["seconds"], label
+    scaled = lat.get("kind") == "scaled" and isinstance(lat.get("factor"), (int, float))
+    return seconds, f"{1e3 * seconds:g} ms" + (f' (scaled={lat["factor"]:g})' if scaled else "")
 
 
 def budget_groups(episodes):
@@ -63,7 +75,7 @@ def budget_groups(episodes):
         seconds, _ = latency_of(e["setup_json"])
         if seconds is None:
             continue
-        setup = json.loads(e["setup_json"])
+        setup = setup_of(e["setup_json"])
         setup.pop("latency", None)
         key = (e["planner_id"], e["config_id"], json.dumps(setup, sort_keys=True))
         groups.setdefault(key, {}).setdefault(seconds, []).append(e)
