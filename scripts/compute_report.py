@@ -82,11 +82,18 @@ def budget_groups(episodes):
     return {k: v for k, v in groups.items() if len(v) >= 2}
 
 
+def median(sorted_values):
+    n = len(sorted_values)
+    if n == 0:
+        return None
+    return sorted_values[n // 2] if n % 2 else 0.5 * (sorted_values[n // 2 - 1] + sorted_values[n // 2])
+
+
 def level_stats(eps):
     ok = [e for e in eps if e["outcome"] == "success"]
     t = sorted(e["T"] for e in ok if e["T"] is not None)
     return {"n": len(eps), "success": len(ok) / len(eps), "collision": sum(e["outcome"] == "collision" for e in eps)
-            / len(eps), "T_mean": sum(t) / len(t) if t else None, "T_median": t[len(t) // 2] if t else None,
+            / len(eps), "T_mean": sum(t) / len(t) if t else None, "T_median": median(t),
             "d_o": sum(e["d_o"] for e in ok) / len(ok) if ok else None,
             "skipped": sum(e["skipped_periods"] or 0 for e in eps) / len(eps)}
 
