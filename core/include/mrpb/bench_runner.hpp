@@ -30,7 +30,8 @@ struct BenchSummary {
   std::vector<std::string> failures;  // one line per configuration that failed
 };
 
-// Runs every case; the console table goes to `out`, notes and failures to stderr.
+// Runs every case; the console table goes to `out`, the workers' notes and plugin log lines
+// to stderr.
 // Google Benchmark must have been initialised (benchmark::Initialize) with the flags to use.
 // Throws mrpb::Error for a database or output file that cannot be written.
 BenchSummary runBench(const BenchDef& def, std::FILE* out = stdout);

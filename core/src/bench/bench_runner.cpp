@@ -22,14 +22,17 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The console table for the user and the JSON for the parent, from one run. Only the first
-// configuration's console shows the machine context, so the output reads as one table.
+// The console table for the user, sent to the parent a row at a time (so that the rows done
+// survive a crash), and the JSON for the parent's report. The machine context goes to stderr,
+// with the worker's notes; only the first configuration shows it, so the output reads as one
+// table.
 class TeeReporter : public benchmark::BenchmarkReporter {
  public:
-  TeeReporter(bool show_context, bool color)
+  TeeReporter(SandboxChannel& channel, bool show_context, bool color)
       : console_(color ? benchmark::ConsoleReporter::OO_ColorTabular
-                       : benchmark::ConsoleReporter::OO_Tabular) {
-    console_.SetOutputStream(&std::cout);
+                       : benchmark::ConsoleReporter::OO_Tabular),
+        channel_(channel) {
+    console_.SetOutputStream(&table_);
     console_.SetErrorStream(show_context ? &std::cerr : &discarded_);
     json_.SetOutputStream(&json_text_);
     json_.SetErrorStream(&std::cerr);
@@ -41,7 +44,8 @@ class TeeReporter : public benchmark::BenchmarkReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     console_.ReportRuns(runs);
     json_.ReportRuns(runs);
-    std::cout.flush();
+    channel_.send(table_.str());
+    table_.str("");
   }
   void Finalize() override {
     console_.Finalize();
@@ -52,7 +56,8 @@ class TeeReporter : public benchmark::BenchmarkReporter {
  private:
   benchmark::ConsoleReporter console_;
   benchmark::JSONReporter json_;
-  std::ostringstream json_text_, discarded_;
+  std::ostringstream table_, json_text_, discarded_;
+  SandboxChannel& channel_;
 };
 
 struct Group {
@@ -80,7 +85,8 @@ json summaryJson(const CallSummary& s, std::size_t passes) {
 }
 
 // The sandbox's body: record what is missing, replay every case, report JSON.
-std::string benchGroup(const BenchDef& def, const Group& g, bool show_context, bool color) {
+std::string benchGroup(const BenchDef& def, const Group& g, SandboxChannel& channel,
+                       bool show_context, bool color) {
   benchmark::ClearRegisteredBenchmarks();  // only this configuration's cases run here
   std::vector<CaseRecording> recordings;
   std::vector<CallTimes> times(g.end - g.first);
@@ -98,9 +104,9 @@ std::string benchGroup(const BenchDef& def, const Group& g, bool show_context, b
     registerReplay(benchName(c), std::move(make), recordings.back().log, c.seed,
                    &times[i - g.first]);
   }
-  TeeReporter reporter(show_context, color);
+  TeeReporter reporter(channel, show_context, color);
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::cout.flush();
+  std::cerr.flush();
   json cases = json::array();
   for (std::size_t k = 0; k < times.size(); ++k)
     cases.push_back(
@@ -163,10 +169,12 @@ void store(const BenchDef& def, const Group& g, const json& report, ResultsDb* d
   }
 }
 
-// What one configuration's sandbox left: its table on `out`, then its results stored.
+// What one configuration's sandbox left: its notes and plugin log lines on stderr, its table
+// rows on `out`, then its results stored.
 void collect(const BenchDef& def, const Group& g, const SandboxOutcome& o, std::FILE* out,
              ResultsDb* db, json& merged, BenchSummary& summary, const std::string& started) {
-  std::fputs(o.log.c_str(), out);
+  std::fputs(o.log.c_str(), stderr);
+  for (const std::string& rows : o.frames) std::fputs(rows.c_str(), out);
   std::fflush(out);
   const std::string who = def.cases[g.first].planner.id;
   if (o.end != SandboxEnd::kReported) {
@@ -192,8 +200,9 @@ BenchSummary runBench(const BenchDef& def, std::FILE* out) {
   bool first = true;
   for (const Group& g : configurationGroups(def.cases)) {
     const std::string started = timestampNow();
-    const SandboxOutcome o =
-        runSandboxed(def.limits, [&](SandboxChannel&) { return benchGroup(def, g, first, color); });
+    const SandboxOutcome o = runSandboxed(def.limits, [&](SandboxChannel& channel) {
+      return benchGroup(def, g, channel, first, color);
+    });
     collect(def, g, o, out, db.get(), merged, summary, started);
     first = false;
   }

@@ -48,7 +48,9 @@ TEST_F(BenchCommand, TimesEachPlannerOnItsCachedRecordingInJsonThatCompareReads)
 
   const ProcessResult second = bench("b.json");
   ASSERT_EQ(second.status, 0) << second.err;
-  EXPECT_THAT(second.out, HasSubstr("recording from the cache"));
+  EXPECT_THAT(second.err, HasSubstr("recording from the cache"));
+  EXPECT_THAT(second.out, Not(HasSubstr("recording from the cache")));  // stdout: the table
+  EXPECT_THAT(second.out, HasSubstr("PlannerCall/dwa/corridor/"));
   EXPECT_THAT(second.err, HasSubstr("2 benchmarks, 0 recorded now, 0 failed"));
 
   const auto a = nlohmann::json::parse(mrpb::testing::readWholeFile(dir / "a.json"));
