@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "corridor_scene.hpp"
 #include "mrpb/mppi/critic_manager.hpp"
 #include "mrpb/mppi/motion_model.hpp"
 #include "mrpb/mppi/mppi_plugin.hpp"
@@ -19,71 +20,22 @@
 
 namespace {
 
-struct CorridorScene {
-  static constexpr int kCells = 55;
-  static constexpr double kRes = 0.1;
-  std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(kCells * kCells, MRPB_COST_FREE);
-  std::vector<mrpb_pose2> path;
-  mrpb_observation obs{};
+// The paper preset's local costmap: 5.5 m at 0.1 m.
+mrpb::bench::CorridorScene paperScene() { return {55, 0.1, false}; }
 
-  CorridorScene() {
-    const double origin = -0.5 * kCells * kRes;  // robot at the window's centre
-    auto lethal = [&](double x0, double y0, double x1, double y1) {
-      for (int my = 0; my < kCells; ++my)
-        for (int mx = 0; mx < kCells; ++mx) {
-          const double x = origin + (mx + 0.5) * kRes, y = origin + (my + 0.5) * kRes;
-          if (x >= x0 && x <= x1 && y >= y0 && y <= y1) cells[my * kCells + mx] = MRPB_COST_LETHAL;
-        }
-    };
-    lethal(-3.0, 0.85, 1.8, 0.95);  // corridor walls up to the doorway's wall
-    lethal(-3.0, -0.95, 1.8, -0.85);
-    lethal(1.8, -0.95, 1.9, -0.15);  // the wall across, with a 0.8 m doorway
-    lethal(1.8, 0.65, 1.9, 3.0);
-    // An arc through the doorway's centre (1.85, 0.25): radius (x^2 + y^2) / 2y.
-    const double radius = (1.85 * 1.85 + 0.25 * 0.25) / 0.5;
-    for (double s = 0.0; s <= 5.0; s += 0.05)
-      path.push_back(
-          {radius * std::sin(s / radius), radius * (1 - std::cos(s / radius)), s / radius});
-    obs.struct_size = sizeof(obs);
-    obs.velocity = {0.4, 0.0, 0.0};
-    obs.goal = path.back();
-    obs.local_costmap = {
-        sizeof(mrpb_costmap_view), kCells, kCells, kRes, origin, origin, cells.data()};
-    obs.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(path.size()),
-                       path.data()};
-  }
-};
-
-// Calls plan() of planner class T on the scene, the warm start carrying over between calls.
-template <class T>
-void planThroughAbi(benchmark::State& state) {
-  const CorridorScene scene;
-  const mrpb_planner_descriptor* desc = mrpb::descriptorOf<T>();
-  const mrpb_robot robot = mrpb_robot_default();
-  mrpb_planner* planner = desc->create(desc, &robot, nullptr);
-  desc->reset(planner, 1);
-  mrpb_command cmd{sizeof(mrpb_command), {0.0, 0.0, 0.0}};
-  for (auto _ : state) {
-    if (desc->plan(planner, &scene.obs, &cmd) != MRPB_STATUS_OK) {
-      state.SkipWithError(desc->last_error(planner));
-      break;
-    }
-    benchmark::DoNotOptimize(cmd);
-  }
-  state.counters["vx"] = cmd.velocity.vx;
-  state.counters["omega"] = cmd.velocity.omega;
-  desc->destroy(planner);
+void BM_MppiPlan(benchmark::State& state) {
+  mrpb::bench::planThroughAbi<mrpb::mppi::Mppi>(state, paperScene());
 }
-
-void BM_MppiPlan(benchmark::State& state) { planThroughAbi<mrpb::mppi::Mppi>(state); }
 BENCHMARK(BM_MppiPlan)->Unit(benchmark::kMillisecond);
 
-void BM_RppPlan(benchmark::State& state) { planThroughAbi<mrpb::rpp::Rpp>(state); }
+void BM_RppPlan(benchmark::State& state) {
+  mrpb::bench::planThroughAbi<mrpb::rpp::Rpp>(state, paperScene());
+}
 BENCHMARK(BM_RppPlan)->Unit(benchmark::kMicrosecond);
 
 // The batch one default optimiser step rolls out on the scene, and what the critics read.
 struct RolledOutBatch {
-  CorridorScene scene;
+  mrpb::bench::CorridorScene scene = paperScene();
   mrpb::mppi::Params params;
   mrpb::mppi::LocalMap map;
   mrpb::mppi::LocalPath path;

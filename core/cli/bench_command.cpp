@@ -43,26 +43,30 @@ bool testSelected(const std::vector<std::string>& wanted, std::size_t index,
   return false;
 }
 
-void addCasesOf(const BenchOptions& o, const BenchCase& base, std::vector<BenchCase>& out) {
+struct TestRef {
+  std::filesystem::path file;
+  std::string scenario, test;
+  std::size_t index = 0;
+};
+
+// Every test that --scenarios and --tests select, each scenario loaded once.
+std::vector<TestRef> selectedTests(const BenchOptions& o) {
   const std::vector<std::string> wanted = splitList(o.tests);
+  std::vector<TestRef> out;
   for (const auto& spec : splitList(o.scenarios))
     for (const auto& file : resolveScenarios(spec, builtinScenarioDir())) {
       const Scenario s = loadScenario(file);
-      for (std::size_t t = 0; t < s.tests.size(); ++t) {
-        if (!testSelected(wanted, t, s.tests[t].name)) continue;
-        BenchCase c = base;
-        c.scenario_file = file;
-        c.scenario = s.name;
-        c.test = s.tests[t].name;
-        c.test_index = t;
-        if (selectedByFilter(benchName(c))) out.push_back(std::move(c));
-      }
+      for (std::size_t t = 0; t < s.tests.size(); ++t)
+        if (testSelected(wanted, t, s.tests[t].name))
+          out.push_back({file, s.name, s.tests[t].name, t});
     }
+  return out;
 }
 
 std::vector<BenchCase> benchCases(const BenchOptions& o, const EpisodeSetup& setup) {
   const std::vector<std::filesystem::path> named(o.plugin_files.begin(), o.plugin_files.end());
   const PluginCatalog catalog = PluginCatalog::discover(named, PluginRegistry::defaultSearchPath());
+  const std::vector<TestRef> tests = selectedTests(o);
   std::vector<BenchCase> cases;
   for (const PlannerConfig& config : plannerConfigs(o.planners)) {
     std::string note;
@@ -75,7 +79,14 @@ std::vector<BenchCase> benchCases(const BenchOptions& o, const EpisodeSetup& set
     base.default_params = config.params.empty();
     base.seed = o.seed;
     base.setup = setup;
-    addCasesOf(o, base, cases);
+    for (const TestRef& t : tests) {
+      BenchCase c = base;
+      c.scenario_file = t.file;
+      c.scenario = t.scenario;
+      c.test = t.test;
+      c.test_index = t.index;
+      if (selectedByFilter(benchName(c))) cases.push_back(std::move(c));
+    }
   }
   if (cases.empty())
     throw Error("no benchmark to run: --scenarios '" + o.scenarios + "', --tests '" + o.tests +

@@ -94,6 +94,7 @@ std::string benchName(const BenchCase& c);
 std::string recordingKey(const BenchCase& c);
 
 struct CaseRecording {
+  std::string key;  // recordingKey()
   std::shared_ptr<const ObservationLog> log;
   std::string outcome;  // how the recorded episode ended
   bool cached = false;  // read from the cache rather than recorded now

@@ -110,7 +110,7 @@ std::string benchGroup(const BenchDef& def, const Group& g, SandboxChannel& chan
   json cases = json::array();
   for (std::size_t k = 0; k < times.size(); ++k)
     cases.push_back(
-        {{"recording", recordingKey(def.cases[g.first + k])},
+        {{"recording", recordings[k].key},
          {"outcome", recordings[k].outcome},
          {"cached", recordings[k].cached},
          {"summary", summaryJson(summarize(times[k]),

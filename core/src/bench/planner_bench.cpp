@@ -194,9 +194,9 @@ std::string recordingKey(const BenchCase& c) {
 }
 
 CaseRecording loadOrRecord(const BenchCase& c, const fs::path& cache_dir) {
-  const std::string key = recordingKey(c);
-  const fs::path obs = cache_dir / (key + ".obs"), meta = cache_dir / (key + ".json");
   CaseRecording r;
+  r.key = recordingKey(c);
+  const fs::path obs = cache_dir / (r.key + ".obs"), meta = cache_dir / (r.key + ".json");
   if (fs::exists(obs) && fs::exists(meta)) {
     try {
       std::ifstream in(meta);
