@@ -5,6 +5,7 @@ find_package(ompl REQUIRED)
 # Only ompl_runtime, geometric_solver and control_solver include OMPL headers.
 add_library(mrpb_ompl_local STATIC
   src/clearance_checker.cpp
+  src/reachability.cpp
   src/unicycle.cpp
   src/local_path.cpp
   src/tracking_controller.cpp

@@ -1,5 +1,6 @@
 #include "mrpb/ompl_local/control_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "mrpb/error.hpp"
+#include "mrpb/ompl_local/reachability.hpp"
 #include "ompl_runtime.hpp"
 
 namespace mrpb::ompl_local {
@@ -178,6 +180,11 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   pack(query.start, start.get());
   pack({query.goal.x, query.goal.y, query.goal.theta, 0.0, 0.0}, goal.get());
   if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
+  // Propagation checks each step; a step covers at most max_v x its duration.
+  const std::optional<Point2> detour = detourFor(
+      checker, {query.start.x, query.start.y}, {query.goal.x, query.goal.y}, def.goal_tolerance,
+      std::max(limits.max_v, -limits.min_v) * si->getPropagationStepSize());
+  if (detour) pack({detour->x, detour->y, query.goal.theta, 0.0, 0.0}, goal.get());
   // SST publishes its solution only after its loop and leaves the loop early only once a
   // solution satisfies the objective's cost threshold: an infinite threshold makes the first
   // exact solution final (KPIECE1 stops there anyway).
@@ -196,6 +203,11 @@ std::optional<ControlSolution> solveControl(const ControlSolverDef& def, const C
   if (path == nullptr || path->getControlCount() == 0) return std::nullopt;
   ControlSolution out = toSolution(*path, *pdef);
   out.iterations = *used;
+  if (detour) {  // judged against the goal asked for, not the one searched for
+    out.exact = false;
+    out.goal_distance =
+        std::hypot(out.states.back().x - query.goal.x, out.states.back().y - query.goal.y);
+  }
   return out;
 }
 

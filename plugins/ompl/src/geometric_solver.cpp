@@ -16,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "mrpb/error.hpp"
+#include "mrpb/ompl_local/reachability.hpp"
 #include "mrpb/ompl_local/unicycle.hpp"
 #include "ompl_runtime.hpp"
 
@@ -182,6 +183,10 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   goal->setXY(query.goal.x, query.goal.y);
   goal->setYaw(normalizeAngle(query.goal.theta));
   if (!validEndpoints(*si, start.get(), goal.get())) return std::nullopt;
+  const std::optional<Point2> detour =
+      detourFor(checker, {query.start.x, query.start.y}, {query.goal.x, query.goal.y},
+                def.goal_tolerance, def.check_step);
+  if (detour) goal->setXY(detour->x, detour->y);
   auto objective = makeObjective(def, si, checker);
   auto pdef = positionQuery(si, start.get(), goal.get(), -1, def.goal_tolerance, objective);
 
@@ -196,7 +201,8 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   if (def.simplify) og::PathSimplifier(si, pdef->getGoal(), objective).simplifyMax(solved);
 
   GeometricSolution out;
-  out.exact = pdef->hasExactSolution();
+  out.exact = pdef->hasExactSolution() && !detour;
+  out.detour = detour.has_value();
   out.iterations = *used;
   out.cost = solved.cost(objective).value();
   out.path = toPathPoints(solved, def);
