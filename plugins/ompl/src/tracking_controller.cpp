@@ -118,11 +118,16 @@ mrpb_twist2 TrackingController::pursue(const mrpb_pose2& pose, const mrpb_twist2
   while (checker != nullptr && target > progress_ && !isArcValid(pose, p, reverse, *checker)) {
     p = pursuitTo(pose, path_[--target]);
   }
-  // Bearing from the driving direction (the back when reversing) to the lookahead point.
-  const double bearing = reverse ? std::atan2(-p.yr, -p.xr) : std::atan2(p.yr, p.xr);
+  // A point at the robot itself has no bearing (atan2(0, 0) reads straight ahead, and its arc of
+  // length 0 is always clear: that drove a robot away from a path behind it into a BARN wall).
+  // The first point a step away stands in for it.
+  const double step = checker != nullptr ? 0.5 * checker->field().resolution() : 0.0;
+  while (target < end && std::hypot(p.xr, p.yr) < step) p = pursuitTo(pose, path_[++target]);
   // Not even the arc to the nearest path point is clear (the robot is off its path, next to what
   // blocks the arc): driving it would hit that, turning on the spot toward the point cannot.
   const bool blocked = checker != nullptr && !isArcValid(pose, p, reverse, *checker);
+  // Bearing from the driving direction (the back when reversing) to the lookahead point.
+  const double bearing = reverse ? std::atan2(-p.yr, -p.xr) : std::atan2(p.yr, p.xr);
   if (blocked || std::abs(bearing) > def_.rotate_in_place_angle) {
     return alignHeading(pose, measured, pose.theta + bearing);
   }

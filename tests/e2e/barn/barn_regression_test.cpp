@@ -39,6 +39,9 @@ const Case kCases[] = {
     {"pillars_d20_10", "pillars", 0.0, 0, 2.0, 2410, "ompl_geometric"},
     // It hit the side wall here with a requirement of a fifth of a cell beyond the margin.
     {"barn_f25_s3_22", "barn", 0.25, 3, 0.0, 822, "ompl_geometric"},
+    // A detour path (its goal walled off) started at the robot and ran behind it; the tracker
+    // read the robot's own point as straight ahead and drove into a pillar.
+    {"barn_f20_s2_21", "barn", 0.20, 2, 0.0, 421, "ompl_geometric"},
     // teb_ompl's collisions, through the same OMPL clearance requirement.
     {"barn_f30_s2_05", "barn", 0.30, 2, 0.0, 1005, "teb_ompl"},
     {"barn_f30_s2_23", "barn", 0.30, 2, 0.0, 1023, "teb_ompl"},

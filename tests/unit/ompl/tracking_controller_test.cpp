@@ -128,6 +128,33 @@ TEST(TrackingController, TurnsOnTheSpotWhenNoPursuitArcIsValid) {
   EXPECT_EQ(cmd.vx, 0.0);
 }
 
+// A path that starts at the robot and runs behind it, a wall close ahead (a BARN detour path,
+// barn_f20_s2_21): every pursuit arc runs into the wall, and the nearest path point is the
+// robot's own position, whose bearing atan2(0, 0) read "straight ahead": the robot drove into
+// the wall. It must turn toward the path instead.
+TEST(TrackingController, TurnsTowardAPathBehindWhenOnlyItsOwnPointIsClear) {
+  constexpr int kCells = 60;
+  std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
+  for (int my = 0; my < kCells; ++my) {
+    for (int mx = 0; mx < kCells; ++mx) {
+      const double x = -1.0 + (mx + 0.5) * 0.05;
+      if (x >= -0.3 && x <= -0.25) costs[my * kCells + mx] = 254;
+    }
+  }
+  DistanceField field;
+  field.build({sizeof(mrpb_costmap_view), kCells, kCells, 0.05, -1.0, -1.5, costs.data()}, {});
+  const ClearanceChecker checker(field, 0.19);
+  const mrpb_pose2 pose{0.0, 0.0, std::numbers::pi};
+  ASSERT_TRUE(checker.isValid(pose.x, pose.y));
+  std::vector<PathPoint> path;
+  for (int i = 0; i <= 20; ++i) path.push_back({0.05 * i, 0.0, 0.0, false});
+  TrackingController c(kLimits, kPeriod, TrackingDef{});
+  c.setPath(path, false, 0.0);
+  const mrpb_twist2 cmd = c.command(pose, {0.0, 0.0, 0.0}, 1.0, &checker);
+  EXPECT_EQ(cmd.vx, 0.0);
+  EXPECT_NE(cmd.omega, 0.0);
+}
+
 TEST(TrackingController, ReversesOnABackwardSegment) {
   std::vector<PathPoint> path;
   for (int i = 0; i <= 20; ++i) path.push_back({-0.05 * i, 0.0, 0.0, true});
