@@ -72,7 +72,9 @@ bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
   stats_[kReplanned].value = 1;
   stats_[kSolved].value = r.solved;
   stats_[kIterations].value = r.iterations;
-  if (!r.solution) return false;
+  // A goal walled off for OMPL's clearance is often open to TEB's (the radius and half a cell,
+  // not the margin too): the global path guides the band better than a path that stops short.
+  if (!r.solution || r.solution->detour) return false;
   path_ = std::move(r.solution->path);
   return true;
 }
