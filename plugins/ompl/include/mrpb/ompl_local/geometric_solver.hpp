@@ -56,7 +56,7 @@ inline constexpr std::size_t kMaxTreeEdges = 4000;
 
 struct GeometricSolution {
   std::vector<PathPoint> path;
-  bool exact = false;   // reached the goal region (else the closest approach)
+  bool exact = false;  // reached the goal region (else the closest approach)
   // The goal was walled off (Reachability), and the search went to the nearest reached point.
   bool detour = false;
   long iterations = 0;  // termination checks used
