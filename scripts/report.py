@@ -333,8 +333,8 @@ def paper_tables(episodes, labels, metrics, analysis):
 # The last part: every episode and its viewer.
 
 def load_viewers(path, episodes):
-    """viewers.json as `mrpb report` wrote it: {"viewers": "all" | "failed" | "none", "episodes":
-    {row id: {"key", "page" | "error", "source"}}}; checked against the database's episodes so
+    """viewers.json as `mrpb report` wrote it: {"viewers": "all" | "failed" | "none", "chosen": n,
+    "max_viewers": cap, "episodes": {row id: {"key", "page" | "error", "source"}}}; checked against the database's episodes so
     that no row links to another episode's page. None without a file."""
     if not path:
         return None
@@ -377,6 +377,9 @@ def episodes_part(episodes, metrics, viewers, db):
     which = (viewers or {}).get("viewers", "none")
     chosen = {"all": "every episode", "failed": "every episode that did not succeed",
               "none": "no episode"}[which]
+    cap, asked = (viewers or {}).get("max_viewers", 0), (viewers or {}).get("chosen", 0)
+    if which != "none" and 0 < cap < asked:
+        chosen += f" up to --max-viewers {cap} (of {asked}, in turn from each planner configuration)"
     lines = [f"Viewer pages (mrpb report --viewers {which}) were written for {chosen}: \"view\" opens the "
              "episode's replay, made from the frames the database kept or from the episode run again (the link "
              "says when that run's trajectory differs from the stored one). Other rows give the command that "

@@ -56,7 +56,9 @@ struct ReportDef {
   std::string objectives = "success,T,p_o,C";  // of a sweep's Pareto front
   std::string bench_json;                      // Google Benchmark JSON of param_scaling
   std::string viewers = "failed";  // which episodes get a viewer page: all, failed, none
-  SandboxDef limits;               // of the episodes run again for their pages
+  // At most this many pages (0: no cap), taken in turn from each planner configuration.
+  int max_viewers = 100;
+  SandboxDef limits;  // of the episodes run again for their pages
 };
 void writeReport(const ReportDef& def);
 

@@ -77,15 +77,20 @@ void writeViewers(const ReportDef& def) {
   fs::create_directories(dir);
   nlohmann::json pages = nlohmann::json::object();
   int written = 0, failed = 0;
+  std::size_t chosen = 0, kept = 0;
   if (def.viewers != "none") {
-    const auto rows = queryText(def.db, "SELECT id, key, outcome FROM episodes ORDER BY id");
-    std::size_t chosen = 0;
-    for (const auto& r : rows) chosen += def.viewers == "all" || r[2] != "success";
-    std::size_t n = 0;
-    for (const auto& r : rows) {
-      if (def.viewers != "all" && r[2] == "success") continue;
+    // In turn from each planner configuration, so that a cap leaves every one some pages.
+    const std::string sql =
+        std::string("SELECT id, key, outcome FROM episodes") +
+        (def.viewers == "all" ? "" : " WHERE outcome != 'success'") +
+        " ORDER BY ROW_NUMBER() OVER (PARTITION BY planner_id, config_id ORDER BY id), id";
+    const auto rows = queryText(def.db, sql.c_str());
+    chosen = rows.size();
+    kept = def.max_viewers > 0 ? std::min<std::size_t>(chosen, def.max_viewers) : chosen;
+    for (std::size_t n = 0; n < kept; ++n) {
+      const auto& r = rows[n];
       const std::string page = "episodes/" + r[0] + ".html";
-      std::fprintf(stderr, "viewer %zu/%zu: episode %s (%s)\n", ++n, chosen, r[1].c_str(),
+      std::fprintf(stderr, "viewer %zu/%zu: episode %s (%s)\n", n + 1, kept, r[1].c_str(),
                    r[2].c_str());
       try {
         const std::string source =
@@ -109,12 +114,18 @@ void writeViewers(const ReportDef& def) {
         !(pages.contains(id) && pages[id].contains("page")))
       fs::remove(f.path());
   }
-  const nlohmann::json manifest = {
-      {"format", 1}, {"viewers", def.viewers}, {"database", def.db}, {"episodes", pages}};
+  const nlohmann::json manifest = {{"format", 1},        {"viewers", def.viewers},
+                                   {"chosen", chosen},   {"max_viewers", def.max_viewers},
+                                   {"database", def.db}, {"episodes", pages}};
   writeFileAtomically(dir / "viewers.json", manifest.dump(1) + "\n");
   if (def.viewers != "none")
-    std::printf("viewers: %d pages in %s%s\n", written, dir.c_str(),
-                failed == 0 ? "" : (", " + std::to_string(failed) + " failed").c_str());
+    std::printf("viewers: %d pages in %s%s%s\n", written, dir.c_str(),
+                failed == 0 ? "" : (", " + std::to_string(failed) + " failed").c_str(),
+                kept == chosen
+                    ? ""
+                    : (" (" + std::to_string(chosen - kept) + " more beyond --max-viewers " +
+                       std::to_string(def.max_viewers) + ")")
+                          .c_str());
 }
 
 // Each scenario's truth as <name>.pgm/.yaml plus <name>.json (resolution, origin) for plotting.
@@ -172,6 +183,7 @@ void addReportCommand(CLI::App& app) {
   auto objectives = std::make_shared<std::string>("success,T,p_o,C");
   auto bench_json = std::make_shared<std::string>();
   auto viewers = std::make_shared<std::string>("failed");
+  auto max_viewers = std::make_shared<int>(ReportDef{}.max_viewers);
   auto limits = std::make_shared<LimitOptions>();
   auto* cmd = app.add_subcommand(
       "report", "Write the paper's tables, CSV, plots and an index.html from a results database");
@@ -189,10 +201,15 @@ void addReportCommand(CLI::App& app) {
                   "`mrpb view` command")
       ->check(CLI::IsMember({"all", "failed", "none"}))
       ->capture_default_str();
+  cmd->add_option("--max-viewers", *max_viewers,
+                  "At most this many viewer pages, taken in turn from each planner configuration "
+                  "(0: no cap); the other rows give the `mrpb view` command")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   addLimitOptions(*cmd, *limits);
-  cmd->callback([db, out, no_plots, objectives, bench_json, viewers, limits] {
-    writeReport(
-        {*db, *out, !*no_plots, *objectives, *bench_json, *viewers, applyLimitOptions(*limits, 1)});
+  cmd->callback([db, out, no_plots, objectives, bench_json, viewers, max_viewers, limits] {
+    writeReport({*db, *out, !*no_plots, *objectives, *bench_json, *viewers, *max_viewers,
+                 applyLimitOptions(*limits, 1)});
   });
 }
 

@@ -38,17 +38,18 @@ class ReportViewers : public ::testing::Test {
                   dir_ / "plugins/libtest_nan.so");
     runSuiteInto(dir_ / "results.db", false);
   }
-  void runSuiteInto(const fs::path& db, bool frames) {
+  void runSuiteInto(const fs::path& db, bool frames, std::vector<std::uint64_t> seeds = {1}) {
     db_ = db;
     mrpb::SuiteDef def;
     def.frames = frames;
+    def.seeds = seeds;
     def.scenarios = {mrpb::testing::writeCorridorScenario(dir_)};
     def.planners = {{"pure_pursuit_c", {}}, {"test_nan", {}}};
     def.plugin_files = {dir_ / "plugins/libtest_nan.so"};
     def.db = db;
     def.jobs = 2;
     def.progress = false;
-    ASSERT_EQ(mrpb::runSuite(def).ran, 2);
+    ASSERT_EQ(mrpb::runSuite(def).ran, 2 * static_cast<int>(seeds.size()));
   }
 
   fs::path db() const { return db_; }
@@ -138,6 +139,33 @@ TEST_F(ReportViewers, AllGivesEveryEpisodeAPageAndTheFolderCanBeMoved) {
     EXPECT_EQ(cells.at(e.id), page);
     EXPECT_TRUE(links.contains(page)) << page;
   }
+}
+
+// A cap on the pages takes them in turn from each planner configuration, so that a large suite's
+// report shows every planner; the other rows give the command, and the report says so.
+TEST_F(ReportViewers, MaxViewersTakesPagesInTurnFromEachPlanner) {
+  runSuiteInto(dir_ / "seeds.db", false, {1, 2, 3});
+  const fs::path out = dir_ / "report-capped";
+  const auto r = report(out, {"--viewers", "all", "--max-viewers", "2"});
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("viewers: 2 pages"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(4 more beyond --max-viewers 2)"), std::string::npos) << r.out;
+  const auto cells = viewerCells(out);
+  std::set<std::string> planners_with_pages;
+  int commands = 0;
+  for (const DbEpisode& e : episodes()) {
+    if (cells.at(e.id) == "episodes/" + e.id + ".html") {
+      planners_with_pages.insert(e.key.substr(0, e.key.find('/')));
+    } else {
+      EXPECT_EQ(cells.at(e.id), "mrpb view " + db().string() + " --episode " + e.key);
+      ++commands;
+    }
+  }
+  EXPECT_EQ(planners_with_pages, (std::set<std::string>{"pure_pursuit_c", "test_nan"}));
+  EXPECT_EQ(commands, 4);
+  EXPECT_NE(readWholeFile(out / "index.html").find("up to --max-viewers 2 (of 6"),
+            std::string::npos);
+  EXPECT_NE(report(out, {"--max-viewers", "-1"}).status, 0);
 }
 
 // From the frames `mrpb suite --frames` kept, the report's page is `mrpb view`'s, byte for byte
