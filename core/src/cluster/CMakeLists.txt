@@ -1,2 +1,3 @@
 # Suites run as arrays of shard tasks on a cluster: the Slurm scripts, the manifest, the status.
-target_sources(mrpb_core PRIVATE cluster_run.cpp cluster_status.cpp)
+mrpb_add_layer(cluster SOURCES cluster_run.cpp cluster_status.cpp PUBLIC mrpb::common
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3)

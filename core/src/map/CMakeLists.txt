@@ -1,1 +1,3 @@
-target_sources(mrpb_core PRIVATE distance_field.cpp map_io.cpp pgm.cpp)
+# Map files (PGM + YAML) and distance fields.
+mrpb_add_layer(map SOURCES distance_field.cpp map_io.cpp pgm.cpp PUBLIC mrpb::common
+  PRIVATE yaml-cpp)

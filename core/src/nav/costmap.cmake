@@ -1,5 +1,5 @@
 # The costmaps (costmap_2d semantics): static, obstacle and inflation layers over a master grid.
-target_sources(mrpb_core PRIVATE
+target_sources(mrpb_nav PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/costmap_window.cpp
   ${CMAKE_CURRENT_LIST_DIR}/costmap_footprint.cpp
   ${CMAKE_CURRENT_LIST_DIR}/costmap_static_layer.cpp

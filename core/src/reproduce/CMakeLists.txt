@@ -1,1 +1,3 @@
-target_sources(mrpb_core PRIVATE claims.cpp paper_tables.cpp)
+# The paper's claims and tables, checked against a results database.
+mrpb_add_layer(reproduce SOURCES claims.cpp paper_tables.cpp PUBLIC mrpb::analysis
+  PRIVATE SQLite::SQLite3)

@@ -1,2 +1,6 @@
-target_sources(mrpb_core PRIVATE machine_info.cpp metric_fields.cpp ompl_export.cpp progress.cpp
-  record_codec.cpp results_db.cpp run_output.cpp suite.cpp sweep_design.cpp)
+# Results: the database, the record codec, an episode's run output, the metric registry, the
+# machine description and the OMPL export.
+mrpb_add_layer(results SOURCES machine_info.cpp metric_fields.cpp ompl_export.cpp record_codec.cpp
+  results_db.cpp run_output.cpp
+  PUBLIC mrpb::episode
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)

@@ -1,1 +1,2 @@
-target_sources(mrpb_core PRIVATE sandbox.cpp)
+# Running code in a forked worker under limits.
+mrpb_add_layer(sandbox SOURCES sandbox.cpp PUBLIC mrpb::common)

@@ -10,13 +10,7 @@ add_custom_command(OUTPUT ${view_embedded}
     -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${view_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the viewer's template" VERBATIM)
-# mrpb_core lives in the parent folder, which sees this folder's generated file only through a
-# target and the GENERATED property set there.
-add_custom_target(mrpb_viewer_assets DEPENDS ${view_embedded})
-add_dependencies(mrpb_core mrpb_viewer_assets)
-set_source_files_properties(${view_embedded} DIRECTORY ${PROJECT_SOURCE_DIR}/core
-  PROPERTIES GENERATED TRUE)
-target_sources(mrpb_core PRIVATE frame_recorder.cpp frame_codec.cpp frames_transport.cpp viewer_page.cpp
-  ${view_embedded})
-target_include_directories(mrpb_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrpb_core PRIVATE ZLIB::ZLIB)
+mrpb_add_layer(view SOURCES frame_recorder.cpp frame_codec.cpp frames_transport.cpp
+  viewer_page.cpp ${view_embedded}
+  PUBLIC mrpb::episode PRIVATE ZLIB::ZLIB)
+target_include_directories(mrpb_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 # Procedural generators of the built-in suite (`mrpb generate`).
-target_sources(mrpb_core PRIVATE
+target_sources(mrpb_scenario PRIVATE
   barn.cpp
   canvas.cpp
   cellular_automaton.cpp
