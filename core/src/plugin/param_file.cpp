@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 
 #include "mrpb/error.hpp"
@@ -75,6 +77,18 @@ void saveParamFile(const std::filesystem::path& file, std::string_view planner,
     if (!f) throw Error(tmp.string() + ": cannot write parameter file");
   }
   std::filesystem::rename(tmp, file);
+}
+
+std::string configId(const std::map<std::string, std::string>& params) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0x1f) * 1099511628211ull;  // separator, so "a=bc" differs from "ab=c"
+  };
+  for (const auto& [k, v] : params) mix(k), mix(v);
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return std::string(buf, 12);
 }
 
 }  // namespace mrpb

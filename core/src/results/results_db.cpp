@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -232,18 +231,6 @@ void throwReadError(sqlite3* db, const std::filesystem::path& file) {
 std::string EpisodeKey::text() const {
   return planner_id + "/" + config_id + "/" + setup_id + "/" + scenario + "/" + test + "/" +
          std::to_string(seed);
-}
-
-std::string configId(const std::map<std::string, std::string>& params) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    h = (h ^ 0x1f) * 1099511628211ull;  // separator, so "a=bc" differs from "ab=c"
-  };
-  for (const auto& [k, v] : params) mix(k), mix(v);
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
-  return std::string(buf, 12);
 }
 
 ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {

@@ -11,6 +11,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
+TEST(ConfigId, IsStableAndOrderInsensitiveButValueSensitive) {
+  EXPECT_EQ(mrpb::configId({{"a", "1"}, {"b", "2"}}), mrpb::configId({{"b", "2"}, {"a", "1"}}));
+  EXPECT_NE(mrpb::configId({{"a", "1"}}), mrpb::configId({{"a", "2"}}));
+  EXPECT_NE(mrpb::configId({{"a", "bc"}}), mrpb::configId({{"ab", "c"}}));
+  EXPECT_EQ(mrpb::configId({}).size(), 12u);
+}
+
 TEST(ParamFile, AssignmentNeedsAKeyAndAnEqualsSign) {
   EXPECT_EQ(mrpb::parseParamAssignment("sim_time=2.5"),
             std::make_pair(std::string("sim_time"), std::string("2.5")));

@@ -41,13 +41,6 @@ double scalar(const std::filesystem::path& db, const std::string& sql) {
   return v;
 }
 
-TEST(ConfigId, IsStableAndOrderInsensitiveButValueSensitive) {
-  EXPECT_EQ(mrpb::configId({{"a", "1"}, {"b", "2"}}), mrpb::configId({{"b", "2"}, {"a", "1"}}));
-  EXPECT_NE(mrpb::configId({{"a", "1"}}), mrpb::configId({{"a", "2"}}));
-  EXPECT_NE(mrpb::configId({{"a", "bc"}}), mrpb::configId({{"ab", "c"}}));
-  EXPECT_EQ(mrpb::configId({}).size(), 12u);
-}
-
 TEST(ResultsDb, StoresMetricsAndCallsAndSkipsKnownKeys) {
   auto dir = mrpb::testing::freshDir("db");
   {

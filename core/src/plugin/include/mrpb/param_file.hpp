@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,5 +23,8 @@ ParamList loadParamFile(const std::filesystem::path& file, std::string* planner 
 // Writes {planner: ID, params: {...}} atomically.
 void saveParamFile(const std::filesystem::path& file, std::string_view planner,
                    const ParamList& params);
+
+// A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
+std::string configId(const std::map<std::string, std::string>& params);
 
 }  // namespace mrpb

@@ -18,6 +18,7 @@
 #include "mrpb/difficulty.hpp"
 #include "mrpb/episode.hpp"
 #include "mrpb/machine_info.hpp"
+#include "mrpb/param_file.hpp"
 #include "mrpb/planner.h"
 
 struct sqlite3;
@@ -73,9 +74,6 @@ struct BenchRecord {
   std::map<std::string, double> stats;  // the planner's own statistics, mean per call
   std::string started;                  // ISO 8601
 };
-
-// A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
-std::string configId(const std::map<std::string, std::string>& params);
 
 // After an SQLite call on a results database failed: throws mrpb::Error saying "not an mrpb
 // results database" for a readable file without our tables, and "cannot read the results
