@@ -16,9 +16,12 @@ function(mrpb_add_planner_plugin name)
   if(CXX IN_LIST languages)
     target_compile_features(${name} PRIVATE cxx_std_20)
   endif()
-  # Inside mrpb's own build: beside the other plugins, with the project's warnings.
+  # Inside mrpb's own build: beside the other plugins, with the project's warnings, and in the
+  # list of shipped plugins (the global property MRPB_PLANNER_PLUGINS) that the benchmarks and
+  # the tests which load every plugin depend on.
   if(MRPB_PLUGIN_BUILD_DIR)
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${MRPB_PLUGIN_BUILD_DIR}")
+    set_property(GLOBAL APPEND PROPERTY MRPB_PLANNER_PLUGINS ${name})
   endif()
   if(COMMAND mrpb_warnings)
     mrpb_warnings(${name})

@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mrpb=build/core/cli/mrpb
-planners=dwa,teb_nlopt,teb_ipopt,ompl_geometric,ompl_control,teb_ompl,mppi,rpp,pure_pursuit_c
+# Every planner of the build tree's plugins, as `mrpb plugins` lists them (ids at the line start).
+planners=$(MRPB_PLUGIN_PATH= "$mrpb" plugins --brief | awk '!/^ / {print $1}' | paste -sd, -)
 "$mrpb" suite --planners "$planners" --scenarios builtin --jobs "$(nproc)" \
   --db results/builtin.db --name builtin --wall-limit 120 "$@"
 "$mrpb" report results/builtin.db --out reports/builtin --wall-limit 120

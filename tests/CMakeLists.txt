@@ -18,6 +18,9 @@ endfunction()
 
 add_subdirectory(plugins)
 
+# Every shipped planner plugin (mrpb_add_planner_plugin lists them), for the tests that load all.
+get_property(mrpb_planner_plugins GLOBAL PROPERTY MRPB_PLANNER_PLUGINS)
+
 add_library(mrpb_test_support INTERFACE)
 target_include_directories(mrpb_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(mrpb_test_support INTERFACE mrpb::core GTest::gtest)

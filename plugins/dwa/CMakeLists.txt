@@ -22,11 +22,3 @@ set_target_properties(mrpb_dwa_core PROPERTIES
 mrpb_warnings(mrpb_dwa_core)
 
 mrpb_add_planner_plugin(mrpb_dwa SOURCES src/dwa_module.cpp LIBS mrpb::dwa_core mrpb::plugin_common)
-
-# The benchmark binary is defined after plugins/, so link it once the whole tree is read.
-function(mrpb_dwa_link_bench)
-  if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb::dwa_core)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_dwa_link_bench)

@@ -32,11 +32,3 @@ target_compile_options(mrpb_mppi_core PRIVATE -fno-math-errno)
 mrpb_warnings(mrpb_mppi_core)
 
 mrpb_add_planner_plugin(mrpb_mppi SOURCES src/mppi_module.cpp LIBS mrpb::mppi_core)
-
-# The benchmark binary is defined after plugins/, so link it once the whole tree is read.
-function(mrpb_mppi_link_bench)
-  if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb::mppi_core)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_mppi_link_bench)

@@ -24,11 +24,3 @@ set_target_properties(mrpb_ompl_local PROPERTIES
 mrpb_warnings(mrpb_ompl_local)
 
 mrpb_add_planner_plugin(mrpb_ompl SOURCES src/plugin.cpp LIBS mrpb_ompl_local)
-
-# mrpb_bench is defined after the plugins; link it once the whole tree is configured.
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_ompl_link_bench)
-function(mrpb_ompl_link_bench)
-  if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb_ompl_local)
-  endif()
-endfunction()

@@ -16,11 +16,3 @@ mrpb_warnings(mrpb_rpp_core)
 set_source_files_properties(src/rpp_plugin.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 mrpb_add_planner_plugin(mrpb_rpp SOURCES src/rpp_module.cpp LIBS mrpb::rpp_core)
-
-# The benchmark binary is defined after plugins/, so link it once the whole tree is read.
-function(mrpb_rpp_link_bench)
-  if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb::rpp_core)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_rpp_link_bench)

@@ -35,14 +35,6 @@ mrpb_warnings(mrpb_teb_core)
 
 mrpb_add_planner_plugin(mrpb_teb SOURCES src/plugin.cpp LIBS mrpb_teb_core)
 
-# mrpb_bench is defined after the plugins; link it once the whole project is configured.
-function(mrpb_teb_link_bench)
-  if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb_teb_core mrpb_teb_testing)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_teb_link_bench)
-
 # The synthetic corridor scene shared by the TEB tests and benchmark (header-only).
 add_library(mrpb_teb_testing INTERFACE)
 target_include_directories(mrpb_teb_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/testing)

@@ -13,5 +13,4 @@ target_compile_definitions(mrpb_install_tests PRIVATE
   MRPB_INSTALL_INCLUDEDIR="${CMAKE_INSTALL_INCLUDEDIR}"
   MRPB_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 # `cmake --install` copies every installed target, so all of them must be built.
-add_dependencies(mrpb_install_tests mrpb mrpb_dwa mrpb_teb mrpb_ompl mrpb_mppi mrpb_rpp
-  mrpb_pure_pursuit_c)
+add_dependencies(mrpb_install_tests mrpb ${mrpb_planner_plugins})
