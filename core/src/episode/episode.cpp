@@ -1,7 +1,6 @@
 #include "mrpb/episode.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -23,11 +22,6 @@ namespace mrpb {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::array<std::string_view, 10> kOutcomeNames = {
-    "success",         "collision", "timeout", "no_progress", "planner_error",
-    "invalid_command", "crash",     "hang",    "aborted",     "oom"};
-constexpr std::array<std::string_view, 3> kRecoveryNames = {"conservative_reset", "rotate",
-                                                            "aggressive_reset"};
 
 // Progress must beat the best remaining length by this much to count (m).
 constexpr double kProgressMargin = 0.05;
@@ -508,24 +502,6 @@ class EpisodeRunner {
 };
 
 }  // namespace
-
-std::string_view outcomeName(Outcome outcome) { return kOutcomeNames[static_cast<int>(outcome)]; }
-
-Outcome outcomeFromName(std::string_view name) {
-  for (std::size_t i = 0; i < kOutcomeNames.size(); ++i)
-    if (kOutcomeNames[i] == name) return static_cast<Outcome>(i);
-  throw Error("unknown outcome '" + std::string(name) + "'");
-}
-
-std::string_view recoveryName(SupervisionDef::Recovery recovery) {
-  return kRecoveryNames[static_cast<int>(recovery)];
-}
-
-SupervisionDef::Recovery recoveryFromName(std::string_view name) {
-  for (std::size_t i = 0; i < kRecoveryNames.size(); ++i)
-    if (kRecoveryNames[i] == name) return static_cast<SupervisionDef::Recovery>(i);
-  throw Error("unknown recovery behaviour '" + std::string(name) + "'");
-}
 
 mrpb_robot toPluginRobot(const EpisodeDef& def) {
   const RobotDef& r = def.robot;

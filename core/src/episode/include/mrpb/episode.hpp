@@ -15,6 +15,7 @@
 
 #include "mrpb/costmap.hpp"
 #include "mrpb/episode_log.hpp"
+#include "mrpb/episode_result.hpp"
 #include "mrpb/global_planner.hpp"
 #include "mrpb/laser.hpp"
 #include "mrpb/metrics.hpp"
@@ -25,33 +26,13 @@
 
 namespace mrpb {
 
-enum class Outcome {
-  kSuccess,         // goal within the tolerances
-  kCollision,       // the robot touched static geometry or a pedestrian
-  kTimeout,         // simulated time ran past the limit
-  kNoProgress,      // the remaining global path did not shrink for no_progress_timeout
-  kPlannerError,    // plan() or set_global_path() returned MRPB_STATUS_ERROR
-  kInvalidCommand,  // a NaN or infinite command; the robot was stopped
-  kCrash,           // the worker died, exited or sent an invalid report (set by the host's
-                    // sandbox, never by runEpisode)
-  kHang,            // the worker exceeded its wall-clock or CPU-time limit (sandbox)
-  kAborted,         // supervision ran out of recovery behaviours (move_base aborted the goal)
-  kOom,             // the worker ran out of its memory limit (sandbox)
-};
-
-// "success", "collision", "timeout", "no_progress", "planner_error", "invalid_command", "crash",
-// "hang", "aborted", "oom": the names results and reports use.
-std::string_view outcomeName(Outcome outcome);
-// The inverse; throws mrpb::Error for an unknown name.
-Outcome outcomeFromName(std::string_view name);
-
 // move_base's supervision as MRPB's move_base_benchmark.launch ran it: a planner that finds no
 // command for controller_patience, or a global planner that finds no plan for planner_patience
 // while planning, sets off the next recovery behaviour; a valid command resets the sequence; when
 // none is left, the goal is aborted. The host's progress rule stays the outer limit, with its
 // own timeout (no_progress_timeout), long enough for the recoveries to run.
 struct SupervisionDef {
-  enum class Recovery { kConservativeReset, kRotate, kAggressiveReset };
+  using Recovery = mrpb::Recovery;
   bool enabled = false;
   double controller_patience = 15.0;  // s
   double planner_patience = 5.0;      // s
@@ -64,10 +45,6 @@ struct SupervisionDef {
   double rotate_min_velocity = 0.4;   // rad/s, rotate_recovery's min_in_place_rotational_vel
   double no_progress_timeout = 60.0;  // s, the outer limit while supervised
 };
-
-// "conservative_reset", "rotate", "aggressive_reset".
-std::string_view recoveryName(SupervisionDef::Recovery recovery);
-SupervisionDef::Recovery recoveryFromName(std::string_view name);  // throws mrpb::Error
 
 // White Gaussian noise, seeded by the episode seed, on what the planner stack sees: each laser
 // range, and the pose and velocity of each control period (localisation and odometry); the
@@ -139,31 +116,6 @@ struct CallView {
   const mrpb_command& command;
   std::span<const PedestrianState> pedestrians;  // the truth at the call, for viewers
   int status;                                    // what plan() returned
-};
-
-struct EpisodeResult {
-  Outcome outcome = Outcome::kTimeout;
-  std::string detail;  // why it ended, in words
-  std::vector<LogRow> log;
-  std::vector<std::string> stat_names;     // the planner's per-call statistics
-  std::vector<std::vector<double>> stats;  // one vector per log row
-  std::vector<int> call_status;            // mrpb_status of each plan() call
-  Metrics metrics;
-  // m, the reference path's length to the goal region (NaN when there is none); the yardstick
-  // of the path-length ratio, SPL and the BARN score.
-  double shortest_path_length = 0.0;
-  ReferencePath reference;   // shortestDiscPath on the truth, start to goal
-  double time_limit = 0.0;   // s, as applied
-  int no_command_calls = 0;  // plan() returned NO_COMMAND
-  int limit_violations = 0;  // commands beyond velocity or acceleration limits
-  int skipped_periods = 0;   // control periods without a call, spanned by a command's latency
-  struct RecoveryEvent {
-    double time;  // s, when it began
-    SupervisionDef::Recovery recovery;
-  };
-  std::vector<RecoveryEvent> recoveries;  // supervision's recovery behaviours, in order
-  std::vector<CollisionEvent> collisions;
-  double wall_time = 0.0;  // s spent in runEpisode
 };
 
 struct EpisodeHooks {

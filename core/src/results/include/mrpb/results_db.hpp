@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "mrpb/difficulty.hpp"
-#include "mrpb/episode.hpp"
+#include "mrpb/episode_result.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/param_file.hpp"
 #include "mrpb/planner.h"

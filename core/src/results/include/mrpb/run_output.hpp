@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "mrpb/episode.hpp"
+#include "mrpb/episode_result.hpp"
 
 namespace mrpb {
 
