@@ -4,4 +4,4 @@ mrpb_add_test(costmap_test SOURCES
   costmap_inflation_test.cpp
   costmap_rolling_test.cpp
   costmap_bounds_test.cpp
-  costmap_map_test.cpp)
+  costmap_map_test.cpp LAYERS mrpb::map mrpb::nav)

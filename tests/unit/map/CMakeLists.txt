@@ -1,2 +1,2 @@
-mrpb_add_test(map_io_test SOURCES map_io_test.cpp map_limits_test.cpp)
-mrpb_add_test(distance_field_test SOURCES distance_field_test.cpp)
+mrpb_add_test(map_io_test SOURCES map_io_test.cpp map_limits_test.cpp LAYERS mrpb::map)
+mrpb_add_test(distance_field_test SOURCES distance_field_test.cpp LAYERS mrpb::map)

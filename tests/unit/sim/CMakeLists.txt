@@ -4,4 +4,4 @@ mrpb_add_test(mrpb_sim_tests SOURCES
   world_test.cpp
   laser_test.cpp
   surface_distance_test.cpp
-  contact_property_test.cpp)
+  contact_property_test.cpp LAYERS mrpb::map mrpb::sim)

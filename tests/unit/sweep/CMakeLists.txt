@@ -1,2 +1,2 @@
-mrpb_add_test(mrpb_sweep_tests SOURCES sweep_design_test.cpp)
+mrpb_add_test(mrpb_sweep_tests SOURCES sweep_design_test.cpp LAYERS mrpb::runner)
 add_dependencies(mrpb_sweep_tests test_two_planners)
