@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -148,6 +149,48 @@ TEST_F(Installed, ItListsTheBuiltInScenariosFromShare) {
     listed.insert(file.filename().string());
   }
   EXPECT_EQ(listed, expected);
+}
+
+// Configures and builds, against the package in `mrpb_dir`, a one-file plugin whose source is
+// `source`; returns the build's result.
+ProcessResult buildOneFilePlugin(const fs::path& scratch, const std::string& name,
+                                 const std::string& source, const fs::path& mrpb_dir) {
+  const fs::path project = scratch / name;
+  fs::create_directories(project);
+  std::ofstream(project / "CMakeLists.txt")
+      << "cmake_minimum_required(VERSION 3.22)\nproject(" << name
+      << " LANGUAGES CXX)\nfind_package(mrpb REQUIRED)\nmrpb_add_planner_plugin(" << name
+      << " SOURCES plugin.cpp)\n";
+  std::ofstream(project / "plugin.cpp") << source;
+  const fs::path build = project / "build";
+  const ProcessResult configure = runProcess(
+      {MRPB_CMAKE, "-S", project.string(), "-B", build.string(), "-G", MRPB_CMAKE_GENERATOR,
+       "-DCMAKE_CXX_COMPILER=" MRPB_CXX_COMPILER, "-Dmrpb_DIR=" + mrpb_dir.string()},
+      scratch);
+  EXPECT_EQ(configure.status, 0) << configure.out << configure.err;
+  return runProcess({MRPB_CMAKE, "--build", build.string()}, scratch);
+}
+
+// A plugin sees the plugin ABI and its two helpers, and none of the host: the host's headers
+// are not installed, so including one fails to compile.
+TEST_F(Installed, APluginSeesThePluginHeadersAndNoHostHeader) {
+  std::set<std::string> headers;
+  for (const auto& e : fs::directory_iterator(prefix() / MRPB_INSTALL_INCLUDEDIR / "mrpb"))
+    headers.insert(e.path().filename().string());
+  EXPECT_EQ(headers,
+            (std::set<std::string>{"error.hpp", "geometry.hpp", "planner.h", "planner.hpp"}));
+
+  const fs::path package = prefix() / MRPB_INSTALL_LIBDIR / "cmake/mrpb";
+  const std::string plugin_only =
+      "#include \"mrpb/error.hpp\"\n#include \"mrpb/geometry.hpp\"\n"
+      "#include \"mrpb/planner.hpp\"\nint probe() { return 0; }\n";
+  const ProcessResult good = buildOneFilePlugin(scratch, "plugin_only", plugin_only, package);
+  EXPECT_EQ(good.status, 0) << good.out << good.err;
+
+  const ProcessResult host = buildOneFilePlugin(
+      scratch, "host_header", "#include \"mrpb/world.hpp\"\n" + plugin_only, package);
+  EXPECT_NE(host.status, 0);
+  EXPECT_THAT(host.out + host.err, HasSubstr("mrpb/world.hpp"));
 }
 
 // The promise: a planner built out of tree against the installed package is timed by
