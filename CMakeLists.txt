@@ -15,7 +15,7 @@ endif()
 option(MRPB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRPB_BUILD_BENCHMARKS "Build the Google Benchmark fixtures" ON)
 option(MRPB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(MRPB_FUZZ "Build only mrpb_core and the libFuzzer targets of tests/fuzz (clang)" OFF)
+option(MRPB_FUZZ "Build only the host's layer libraries and the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
