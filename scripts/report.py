@@ -94,16 +94,20 @@ def success_table(analysis):
     """Per label over every episode: what it is, success with its Wilson interval, outcomes."""
     summary = {s["label"]: s for s in analysis["families"][-1]["labels"]}
     outcomes = sorted({o for s in summary.values() for o in s["outcomes"]})
-    header = ["label", "planner", "config", "preset", "setup", "episodes", "success %", "95 % Wilson (%)"] + outcomes
+    header = (["label", "planner", "features", "config", "preset", "setup", "episodes", "success %", "95 % Wilson (%)"]
+              + outcomes)
     body = []
     for lab in analysis["labels"]:
         s = summary[lab["label"]]
-        body.append([lab["label"], lab["planner_id"], lab["config_id"], lab["preset"] or "-", lab["setup_id"] or "-",
+        features = ", ".join(lab.get("planner_features", [])) or "-"
+        body.append([lab["label"], lab["planner_id"], features, lab["config_id"], lab["preset"] or "-",
+                     lab["setup_id"] or "-",
                      str(s["episodes"]),
                      fmt(100 * s["success_rate"], 1), percent_interval(s["success_ci"])] +
                     [str(s["outcomes"].get(o, 0)) for o in outcomes])
     return Table("success", "Success per label, all episodes", header, body,
                  ["success % = successes / episodes; the interval is the 95 % Wilson score interval. "
+                  "Features are what the planner's descriptor declares it uses (planner.h). "
                   "Outcome columns count episodes."])
 
 

@@ -108,7 +108,8 @@ std::unique_ptr<PlannerInstance> createPlanner(const PreparedEpisode& e) {
   const std::string tag = e.info.planner_id + " " +
                           (e.info.scenario.empty() ? e.info.map : e.info.scenario) + "/" +
                           e.info.test + " seed " + std::to_string(e.info.seed);
-  return mrpb::createPlanner(e.planner, e.params, toPluginRobot(e.def), tag);
+  return mrpb::createPlanner(e.planner, e.params, toPluginRobot(e.def),
+                             {tag, e.info.scenario, e.info.test});
 }
 
 }  // namespace mrpb::cli

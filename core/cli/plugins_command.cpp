@@ -37,9 +37,15 @@ std::string rangeOf(const ParamInfo& p) {
   return buf;
 }
 
+std::string featureList(const PlannerInfo& t) {
+  std::string s;
+  for (const auto& f : t.features) s += (s.empty() ? "" : ", ") + f;
+  return s.empty() ? "(none declared)" : s;
+}
+
 void printPlanner(const PlannerInfo& t, bool verbose) {
-  std::printf("%s  %s  v%s\n  %s\n  from %s\n", t.id.c_str(), t.name.c_str(), t.version.c_str(),
-              t.summary.c_str(), t.library.c_str());
+  std::printf("%s  %s  v%s\n  %s\n  features: %s\n  from %s\n", t.id.c_str(), t.name.c_str(),
+              t.version.c_str(), t.summary.c_str(), featureList(t).c_str(), t.library.c_str());
   if (!verbose) return;
   std::printf("  sha256 %s\n", t.library_sha256.c_str());
   for (const ParamInfo& p : t.params) {

@@ -46,20 +46,62 @@ struct mrpb_planner {
 };
 
 static const mrpb_param_info kParams[] = {
-    {sizeof(mrpb_param_info), "lookahead", MRPB_PARAM_DOUBLE, 0.6, 0.1, 5.0, "m",
-     "Distance from the robot to the carrot point on the path.", NULL, 0},
-    {sizeof(mrpb_param_info), "max_speed", MRPB_PARAM_DOUBLE, 0.5, 0.05, 2.0, "m/s",
-     "Cruise speed, further capped by the robot's limit.", NULL, 0},
-    {sizeof(mrpb_param_info), "slow_distance", MRPB_PARAM_DOUBLE, 1.2, 0.1, 5.0, "m",
-     "Obstacle distance along the arc below which the robot slows down.", NULL, 0},
-    {sizeof(mrpb_param_info), "stop_distance", MRPB_PARAM_DOUBLE, 0.15, 0.0, 2.0, "m",
-     "Obstacle distance along the arc below which the robot stops.", NULL, 0},
-    {sizeof(mrpb_param_info), "rotate_threshold", MRPB_PARAM_DOUBLE, 0.9, 0.1, 3.1416, "rad",
-     "Heading error to the carrot above which the robot turns in place.", NULL, 0},
-    {sizeof(mrpb_param_info), "goal_tolerance", MRPB_PARAM_DOUBLE, 0.1, 0.01, 1.0, "m",
-     "Distance to the goal below which only the yaw is corrected.", NULL, 0},
-    {sizeof(mrpb_param_info), "yaw_gain", MRPB_PARAM_DOUBLE, 1.5, 0.1, 10.0, "1/s",
-     "Proportional gain of the final turn on the spot.", NULL, 0},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "lookahead",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 0.6,
+     .min_value = 0.1,
+     .max_value = 5.0,
+     .unit = "m",
+     .help = "Distance from the robot to the carrot point on the path."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "max_speed",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 0.5,
+     .min_value = 0.05,
+     .max_value = 2.0,
+     .unit = "m/s",
+     .help = "Cruise speed, further capped by the robot's limit."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "slow_distance",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 1.2,
+     .min_value = 0.1,
+     .max_value = 5.0,
+     .unit = "m",
+     .help = "Obstacle distance along the arc below which the robot slows down."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "stop_distance",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 0.15,
+     .min_value = 0.0,
+     .max_value = 2.0,
+     .unit = "m",
+     .help = "Obstacle distance along the arc below which the robot stops."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "rotate_threshold",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 0.9,
+     .min_value = 0.1,
+     .max_value = 3.1416,
+     .unit = "rad",
+     .help = "Heading error to the carrot above which the robot turns in place."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "goal_tolerance",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 0.1,
+     .min_value = 0.01,
+     .max_value = 1.0,
+     .unit = "m",
+     .help = "Distance to the goal below which only the yaw is corrected."},
+    {.struct_size = sizeof(mrpb_param_info),
+     .key = "yaw_gain",
+     .kind = MRPB_PARAM_DOUBLE,
+     .default_value = 1.5,
+     .min_value = 0.1,
+     .max_value = 10.0,
+     .unit = "1/s",
+     .help = "Proportional gain of the final turn on the spot."},
 };
 #define PP_PARAM_COUNT (sizeof(kParams) / sizeof(kParams[0]))
 
@@ -301,7 +343,9 @@ static const mrpb_debug_geometry* pp_geometry_of(mrpb_planner* p) {
 }
 
 static const mrpb_debug_geometry_extension kGeometryExtension = {
-    sizeof(mrpb_debug_geometry_extension), pp_enable_geometry, pp_geometry_of};
+    .struct_size = sizeof(mrpb_debug_geometry_extension),
+    .enable = pp_enable_geometry,
+    .geometry = pp_geometry_of};
 
 static const void* pp_get_extension(mrpb_planner* p, const char* id) {
   (void)p;
@@ -309,24 +353,31 @@ static const void* pp_get_extension(mrpb_planner* p, const char* id) {
   return NULL;
 }
 
+/* It reads the costmap along its arc and follows the global path; scan and moving obstacles it
+ * ignores, and it has no randomness. */
+static const char* const kFeatures[] = {MRPB_FEATURE_USES_COSTMAP, MRPB_FEATURE_USES_GLOBAL_PATH,
+                                        NULL};
+
 static const mrpb_planner_descriptor kDescriptor = {
-    sizeof(mrpb_planner_descriptor),
-    MRPB_PLANNER_ABI_MAJOR,
-    MRPB_PLANNER_ABI_MINOR,
-    "pure_pursuit_c",
-    "Pure pursuit (C example)",
-    "1.0.0",
-    "Pure pursuit on the global path that slows and stops for costmap obstacles; plain C.",
-    (uint32_t)PP_PARAM_COUNT,
-    kParams,
-    pp_create,
-    pp_destroy,
-    pp_set_param,
-    pp_reset,
-    pp_set_global_path,
-    pp_plan,
-    pp_last_error,
-    pp_get_extension,
+    .struct_size = sizeof(mrpb_planner_descriptor),
+    .abi_major = MRPB_PLANNER_ABI_MAJOR,
+    .abi_minor = MRPB_PLANNER_ABI_MINOR,
+    .id = "pure_pursuit_c",
+    .name = "Pure pursuit (C example)",
+    .version = "1.0.0",
+    .summary =
+        "Pure pursuit on the global path that slows and stops for costmap obstacles; plain C.",
+    .param_count = (uint32_t)PP_PARAM_COUNT,
+    .params = kParams,
+    .create = pp_create,
+    .destroy = pp_destroy,
+    .set_param = pp_set_param,
+    .reset = pp_reset,
+    .set_global_path = pp_set_global_path,
+    .plan = pp_plan,
+    .last_error = pp_last_error,
+    .get_extension = pp_get_extension,
+    .features = kFeatures,
 };
 
 MRPB_PLUGIN_EXPORT const mrpb_planner_descriptor* MRPB_PLANNER_ENTRY(uint32_t index) {

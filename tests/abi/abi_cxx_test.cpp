@@ -2,6 +2,10 @@
 // and C++17 translation units do.
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
 #include "mrpb/planner.h"
 #include "mrpb/planner.hpp"
 
@@ -19,6 +23,23 @@ TEST(Abi, StructLayoutsAgreeBetweenCxx17AndCxx20) {
 #include "abi_structs.inc"
 #undef MRPB_ABI_STRUCT
   EXPECT_EQ(mrpb_abi_cxx17_sizeof(99), sizeof(mrpb_robot));  // mrpb_robot_default() as C++17
+}
+
+// Every enum of planner.h is a fixed-width typedef, so that no compiler's choice of an enum's
+// size or signedness reaches the ABI.
+static_assert(std::is_same_v<mrpb_status, std::int32_t>);
+static_assert(std::is_same_v<mrpb_param_kind, std::int32_t>);
+static_assert(std::is_same_v<mrpb_log_level, std::int32_t>);
+static_assert(std::is_same_v<mrpb_geometry_kind, std::uint32_t>);
+static_assert(std::is_same_v<mrpb_geometry_style, std::uint32_t>);
+
+// The value structs without struct_size travel in arrays: their layout is frozen for ABI 1.
+TEST(Abi, ValueStructsWithoutStructSizeKeepTheirFrozenLayout) {
+  EXPECT_EQ(sizeof(mrpb_pose2), 3 * sizeof(double));
+  EXPECT_EQ(sizeof(mrpb_twist2), 3 * sizeof(double));
+  EXPECT_EQ(sizeof(mrpb_point2), 2 * sizeof(double));
+  EXPECT_EQ(sizeof(mrpb_moving_obstacle), 5 * sizeof(double));
+  EXPECT_EQ(offsetof(mrpb_moving_obstacle, radius), 4 * sizeof(double));
 }
 
 TEST(Abi, RobotDefaultIsThePapersRobot) {

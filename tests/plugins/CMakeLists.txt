@@ -19,6 +19,13 @@ mrpb_test_plugin(test_bad_id BAD_ID bad_id)
 mrpb_test_plugin(test_bad_default BAD_DEFAULT bad_default)
 mrpb_test_plugin(test_null_fn NULL_FN null_fn)
 mrpb_test_plugin(test_twice TWICE twice)
+mrpb_test_plugin(test_bad_feature BAD_FEATURE bad_feature)
+
+# Queries every host extension (planner.h's MRPB_HOST_EXT_*) and reports what it got.
+add_library(test_host_probe MODULE host_probe.c)
+target_link_libraries(test_host_probe PRIVATE mrpb::planner_api)
+set_target_properties(test_host_probe PROPERTIES PREFIX "lib" C_VISIBILITY_PRESET hidden)
+mrpb_warnings(test_host_probe)
 
 add_library(test_two_planners MODULE two_planners.cpp)
 target_link_libraries(test_two_planners PRIVATE mrpb::planner_api)

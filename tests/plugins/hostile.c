@@ -36,7 +36,7 @@
 
 struct mrpb_planner {
   int calls;
-  mrpb_host host;
+  const mrpb_host* host; /* valid until destroy(), as planner.h promises */
   char* error;
 };
 
@@ -67,7 +67,7 @@ static mrpb_planner* t_create(const mrpb_planner_descriptor* d, const mrpb_robot
   if (BEHAVIOUR_IS(CREATE_NULL)) return NULL;
   if (BEHAVIOUR_IS(THREAD)) pthread_create(&thread, NULL, spin, (void*)&spins);
   mrpb_planner* p = (mrpb_planner*)calloc(1, sizeof(mrpb_planner));
-  p->host = *h;
+  p->host = h;
   return p;
 }
 static void t_destroy(mrpb_planner* p) {
@@ -128,8 +128,11 @@ static mrpb_status fault(mrpb_planner* p, mrpb_command* cmd) {
 
 static mrpb_status t_plan(mrpb_planner* p, const mrpb_observation* obs, mrpb_command* cmd) {
   (void)obs;
-  if (BEHAVIOUR_IS(LOGGING) && p->host.log != NULL)
-    p->host.log(p->host.context, MRPB_LOG_WARNING, "a warning from the hostile planner");
+  if (BEHAVIOUR_IS(LOGGING)) {
+    const mrpb_host_log* log =
+        (const mrpb_host_log*)p->host->get_extension(p->host, MRPB_HOST_EXT_LOG);
+    if (log != NULL) log->log(p->host, MRPB_LOG_WARNING, "a warning from the hostile planner");
+  }
   if (++p->calls >= 3) {
     mrpb_status s = fault(p, cmd);
     if (s != MRPB_STATUS_NO_COMMAND + 100) return s;

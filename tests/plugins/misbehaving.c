@@ -10,6 +10,7 @@
  *   NO_COMMAND    finds no command from the third call on (what move_base's patience counts)
  *   BAD_ID        an id planner.h forbids ("Bad-Id")
  *   BAD_DEFAULT   a parameter whose default lies outside its own range
+ *   BAD_FEATURE   a feature name planner.h forbids ("Uses_Scan")
  *   NULL_FN       a NULL plan function
  *   TWICE         offers the same id twice
  * Otherwise they drive straight ahead at 0.3 m/s, so an episode runs until the fault.
@@ -63,6 +64,8 @@ static const void* t_get_extension(mrpb_planner* p, const char* id) {
 static const mrpb_param_info kBadDefault[] = {
     {sizeof(mrpb_param_info), "speed", MRPB_PARAM_DOUBLE, 2.0, 0.0, 1.0, "m/s", "", NULL, 0}};
 
+static const char* const kBadFeatures[] = {"uses-costmap", "Uses_Scan", NULL};
+
 static const mrpb_planner_descriptor kDescriptor =
     MRPB_TEST_DESCRIPTOR("test planner", "0.0.1", "Misbehaves on purpose, for tests.");
 
@@ -74,6 +77,7 @@ static const mrpb_planner_descriptor* entry(uint32_t index) {
   if (BEHAVIOUR_IS(BAD_ID)) changed.id = "Bad-Id";
   if (BEHAVIOUR_IS(BAD_DEFAULT)) changed.param_count = 1, changed.params = kBadDefault;
   if (BEHAVIOUR_IS(NULL_FN)) changed.plan = NULL;
+  if (BEHAVIOUR_IS(BAD_FEATURE)) changed.features = kBadFeatures;
   return &changed;
 }
 

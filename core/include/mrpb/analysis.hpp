@@ -29,8 +29,9 @@ struct EpisodeRow {
   std::int64_t id = 0;  // the database's row id
   std::string planner_id, config_id, preset, setup_id, scenario, test, family, outcome;
   std::uint64_t seed = 0;
-  std::string label;                      // see assignLabels
-  std::map<std::string, double> metrics;  // metrics_json; null (not finite) as NaN
+  std::vector<std::string> planner_features;  // planner_features_json; empty before schema 4
+  std::string label;                          // see assignLabels
+  std::map<std::string, double> metrics;      // metrics_json; null (not finite) as NaN
 
   bool succeeded() const { return outcome == "success"; }
   double metric(const std::string& name) const;  // NaN when absent

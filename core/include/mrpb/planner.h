@@ -8,7 +8,15 @@
  *  - Units are SI, angles in rad; poses are in the map frame, yaw counter-clockwise (REP 103).
  *  - Every struct begins with `struct_size`, set by whoever fills the struct to sizeof() of the
  *    version it was compiled against. Minor ABI versions only append fields; a reader checks
- *    struct_size before it reads a field added after 1.0.
+ *    struct_size before it reads a field added after 1.0. Exceptions: the plain value structs
+ *    mrpb_pose2, mrpb_twist2, mrpb_point2 and mrpb_moving_obstacle have no struct_size, because
+ *    they travel in arrays (or inside other structs) whose stride a reader must know without
+ *    asking; their layout is frozen for all of ABI 1 and grows only with a new major version.
+ *  - No field, parameter or return value has an enum type, whose size is the compiler's choice:
+ *    each enum below is a fixed-width typedef (int32_t or uint32_t) plus its named constants.
+ *  - Strings are UTF-8 and NUL-terminated. A host extension (mrpb_host.get_extension) or planner
+ *    extension (get_extension) is a versioned struct found by an id string; an unknown id gives
+ *    NULL, and a struct whose struct_size is below the reader's 1.0 size is treated as absent.
  *  - "Borrowed" means: owned by the caller, valid only for the duration of the call. Copy what
  *    you need to keep.
  *  - Thread rule: one planner instance is never called concurrently; different instances (of the
@@ -51,7 +59,8 @@ extern "C" {
 
 /* ---- status codes ------------------------------------------------------------------------ */
 
-typedef enum mrpb_status {
+typedef int32_t mrpb_status;
+enum {
   MRPB_STATUS_OK = 0,
   /* plan(): no admissible command this period; the host stops the robot and goes on. */
   MRPB_STATUS_NO_COMMAND = 1,
@@ -61,16 +70,17 @@ typedef enum mrpb_status {
   MRPB_STATUS_INVALID_ARGUMENT = 3,
   /* The planner cannot go on; the host ends the episode as "planner error". */
   MRPB_STATUS_ERROR = 4
-} mrpb_status;
+};
 
 /* ---- parameters -------------------------------------------------------------------------- */
 
-typedef enum mrpb_param_kind {
+typedef int32_t mrpb_param_kind;
+enum {
   MRPB_PARAM_BOOL = 0,
   MRPB_PARAM_INT = 1,
   MRPB_PARAM_DOUBLE = 2,
   MRPB_PARAM_CHOICE = 3 /* one string out of `choices` */
-} mrpb_param_kind;
+};
 
 /* A declared parameter. Static data of the plugin: valid until the library is unloaded. */
 typedef struct mrpb_param_info {
@@ -98,16 +108,20 @@ typedef struct mrpb_param_value {
 
 /* ---- geometry and views ------------------------------------------------------------------ */
 
+/* A value struct without struct_size (see the conventions): layout frozen for ABI 1. */
 typedef struct mrpb_pose2 {
   double x, y, theta;
 } mrpb_pose2;
 
-/* Body-frame velocity; vy is 0 for the differential-drive robots of this ABI version. */
+/* Body-frame velocity; vy is 0 for the differential-drive robots of this ABI version. A value
+ * struct without struct_size: layout frozen for ABI 1. */
 typedef struct mrpb_twist2 {
   double vx, vy, omega;
 } mrpb_twist2;
 
-/* Costmap values, as costmap_2d. */
+/* Costmap values, as costmap_2d. The host's local costmap holds only FREE, LETHAL and UNKNOWN:
+ * like MRPB's local costmap it has no inflation layer, so INSCRIBED never appears in it and a
+ * planner measures its own clearance to LETHAL cells; cells no sensor has seen yet are UNKNOWN. */
 #define MRPB_COST_FREE 0
 #define MRPB_COST_INSCRIBED 253
 #define MRPB_COST_LETHAL 254
@@ -124,7 +138,10 @@ typedef struct mrpb_costmap_view {
 } mrpb_costmap_view;
 
 /* A borrowed laser scan; ranges[i] is at angle sensor_pose.theta + angle_min + i*angle_increment.
- * A beam without a return holds +infinity. */
+ * A beam without a return within range_max holds +infinity, one closer than range_min -infinity
+ * (REP 117). sensor_pose is the laser's pose in the map frame: the robot's centre (the laser is
+ * mounted there) at the pose the host believes, i.e. observation.pose; with pose noise the
+ * ranges were cast from the true pose. */
 typedef struct mrpb_scan_view {
   uint32_t struct_size;
   uint32_t count;
@@ -141,7 +158,8 @@ typedef struct mrpb_path_view {
   const mrpb_pose2* poses;
 } mrpb_path_view;
 
-/* A tracked moving obstacle (e.g. a pedestrian) as a disc with a constant-velocity estimate. */
+/* A tracked moving obstacle (e.g. a pedestrian) as a disc with a constant-velocity estimate.
+ * Travels in an array: no struct_size, layout frozen for ABI 1. */
 typedef struct mrpb_moving_obstacle {
   double x, y;   /* centre, map frame */
   double vx, vy; /* m/s, map frame */
@@ -162,7 +180,7 @@ typedef struct mrpb_robot {
 typedef struct mrpb_observation {
   uint32_t struct_size;
   double time;                     /* simulated time, s */
-  mrpb_pose2 pose;                 /* ground-truth pose */
+  mrpb_pose2 pose;                 /* the pose the host believes (ground truth without noise) */
   mrpb_twist2 velocity;            /* measured body-frame velocity */
   mrpb_pose2 goal;                 /* the episode's goal */
   mrpb_costmap_view local_costmap; /* rolling window around the robot */
@@ -180,21 +198,62 @@ typedef struct mrpb_command {
 
 /* ---- host services ----------------------------------------------------------------------- */
 
-typedef enum mrpb_log_level {
-  MRPB_LOG_DEBUG = 0,
-  MRPB_LOG_INFO = 1,
-  MRPB_LOG_WARNING = 2,
-  MRPB_LOG_ERROR = 3
-} mrpb_log_level;
+/* What the host offers a planner, passed to create(). Owned by the host; the pointer stays
+ * valid from create() until destroy() returns, so a planner may keep it. Every service is an
+ * extension found by id, so that a new one never needs a new major version. */
+typedef struct mrpb_host mrpb_host;
 
-/* Services the host offers a planner. Valid from create() until destroy(). Plugins should log
- * through here rather than print, so that suite output stays readable. */
-typedef struct mrpb_host {
+struct mrpb_host {
   uint32_t struct_size;
-  void* context; /* host data, pass back unchanged */
-  /* Thread-safe. `message` is borrowed for the call. May be NULL: then do not log. */
-  void (*log)(void* context, mrpb_log_level level, const char* message);
-} mrpb_host;
+  void* host_data; /* the host's own; a planner never reads or changes it */
+  /* The host extension called `id` (an MRPB_HOST_EXT_* string), or NULL when the host has none
+   * by that id. The struct is the host's, valid until destroy(). Any thread. Never NULL. */
+  const void* (*get_extension)(const mrpb_host* host, const char* id);
+};
+
+typedef int32_t mrpb_log_level;
+enum { MRPB_LOG_DEBUG = 0, MRPB_LOG_INFO = 1, MRPB_LOG_WARNING = 2, MRPB_LOG_ERROR = 3 };
+
+/* Log lines with levels. Plugins should log through here rather than print, so that suite
+ * output stays readable: the host tags each line with the episode's key (planner, scenario/test,
+ * seed) and drops those below its threshold. */
+#define MRPB_HOST_EXT_LOG "mrpb.host.log.v1"
+
+typedef struct mrpb_host_log {
+  uint32_t struct_size;
+  /* Writes one line; `message` is borrowed for the call. Thread-safe. */
+  void (*log)(const mrpb_host* host, mrpb_log_level level, const char* message);
+} mrpb_host_log;
+
+/* Which episode an instance is in: cheap to read, for a planner's own logs or caches. */
+#define MRPB_HOST_EXT_EPISODE "mrpb.host.episode.v1"
+
+typedef struct mrpb_episode_info {
+  uint32_t struct_size;
+  uint64_t seed;        /* the seed of the latest reset(); 0 before the first one */
+  const char* key;      /* the host's label of the episode, as its log lines carry it */
+  const char* scenario; /* the scenario's name, "" when the episode has none (a bare map) */
+  const char* test;     /* the test's name within the scenario, "" when none */
+} mrpb_episode_info;
+
+typedef struct mrpb_host_episode {
+  uint32_t struct_size;
+  /* The current episode: owned by the host, valid until the next reset() or destroy(). The host
+   * updates it before it calls reset(), so reset() sees the new episode. Same thread as plan(). */
+  const mrpb_episode_info* (*current)(const mrpb_host* host);
+} mrpb_host_episode;
+
+/* A monotonic clock, for compute budgets (an anytime planner that stops refining when its time
+ * is up). Commands that depend on it depend on the machine and its load: the same seed then no
+ * longer gives the same episode. A planner that wants deterministic episodes must not let its
+ * commands depend on it (timing its own phases for statistics is fine). */
+#define MRPB_HOST_EXT_CLOCK "mrpb.host.clock.v1"
+
+typedef struct mrpb_host_clock {
+  uint32_t struct_size;
+  /* Seconds since an arbitrary origin fixed for the process; never decreases. Thread-safe. */
+  double (*now)(const mrpb_host* host);
+} mrpb_host_clock;
 
 /* ---- the planner ------------------------------------------------------------------------- */
 
@@ -215,8 +274,9 @@ struct mrpb_planner_descriptor {
   uint32_t param_count;
   const mrpb_param_info* params; /* param_count entries, static */
 
-  /* Creates an instance with every parameter at its default. `robot` and `host` are borrowed
-   * for the call (copy them). Returns NULL on failure. Any thread. */
+  /* Creates an instance with every parameter at its default. `robot` is borrowed for the call
+   * (copy it); `host` stays valid until destroy() (keep the pointer). Returns NULL on failure.
+   * Any thread. */
   mrpb_planner* (*create)(const mrpb_planner_descriptor* self, const mrpb_robot* robot,
                           const mrpb_host* host);
 
@@ -248,7 +308,21 @@ struct mrpb_planner_descriptor {
   /* Optional capabilities by id (e.g. MRPB_EXT_STATS); returns a static struct, or NULL when
    * unsupported. The returned pointer is valid until the library is unloaded. */
   const void* (*get_extension)(mrpb_planner* planner, const char* id);
+
+  /* What the planner uses and can do, for catalogues and reports: a NULL-terminated array of
+   * static strings (MRPB_FEATURE_* or the plugin's own, [a-z0-9-]+), or NULL for none. Valid
+   * until the library is unloaded. */
+  const char* const* features;
 };
+
+/* Features a descriptor may list. A planner lists what it truly uses, so that a reader can tell
+ * which inputs a comparison exercised. */
+#define MRPB_FEATURE_HOLONOMIC "holonomic"                   /* commands vy != 0 */
+#define MRPB_FEATURE_USES_COSTMAP "uses-costmap"             /* reads local_costmap */
+#define MRPB_FEATURE_USES_SCAN "uses-scan"                   /* reads scan */
+#define MRPB_FEATURE_USES_GLOBAL_PATH "uses-global-path"     /* follows the global path */
+#define MRPB_FEATURE_TRACKS_PEDESTRIANS "tracks-pedestrians" /* reads moving_obstacles */
+#define MRPB_FEATURE_RANDOMIZED "randomized"                 /* commands depend on the seed */
 
 /* The entry function every plugin exports under MRPB_PLANNER_ENTRY_NAME. Returns the
  * index-th planner of the library (static, valid until unload), or NULL past the last one.
@@ -277,19 +351,22 @@ typedef struct mrpb_stats_extension {
  * non-finite points are dropped. */
 #define MRPB_EXT_DEBUG_GEOMETRY "mrpb.debug_geometry.v1"
 
-typedef enum mrpb_geometry_kind {
+typedef uint32_t mrpb_geometry_kind;
+enum {
   MRPB_GEOMETRY_POLYLINES = 0, /* parts of connected points */
   MRPB_GEOMETRY_POINTS = 1     /* separate points; part_ends is ignored */
-} mrpb_geometry_kind;
+};
 
 /* How a viewer draws an item; a hint, not a colour. */
-typedef enum mrpb_geometry_style {
+typedef uint32_t mrpb_geometry_style;
+enum {
   MRPB_STYLE_CANDIDATE = 0, /* one of many options considered: thin, faint */
   MRPB_STYLE_CHOSEN = 1,    /* what the planner commits to this call: bold */
   MRPB_STYLE_REFERENCE = 2, /* a path or tree it works from: medium */
   MRPB_STYLE_TARGET = 3     /* a point it steers toward: a marker */
-} mrpb_geometry_style;
+};
 
+/* A value struct in arrays: no struct_size, layout frozen for ABI 1. */
 typedef struct mrpb_point2 {
   double x, y;
 } mrpb_point2;
@@ -298,8 +375,8 @@ typedef struct mrpb_point2 {
 typedef struct mrpb_geometry_item {
   uint32_t struct_size;
   const char* name; /* e.g. "samples", "best"; [a-z0-9_]+ */
-  uint32_t kind;    /* an mrpb_geometry_kind: fixed width, as an enum's size is the compiler's */
-  uint32_t style;   /* an mrpb_geometry_style */
+  mrpb_geometry_kind kind;
+  mrpb_geometry_style style;
   uint32_t point_count;
   const mrpb_point2* points; /* point_count points, map frame, m */
   /* POLYLINES: part_count end indices (exclusive, increasing, the last == point_count); with

@@ -11,6 +11,7 @@
 //   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
 //   Params params;                                public, set by the adapter before plan()
 // and optionally:
+//   static constexpr const char* kFeatures[] = {MRPB_FEATURE_..., nullptr};  descriptor.features
 //   void onParamsChanged();                       after any set_param
 //   std::span<const mrpb::Stat> stats() const;    fixed-length per-call statistics
 //   mrpb::DebugGeometry& debugGeometry();         what plan() considered (MRPB_EXT_DEBUG_GEOMETRY);
@@ -27,6 +28,7 @@
 #include <cstring>
 #include <exception>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -120,18 +122,52 @@ class DebugGeometry {
   mrpb_debug_geometry geometry_{sizeof(mrpb_debug_geometry), 0, nullptr};
 };
 
-// The host's services, as a small C++ wrapper.
+// The host's services (its MRPB_HOST_EXT_* extensions), as a small C++ wrapper. Holds the host
+// pointer, which planner.h keeps valid until destroy(); a Host of nullptr offers nothing.
 class Host {
  public:
-  explicit Host(const mrpb_host* host) {
-    if (host != nullptr) host_ = *host;
+  explicit Host(const mrpb_host* host)
+      : host_(host),
+        log_(find<mrpb_host_log>(MRPB_HOST_EXT_LOG)),
+        episode_(find<mrpb_host_episode>(MRPB_HOST_EXT_EPISODE)),
+        clock_(find<mrpb_host_clock>(MRPB_HOST_EXT_CLOCK)) {
+    if (log_ != nullptr && log_->log == nullptr) log_ = nullptr;
+    if (episode_ != nullptr && episode_->current == nullptr) episode_ = nullptr;
+    if (clock_ != nullptr && clock_->now == nullptr) clock_ = nullptr;
   }
+
+  // A line tagged by the host with the episode's key; dropped when the host offers no log.
   void log(mrpb_log_level level, const std::string& message) const {
-    if (host_.log != nullptr) host_.log(host_.context, level, message.c_str());
+    if (log_ != nullptr) log_->log(host_, level, message.c_str());
+  }
+  // The current episode, or nullptr when the host does not say; valid until the next reset().
+  const mrpb_episode_info* episode() const {
+    if (episode_ == nullptr) return nullptr;
+    const mrpb_episode_info* e = episode_->current(host_);
+    return e != nullptr && e->struct_size >= sizeof(mrpb_episode_info) ? e : nullptr;
+  }
+  // Seconds on the host's monotonic clock, or nullopt without one. Commands that depend on it
+  // make episodes machine-dependent (planner.h, MRPB_HOST_EXT_CLOCK).
+  std::optional<double> now() const {
+    if (clock_ == nullptr) return std::nullopt;
+    return clock_->now(host_);
   }
 
  private:
-  mrpb_host host_{sizeof(mrpb_host), nullptr, nullptr};
+  // The extension `id` if the host offers it at least at its ABI 1.0 size, else nullptr.
+  template <class E>
+  const E* find(const char* id) const {
+    if (host_ == nullptr || host_->struct_size < sizeof(mrpb_host) ||
+        host_->get_extension == nullptr)
+      return nullptr;
+    const auto* e = static_cast<const E*>(host_->get_extension(host_, id));
+    return e != nullptr && e->struct_size >= sizeof(E) ? e : nullptr;
+  }
+
+  const mrpb_host* host_;
+  const mrpb_host_log* log_;
+  const mrpb_host_episode* episode_;
+  const mrpb_host_clock* clock_;
 };
 
 // The declared parameters of a planner, bound to the members of its Params struct. Defaults are
@@ -305,6 +341,21 @@ concept HasGeometry = requires(T& t) {
   { t.debugGeometry() } -> std::same_as<DebugGeometry&>;
 };
 
+// kFeatures: a NULL-terminated array of static strings (planner.h, descriptor.features).
+template <class T>
+concept HasFeatures = requires {
+  { T::kFeatures[0] } -> std::convertible_to<const char*>;
+};
+
+template <class T>
+const char* const* featuresOf() {
+  if constexpr (HasFeatures<T>) {
+    return T::kFeatures;
+  } else {
+    return nullptr;
+  }
+}
+
 template <class T>
 concept HasParamsHook = requires(T& t) {
   t.onParamsChanged();
@@ -403,7 +454,8 @@ const mrpb_planner_descriptor* descriptorOf() {
         }
         (void)id;
         return nullptr;
-      }};
+      },
+      detail::featuresOf<T>()};
   return &d;
 }
 

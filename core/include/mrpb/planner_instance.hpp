@@ -22,12 +22,21 @@ mrpb_log_level parseLogLevel(std::string_view name);
 // Default: MRPB_PLUGIN_LOG, else warning.
 void setPluginLogLevel(mrpb_log_level level);
 
+// Which episodes an instance runs, for its log lines and MRPB_HOST_EXT_EPISODE.
+struct EpisodeLabel {
+  std::string key;  // tags the instance's log lines; empty: the planner's id
+  std::string scenario;
+  std::string test;
+};
+
+class PlannerHost;
+
 class PlannerInstance {
  public:
   // Creates an instance (all parameters at their defaults). Throws mrpb::Error if create fails.
-  // Its log lines are tagged with `log_tag` (default: the planner's id).
+  // The host extensions it offers the planner describe `label`'s episodes.
   PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot,
-                  std::string log_tag = {});
+                  EpisodeLabel label = {});
   ~PlannerInstance();
   PlannerInstance(const PlannerInstance&) = delete;
   PlannerInstance& operator=(const PlannerInstance&) = delete;
@@ -39,6 +48,7 @@ class PlannerInstance {
   // Every declared parameter with its current value as text (defaults included).
   const std::map<std::string, std::string>& paramValues() const { return values_; }
 
+  // Starts an episode: MRPB_HOST_EXT_EPISODE reports `seed` from here on.
   mrpb_status reset(std::uint64_t seed);
   mrpb_status setGlobalPath(std::span<const mrpb_pose2> path);
   // Calls plan() and returns its status; `seconds` receives the call's wall-clock time.
@@ -59,7 +69,7 @@ class PlannerInstance {
  private:
   void readStatNames();
   std::shared_ptr<PlannerType> type_;
-  std::unique_ptr<std::string> log_tag_;  // the host's log context: stable address
+  std::unique_ptr<PlannerHost> host_;  // mrpb_host points into it: stable address
   mrpb_planner* planner_ = nullptr;
   std::map<std::string, std::string> values_;
   const mrpb_stats_extension* stats_ = nullptr;
@@ -72,6 +82,6 @@ class PlannerInstance {
 // and creates an instance with `params` set in order. Throws mrpb::Error.
 std::unique_ptr<PlannerInstance> createPlanner(
     const PlannerInfo& planner, const std::vector<std::pair<std::string, std::string>>& params,
-    const mrpb_robot& robot, std::string log_tag = {});
+    const mrpb_robot& robot, EpisodeLabel label = {});
 
 }  // namespace mrpb

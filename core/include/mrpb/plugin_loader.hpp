@@ -39,6 +39,7 @@ struct PlannerInfo {
   std::filesystem::path library;  // absolute
   std::string library_sha256;     // of the library file's bytes; empty where not computed
   std::vector<ParamInfo> params;
+  std::vector<std::string> features;  // descriptor.features, each [a-z0-9-]+, at most kMaxFeatures
 
   const ParamInfo* findParam(std::string_view key) const;
 };
@@ -78,6 +79,7 @@ std::map<std::string, std::string> resolveParamValues(
 // The most planners one library may offer, and the longest text the host copies out of a
 // plugin (names, help, last_error, log lines); longer text is cut with a note.
 inline constexpr std::uint32_t kMaxPlannersPerLibrary = 256;
+inline constexpr std::size_t kMaxFeatures = 64;
 inline constexpr std::size_t kMaxPluginText = 4096;
 // A string a plugin hands over, read at most kMaxPluginText bytes far; NULL reads as "".
 std::string pluginText(const char* text, std::size_t limit = kMaxPluginText);

@@ -40,6 +40,7 @@ struct EpisodeRecord {
   EpisodeKey key;
   std::string suite;
   std::string planner_version;
+  std::vector<std::string> planner_features;  // its descriptor's features (planner.h)
   std::map<std::string, std::string> params;  // full parameter set, defaults included
   std::string preset;                         // its name ("none" for no preset)
   std::string setup_json;                     // EpisodeSetup::canonicalJson()

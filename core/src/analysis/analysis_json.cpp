@@ -52,8 +52,13 @@ std::pair<Json, Json> labelsJson(const std::vector<EpisodeRow>& episodes) {
   for (const EpisodeRow& e : episodes) {
     Json& l = labels[e.label];
     if (l.is_null())
-      l = {{"label", e.label},   {"planner_id", e.planner_id}, {"config_id", e.config_id},
-           {"preset", e.preset}, {"setup_id", e.setup_id},     {"episodes", 0}};
+      l = {{"label", e.label},
+           {"planner_id", e.planner_id},
+           {"config_id", e.config_id},
+           {"preset", e.preset},
+           {"setup_id", e.setup_id},
+           {"episodes", 0},
+           {"planner_features", e.planner_features}};
     l["episodes"] = l["episodes"].get<int>() + 1;
     of_episode[std::to_string(e.id)] = e.label;
   }

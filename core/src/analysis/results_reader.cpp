@@ -82,6 +82,22 @@ std::map<std::string, double> parseMetrics(const std::string& json,
   return out;
 }
 
+// An episode's planner_features_json ('' in a file from before it: none).
+std::vector<std::string> parseFeatures(const std::string& json, const std::filesystem::path& file,
+                                       std::int64_t id) {
+  if (json.empty()) return {};
+  const auto parsed = nlohmann::json::parse(json, nullptr, false);
+  std::vector<std::string> out;
+  for (const auto& f : parsed.is_array() ? parsed : nlohmann::json::array()) {
+    if (!f.is_string()) break;
+    out.push_back(f.get<std::string>());
+  }
+  if (!parsed.is_array() || out.size() != parsed.size())
+    throw Error(file.string() + ": episode " + std::to_string(id) +
+                ": planner_features_json is not a JSON array of strings");
+  return out;
+}
+
 // A column, or '' where a database from before it lacks it.
 std::string columnOrEmpty(sqlite3* db, const char* column, const std::filesystem::path& file) {
   return hasColumn(db, "episodes", column, file) ? column : "''";
@@ -90,8 +106,9 @@ std::string columnOrEmpty(sqlite3* db, const char* column, const std::filesystem
 std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& file) {
   const std::string sql = "SELECT id, planner_id, config_id, " + columnOrEmpty(db, "preset", file) +
                           ", " + columnOrEmpty(db, "setup_id", file) +
-                          ", scenario, test, family, outcome, seed, metrics_json FROM episodes"
-                          " ORDER BY id";
+                          ", scenario, test, family, outcome, seed, metrics_json, " +
+                          columnOrEmpty(db, "planner_features_json", file) +
+                          " FROM episodes ORDER BY id";
   return readRows<EpisodeRow>(db, sql, file, [&file](sqlite3_stmt* s, EpisodeRow& e) {
     e.id = sqlite3_column_int64(s, 0);
     std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.setup_id,
@@ -99,6 +116,7 @@ std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& f
     for (int i = 0; i < 8; ++i) *texts[i] = text(s, i + 1);
     e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 9));
     e.metrics = parseMetrics(text(s, 10), file, e.id);
+    e.planner_features = parseFeatures(text(s, 11), file, e.id);
   });
 }
 

@@ -97,9 +97,9 @@ std::string benchGroup(const BenchDef& def, const Group& g, SandboxChannel& chan
                  recordings.back().log->size(),
                  recordings.back().cached ? "recording from the cache" : "recorded now",
                  recordings.back().outcome.c_str());
-    const std::string tag = c.planner.id + " " + c.scenario + "/" + c.test;
-    PlannerFactory make = [&c, tag](const mrpb_robot& robot) {
-      return createPlanner(c.planner, c.params, robot, tag);
+    const EpisodeLabel label{c.planner.id + " " + c.scenario + "/" + c.test, c.scenario, c.test};
+    PlannerFactory make = [&c, label](const mrpb_robot& robot) {
+      return createPlanner(c.planner, c.params, robot, label);
     };
     registerReplay(benchName(c), std::move(make), recordings.back().log, c.seed,
                    &times[i - g.first]);

@@ -1,44 +1,13 @@
 #include "mrpb/planner_instance.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 
 #include "mrpb/error.hpp"
+#include "planner_host.hpp"
 
 namespace mrpb {
 
 namespace {
-
-std::atomic<int> g_log_threshold{-1};  // -1: not set, MRPB_PLUGIN_LOG or warning
-
-int logThreshold() {
-  int t = g_log_threshold.load();
-  if (t >= 0) return t;
-  const char* env = std::getenv("MRPB_PLUGIN_LOG");
-  t = MRPB_LOG_WARNING;
-  if (env != nullptr) {
-    try {
-      t = parseLogLevel(env);
-    } catch (const Error&) {
-    }
-  }
-  g_log_threshold = t;
-  return t;
-}
-
-// Plugins log through the host: lines at or above the threshold reach stderr, tagged with the
-// instance's label, so that a suite's captured log says which episode wrote it.
-void hostLog(void* context, mrpb_log_level level, const char* message) {
-  if (static_cast<int>(level) < logThreshold()) return;
-  static const char* names[] = {"debug", "info", "warning", "error"};
-  const std::string text = pluginText(message);
-  std::fprintf(stderr, "[%s] %s: %s\n", static_cast<const std::string*>(context)->c_str(),
-               names[std::clamp<int>(level, 0, 3)], text.c_str());
-}
 
 // The most statistics an instance may declare; more are dropped with a warning.
 constexpr uint32_t kMaxStats = 256;
@@ -53,14 +22,12 @@ mrpb_log_level parseLogLevel(std::string_view name) {
   throw Error("log level '" + std::string(name) + "': expected debug, info, warning or error");
 }
 
-void setPluginLogLevel(mrpb_log_level level) { g_log_threshold = static_cast<int>(level); }
-
 PlannerInstance::PlannerInstance(std::shared_ptr<PlannerType> type, const mrpb_robot& robot,
-                                 std::string log_tag)
-    : type_(std::move(type)),
-      log_tag_(std::make_unique<std::string>(log_tag.empty() ? type_->id() : std::move(log_tag))) {
-  const mrpb_host host{sizeof(mrpb_host), log_tag_.get(), &hostLog};
-  planner_ = type_->descriptor().create(&type_->descriptor(), &robot, &host);
+                                 EpisodeLabel label)
+    : type_(std::move(type)) {
+  if (label.key.empty()) label.key = type_->id();
+  host_ = std::make_unique<PlannerHost>(std::move(label));
+  planner_ = type_->descriptor().create(&type_->descriptor(), &robot, host_->host());
   if (planner_ == nullptr) throw Error("planner '" + type_->id() + "': create() returned NULL");
   for (const ParamInfo& p : type_->params()) values_[p.key] = p.defaultText();
   readStatNames();
@@ -72,8 +39,8 @@ void PlannerInstance::readStatNames() {
   if (stats_ == nullptr) return;
   if (stats_->struct_size < sizeof(mrpb_stats_extension) || stats_->count == nullptr ||
       stats_->get == nullptr) {
-    hostLog(log_tag_.get(), MRPB_LOG_WARNING,
-            "the stats extension is smaller than ABI 1.0's or has a NULL function: ignored");
+    host_->log(MRPB_LOG_WARNING,
+               "the stats extension is smaller than ABI 1.0's or has a NULL function: ignored");
     stats_ = nullptr;
     return;
   }
@@ -81,7 +48,7 @@ void PlannerInstance::readStatNames() {
   if (n > kMaxStats) {
     const std::string note = "declares " + std::to_string(n) + " statistics; the first " +
                              std::to_string(kMaxStats) + " are kept";
-    hostLog(log_tag_.get(), MRPB_LOG_WARNING, note.c_str());
+    host_->log(MRPB_LOG_WARNING, note.c_str());
     n = kMaxStats;
   }
   for (uint32_t i = 0; i < n; ++i) {
@@ -106,6 +73,7 @@ void PlannerInstance::setParam(std::string_view key, std::string_view text) {
 }
 
 mrpb_status PlannerInstance::reset(std::uint64_t seed) {
+  host_->startEpisode(seed);
   return type_->descriptor().reset(planner_, seed);
 }
 
@@ -141,9 +109,9 @@ bool PlannerInstance::enableGeometry() {
   if (ext == nullptr) return false;
   if (ext->struct_size < sizeof(mrpb_debug_geometry_extension) || ext->enable == nullptr ||
       ext->geometry == nullptr) {
-    hostLog(log_tag_.get(), MRPB_LOG_WARNING,
-            "the debug geometry extension is smaller than ABI 1.0's or has a NULL function: "
-            "ignored");
+    host_->log(MRPB_LOG_WARNING,
+               "the debug geometry extension is smaller than ABI 1.0's or has a NULL function: "
+               "ignored");
     return false;
   }
   geometry_ = ext;
@@ -156,18 +124,18 @@ void PlannerInstance::readGeometry(std::vector<GeometryItem>& items) {
   if (geometry_ == nullptr) return;
   if (copyGeometry(geometry_->geometry(planner_), items) || geometry_cut_logged_) return;
   geometry_cut_logged_ = true;
-  hostLog(log_tag_.get(), MRPB_LOG_WARNING,
-          "debug geometry beyond the host's caps (64 items, 20000 points a call) or malformed: "
-          "cut");
+  host_->log(MRPB_LOG_WARNING,
+             "debug geometry beyond the host's caps (64 items, 20000 points a call) or malformed: "
+             "cut");
 }
 
 std::unique_ptr<PlannerInstance> createPlanner(
     const PlannerInfo& planner, const std::vector<std::pair<std::string, std::string>>& params,
-    const mrpb_robot& robot, std::string log_tag) {
+    const mrpb_robot& robot, EpisodeLabel label) {
   PluginRegistry registry;
   registry.loadFile(planner.library);
   auto instance =
-      std::make_unique<PlannerInstance>(registry.get(planner.id), robot, std::move(log_tag));
+      std::make_unique<PlannerInstance>(registry.get(planner.id), robot, std::move(label));
   for (const auto& [k, v] : params) instance->setParam(k, v);
   return instance;
 }

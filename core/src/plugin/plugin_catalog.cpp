@@ -102,7 +102,8 @@ std::string encodePlannerInfos(const std::vector<PlannerInfo>& infos) {
                    {"version", i.version},
                    {"summary", i.summary},
                    {"library", i.library.string()},
-                   {"params", params}});
+                   {"params", params},
+                   {"features", i.features}});
   }
   return out.dump();
 }
@@ -124,6 +125,14 @@ std::vector<PlannerInfo> decodePlannerInfos(std::string_view text) {
       if (!params.is_array() || params.size() > 1024)
         throw Error("field 'params': expected at most 1024");
       for (const json& p : params) i.params.push_back(decodeParam(p));
+      const json& features = e.at("features");
+      if (!features.is_array() || features.size() > kMaxFeatures)
+        throw Error("field 'features': expected at most " + std::to_string(kMaxFeatures));
+      for (const json& f : features) {
+        if (!f.is_string() || f.get_ref<const std::string&>().size() > 64)
+          throw Error("field 'features': expected strings of at most 64 bytes");
+        i.features.push_back(f.get<std::string>());
+      }
       out.push_back(std::move(i));
     }
   } catch (const json::exception& e) {

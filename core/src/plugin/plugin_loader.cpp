@@ -63,6 +63,22 @@ bool isIdentifier(std::string_view s, std::string_view extra) {
   });
 }
 
+// descriptor.features up to its NULL; throws naming the entry that breaks planner.h's rules.
+std::vector<std::string> copyFeatures(const char* const* features, const std::string& where) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; features != nullptr && features[i] != nullptr; ++i) {
+    if (i == kMaxFeatures)
+      throw Error(where + ": features has more than " + std::to_string(kMaxFeatures) +
+                  " entries (or no NULL at its end)");
+    std::string f = pluginText(features[i], 65);
+    if (!isIdentifier(f, "-") || f.find('_') != std::string::npos)
+      throw Error(where + ": features[" + std::to_string(i) + "] '" + f +
+                  "' is not of [a-z0-9-]+ (at most 64 characters)");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 ParamInfo copyParam(const mrpb_param_info& p) {
   ParamInfo info;
   info.key = pluginText(p.key, 65);
@@ -162,6 +178,7 @@ PlannerType::PlannerType(std::shared_ptr<PluginLibrary> library,
   info_.version = pluginText(d.version, 65);
   info_.summary = pluginText(d.summary);
   info_.library = library_->path();
+  info_.features = copyFeatures(d.features, where);
   if (d.param_count > 1024)
     throw Error(where + ": declares " + std::to_string(d.param_count) +
                 " parameters, more than the 1024 the host accepts");

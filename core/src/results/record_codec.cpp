@@ -172,6 +172,8 @@ void readIdentity(const json& j, EpisodeRecord& r) {
            static_cast<std::uint64_t>(integer(field(k, "seed"), 0, kMaxSeed, "key.seed"))};
   r.suite = text(field(j, "suite"), "suite");
   r.planner_version = text(field(j, "planner_version"), "planner_version");
+  for (const json& f : array(field(j, "planner_features"), "planner_features"))
+    r.planner_features.push_back(text(f, "planner_features[]"));
   r.params = textMap(field(j, "params"), "params");
   r.preset = text(field(j, "preset"), "preset");
   r.setup_json = text(field(j, "setup_json"), "setup_json");
@@ -254,6 +256,7 @@ std::string encodeRecord(const EpisodeRecord& r) {
   json j = {{"key", keyJson(r.key)},
             {"suite", r.suite},
             {"planner_version", r.planner_version},
+            {"planner_features", r.planner_features},
             {"params", r.params},
             {"preset", r.preset},
             {"setup_json", r.setup_json},

@@ -20,7 +20,7 @@ namespace {
 
 // Raised whenever a column's meaning changes, so that results of different definitions never
 // share a file (docs/results-database.md lists what each version changed).
-constexpr int kSchemaVersion = 3;
+constexpr int kSchemaVersion = 4;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -70,7 +70,8 @@ CREATE TABLE IF NOT EXISTS episodes (
   cores INTEGER NOT NULL,
   library_sha256 TEXT NOT NULL DEFAULT '',
   log TEXT NOT NULL DEFAULT '',
-  skipped_periods INTEGER NOT NULL DEFAULT 0
+  skipped_periods INTEGER NOT NULL DEFAULT 0,
+  planner_features_json TEXT NOT NULL DEFAULT '[]'
 );
 CREATE TABLE IF NOT EXISTS calls (
   episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
@@ -304,13 +305,17 @@ void ResultsDb::checkSchemaVersion() {
     Statement v(db_, "SELECT value FROM meta WHERE key = 'schema_version'", file_);
     if (sqlite3_step(v.get()) == SQLITE_ROW) version = sqlite3_column_int(v.get(), 0);
   }
-  if (version == 2) {  // schema 3 only added columns: the numbers keep their meaning
-    exec(
-        "BEGIN IMMEDIATE;"
+  // Schemas 3 and 4 only added columns: the numbers keep their meaning.
+  if (version == 2 || version == 3) {
+    const std::string v3 =
         " ALTER TABLE episodes ADD COLUMN library_sha256 TEXT NOT NULL DEFAULT '';"
         " ALTER TABLE episodes ADD COLUMN log TEXT NOT NULL DEFAULT '';"
-        " ALTER TABLE episodes ADD COLUMN skipped_periods INTEGER NOT NULL DEFAULT 0;"
-        " UPDATE meta SET value = '3' WHERE key = 'schema_version'; COMMIT");
+        " ALTER TABLE episodes ADD COLUMN skipped_periods INTEGER NOT NULL DEFAULT 0;";
+    const std::string sql =
+        "BEGIN IMMEDIATE;" + (version == 2 ? v3 : std::string()) +
+        " ALTER TABLE episodes ADD COLUMN planner_features_json TEXT NOT NULL DEFAULT '[]';"
+        " UPDATE meta SET value = '4' WHERE key = 'schema_version'; COMMIT";
+    exec(sql.c_str());
     return;
   }
   if (version != kSchemaVersion)
@@ -390,9 +395,9 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
         " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
         " time_limit, no_command_calls, limit_violations, recoveries, stat_names_json,"
         " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores,"
-        " library_sha256, log, skipped_periods) VALUES "
+        " library_sha256, log, skipped_periods, planner_features_json) VALUES "
         "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,"
-        "?,?,?,?,?,?,?,?,?,?,?)",
+        "?,?,?,?,?,?,?,?,?,?,?,?)",
         file_);
     const EpisodeResult& res = r.result;
     const Metrics& m = res.metrics;
@@ -434,6 +439,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
     bindText(s, i++, r.library_sha256);
     bindText(s, i++, r.log);
     sqlite3_bind_int(s, i++, r.result.skipped_periods);
+    bindText(s, i++, nlohmann::json(r.planner_features).dump());
     if (sqlite3_step(s) != SQLITE_DONE) throw Error(file_.string() + ": " + sqlite3_errmsg(db_));
     if (sqlite3_changes(db_) == 0) {  // already stored by an earlier run
       exec("COMMIT");

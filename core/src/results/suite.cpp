@@ -149,6 +149,7 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   r.key = job.key;
   r.suite = def.name;
   r.planner_version = config.info.version;
+  r.planner_features = config.info.features;
   r.params = config.full;
   r.preset = config.setup.preset.name;
   r.setup_json = config.setup.canonicalJson();
@@ -168,7 +169,8 @@ std::string runJob(const ResolvedConfig& config, const Job& job, bool keep_frame
   const Scenario s = loadScenario(job.scenario_file);
   EpisodeDef ed = episodeFromScenario(s, job.test, config.setup);
   ed.seed = job.key.seed;
-  auto planner = createPlanner(config.info, config.params, toPluginRobot(ed), jobLabel(job));
+  auto planner = createPlanner(config.info, config.params, toPluginRobot(ed),
+                               {jobLabel(job), job.key.scenario, job.key.test});
   EpisodeRecord r;
   const std::string frames = runEpisodeWithFrames(ed, *planner, {}, keep_frames, r.result,
                                                   config.info.id, s.name, job.key.test);

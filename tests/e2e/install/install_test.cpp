@@ -53,6 +53,7 @@ TEST(OutOfTreePlugin, TheDocumentedExampleBuildsAgainstTheBuildTreeAndRuns) {
   const ProcessResult listed = runProcess({MRPB_CLI, "plugins"}, dir, env);
   ASSERT_EQ(listed.status, 0) << listed.err;
   EXPECT_THAT(listed.out, HasSubstr("my_planner  My planner (carrot follower)  v1.0.0"));
+  EXPECT_THAT(listed.out, HasSubstr("\n  features: uses-global-path, uses-scan\n"));
   EXPECT_THAT(listed.out, HasSubstr("lookahead"));
   EXPECT_THAT(listed.out, HasSubstr("reverse_at_walls"));
   EXPECT_THAT(listed.err, ::testing::Not(HasSubstr("skipped")));

@@ -66,7 +66,8 @@ std::vector<Episode> readEpisodes(sqlite3* h) {
         "SELECT id, seed, key, planner_id, config_id, " + orEmpty("preset") + ", " +
             orEmpty("setup_id") +
             ", scenario, test, family, outcome, metrics_json, reference_json,"
-            " (SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id) FROM episodes",
+            " (SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id), " +
+            orEmpty("planner_features_json") + " FROM episodes",
         [&](sqlite3_stmt* s) {
           Episode e;
           e.id = sqlite3_column_int64(s, 0);
@@ -79,6 +80,10 @@ std::vector<Episode> readEpisodes(sqlite3* h) {
             e.metrics[k] = v.is_number() ? v.get<double>() : NAN;
           e.reference = column(s, 12);
           e.calls = sqlite3_column_int(s, 13);
+          const std::string features = column(s, 14);
+          for (const auto& f : nlohmann::json::parse(features.empty() ? "[]" : features))
+            e.features += (e.features.empty() ? "" : ", ") + f.get<std::string>();
+          if (e.features.empty()) e.features = "-";
           out.push_back(e);
         });
   return out;

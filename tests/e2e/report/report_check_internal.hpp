@@ -20,6 +20,7 @@ struct MetricRow {  // one row of metric_info
 struct Episode {
   long id = 0, seed = 0;
   std::string key, planner_id, config_id, preset, setup_id, scenario, test, family, outcome, label;
+  std::string features;  // planner_features_json as the report joins it, "-" for none
   std::map<std::string, double> metrics;  // metrics_json, null as NaN
   std::string reference;                  // reference_json
   int calls = 0;

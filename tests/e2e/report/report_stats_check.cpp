@@ -184,7 +184,7 @@ void expectSuccessTable(const fs::path& report, const Db& db) {
   std::set<std::string> outcomes;
   for (const Episode& e : db.episodes) outcomes.insert(e.outcome);
   const Table t = readMarkdownTable(report / "tables/success.md");
-  std::vector<std::string> header = {"label", "planner",  "config",    "preset",
+  std::vector<std::string> header = {"label", "planner",  "features",  "config",         "preset",
                                      "setup", "episodes", "success %", "95 % Wilson (%)"};
   header.insert(header.end(), outcomes.begin(), outcomes.end());
   EXPECT_EQ(t.header, header);
@@ -194,6 +194,7 @@ void expectSuccessTable(const fs::path& report, const Db& db) {
     const auto s = successRow(db.labels[r], eps);
     std::vector<std::string> row = {s[0],
                                     eps[0]->planner_id,
+                                    eps[0]->features,
                                     eps[0]->config_id,
                                     eps[0]->preset.empty() ? "-" : eps[0]->preset,
                                     eps[0]->setup_id.empty() ? "-" : eps[0]->setup_id,

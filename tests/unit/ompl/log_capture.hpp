@@ -1,6 +1,7 @@
 // A host that keeps every message the planner code logs, for tests of what OMPL reports.
 #pragma once
 
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,15 @@ class LogCapture {
   const std::vector<std::string>& messages() const { return messages_; }
 
  private:
-  static void keep(void* context, mrpb_log_level, const char* message) {
-    static_cast<LogCapture*>(context)->messages_.emplace_back(message);
+  static void keep(const mrpb_host* host, mrpb_log_level, const char* message) {
+    static_cast<LogCapture*>(host->host_data)->messages_.emplace_back(message);
+  }
+  static const void* extension(const mrpb_host*, const char* id) {
+    static const mrpb_host_log log{sizeof(mrpb_host_log), &LogCapture::keep};
+    return std::strcmp(id, MRPB_HOST_EXT_LOG) == 0 ? &log : nullptr;
   }
   std::vector<std::string> messages_;
-  mrpb_host host_{sizeof(mrpb_host), this, &LogCapture::keep};
+  mrpb_host host_{sizeof(mrpb_host), this, &LogCapture::extension};
 };
 
 }  // namespace mrpb::ompl_test

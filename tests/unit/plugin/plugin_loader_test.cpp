@@ -34,6 +34,13 @@ TEST(PluginLoader, FindsThePlainCExampleWithItsSchema) {
   EXPECT_DOUBLE_EQ(p->default_value, 0.6);
   EXPECT_EQ(p->unit, "m");
   EXPECT_EQ(p->defaultText(), "0.6");
+  EXPECT_THAT(type->info().features, ::testing::ElementsAre("uses-costmap", "uses-global-path"));
+}
+
+TEST(PluginLoader, APlannerWithoutFeaturesDeclaresNone) {
+  mrpb::PluginRegistry r;
+  r.loadFile(kTestPlugins / "libtest_two_planners.so");
+  EXPECT_TRUE(r.get("forward_cxx")->info().features.empty());
 }
 
 TEST(PluginLoader, OneLibraryMayOfferSeveralPlanners) {
@@ -86,7 +93,8 @@ TEST(PluginLoader, WhatPlannerHForbidsIsRefusedByName) {
       {"libtest_bad_id.so", "planner 'Bad-Id': id is not of [a-z0-9_]+"},
       {"libtest_bad_default.so", "parameter 0 ('speed'): default 2 is outside its range [0, 1]"},
       {"libtest_null_fn.so", "('null_fn'): descriptor's plan is NULL"},
-      {"libtest_twice.so", "planner 1: duplicate planner id 'twice' in the same library"}};
+      {"libtest_twice.so", "planner 1: duplicate planner id 'twice' in the same library"},
+      {"libtest_bad_feature.so", "features[1] 'Uses_Scan' is not of [a-z0-9-]+"}};
   for (const auto& [file, message] : cases) {
     mrpb::PluginRegistry r;
     EXPECT_THAT(loadError(r, kTestPlugins / file), HasSubstr(message)) << file;

@@ -41,6 +41,18 @@ double scalar(const std::filesystem::path& db, const std::string& sql) {
   return v;
 }
 
+std::string text(const std::filesystem::path& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  sqlite3_open(db.c_str(), &h);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
+  const unsigned char* t = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_text(s, 0) : nullptr;
+  std::string v = t != nullptr ? reinterpret_cast<const char*>(t) : "(none)";
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return v;
+}
+
 TEST(ConfigId, IsStableAndOrderInsensitiveButValueSensitive) {
   EXPECT_EQ(mrpb::configId({{"a", "1"}, {"b", "2"}}), mrpb::configId({{"b", "2"}, {"a", "1"}}));
   EXPECT_NE(mrpb::configId({{"a", "1"}}), mrpb::configId({{"a", "2"}}));
@@ -143,7 +155,7 @@ TEST(ResultsDb, CarriesTheMetricRegistryAndRefusesAnotherSchema) {
     mrpb::ResultsDb old(dir / "old.db");
     FAIL() << "an old schema was opened";
   } catch (const mrpb::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("schema 1, this mrpb writes schema 3"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("schema 1, this mrpb writes schema 4"), std::string::npos)
         << e.what();
   }
 }
@@ -166,8 +178,29 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
     mrpb::ResultsDb db(dir / "r.db");
     EXPECT_EQ(db.doneKeys().at(record("test1", 5.0).key.text()), "");  // build unknown
   }
-  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 3);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 4);
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
+}
+
+TEST(ResultsDb, MigratesSchemaThreeByAddingThePlannerFeatures) {
+  auto dir = mrpb::testing::freshDir("db");
+  mrpb::EpisodeRecord r = record("test1", 5.0);
+  r.planner_features = {"uses-costmap", "randomized"};
+  {
+    mrpb::ResultsDb db(dir / "r.db");
+    db.insert(r, mrpb::currentMachine());
+  }
+  EXPECT_EQ(text(dir / "r.db", "SELECT planner_features_json FROM episodes"),
+            R"(["uses-costmap","randomized"])");
+  sqlite3* h = nullptr;  // turn it into what schema 3 wrote
+  sqlite3_open((dir / "r.db").c_str(), &h);
+  for (const char* sql : {"ALTER TABLE episodes DROP COLUMN planner_features_json",
+                          "UPDATE meta SET value = '3' WHERE key = 'schema_version'"})
+    ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(h);
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 4);
+  EXPECT_EQ(text(dir / "r.db", "SELECT planner_features_json FROM episodes"), "[]");
 }
 
 // The same key from another build of the planner's library supersedes the stored one.
