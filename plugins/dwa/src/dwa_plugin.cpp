@@ -81,11 +81,11 @@ void Dwa::setGlobalPath(const mrpb_path_view& path) { planner_.setPlan({path.pos
 mrpb_status Dwa::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   const PlanOutcome out = planner_.plan(obs, params);
   if (geometry_.enabled()) keepChosen(out);
-  stats_[0].value = static_cast<double>(out.mode);
-  stats_[1].value = out.samples;
-  stats_[2].value = out.selection.generated;
-  stats_[3].value = out.selection.valid;
-  stats_[4].value = out.best_cost;
+  stats_[StatSlot::kMode] = static_cast<double>(out.mode);
+  stats_[StatSlot::kSamples] = out.samples;
+  stats_[StatSlot::kGenerated] = out.selection.generated;
+  stats_[StatSlot::kValidSamples] = out.selection.valid;
+  stats_[StatSlot::kBestCost] = out.best_cost;
   if (!out.ok) throw mrpb::NoCommand(out.reason);
   cmd.velocity = out.command;
   return MRPB_STATUS_OK;

@@ -39,14 +39,14 @@ void Mppi::keepGeometry(const mrpb_pose2& pose) {
 mrpb_status Mppi::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   const LocalPath path =
       makeLocalPath(obs.global_path, obs.pose, params.path_step, params.prune_distance);
-  stats_[2].value = path.length;
+  stats_[StatSlot::kPathLength] = path.length;
   if (path.size() == 0) throw mrpb::NoCommand("no global path yet");
   optimizer_.keepOptimal(geometry_.enabled());
   map_.update(obs.local_costmap,
               {robot_.radius, params.inflation_radius, params.cost_scaling_factor});
   const StepResult out = optimizer_.step({obs, path, map_}, *critics_, params);
-  stats_[0].value = out.retries;
-  stats_[1].value = out.min_cost;
+  stats_[StatSlot::kRetries] = out.retries;
+  stats_[StatSlot::kMinCost] = out.min_cost;
   if (geometry_.enabled()) keepGeometry(obs.pose);
   if (!out.ok) throw mrpb::NoCommand("every rollout collides");
   cmd.velocity = out.command;

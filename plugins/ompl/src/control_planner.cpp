@@ -7,12 +7,6 @@
 
 namespace mrpb::ompl_local {
 
-namespace {
-
-enum StatIndex { kSolved, kIterations, kControls, kGoalGap, kGoalDistance };
-
-}  // namespace
-
 const ParamSchema<ControlPlanner::Params>& ControlPlanner::schema() {
   using S = ParamSchema<Params>;
   using E = SceneEntries<Params>;
@@ -65,10 +59,7 @@ const ParamSchema<ControlPlanner::Params>& ControlPlanner::schema() {
 }
 
 ControlPlanner::ControlPlanner(const mrpb_robot& robot, const Host& host)
-    : robot_(robot), limits_(VelocityLimits::of(robot)), host_(host) {
-  stats_ = {Stat{"solved", 0}, Stat{"iterations", 0}, Stat{"controls", 0}, Stat{"goal_gap", 0},
-            Stat{"goal_distance", 0}};
-}
+    : robot_(robot), limits_(VelocityLimits::of(robot)), host_(host) {}
 
 void ControlPlanner::reset(std::uint64_t seed) { episode_.reset(seed); }
 
@@ -83,11 +74,11 @@ mrpb_twist2 ControlPlanner::alignAtGoal(const mrpb_observation& obs) const {
 }
 
 mrpb_status ControlPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
-  for (Stat& s : stats_) s.value = 0;
+  stats_.reset();
   const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   const mrpb_pose2& goal = scene.goal().pose;
   const double gap = std::hypot(goal.x - obs.pose.x, goal.y - obs.pose.y);
-  stats_[kGoalDistance].value = gap;
+  stats_[StatSlot::kGoalDistance] = gap;
   if (scene.goal().is_final && gap < params.goal_xy_tolerance) {
     cmd.velocity = alignAtGoal(obs);
     return MRPB_STATUS_OK;
@@ -101,11 +92,11 @@ mrpb_status ControlPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd)
   std::optional<ControlSolution> sol = solveControl(params, query, limits_, scene.checker(), host_);
   keepTree(geometry_, tree_);
   if (sol && geometry_.enabled()) keepPolyline(geometry_, "path", MRPB_STYLE_CHOSEN, sol->states);
-  stats_[kSolved].value = !sol ? 0 : sol->exact ? 2 : 1;
+  stats_[StatSlot::kSolved] = !sol ? 0 : sol->exact ? 2 : 1;
   if (!sol) throw NoCommand("no control solution");
-  stats_[kIterations].value = static_cast<double>(sol->iterations);
-  stats_[kControls].value = static_cast<double>(sol->controls.size());
-  stats_[kGoalGap].value = sol->goal_distance;
+  stats_[StatSlot::kIterations] = static_cast<double>(sol->iterations);
+  stats_[StatSlot::kControls] = static_cast<double>(sol->controls.size());
+  stats_[StatSlot::kGoalGap] = sol->goal_distance;
   if (!sol->exact && sol->goal_distance > gap - params.min_progress) {
     throw NoCommand("control solution makes no progress toward the local goal");
   }

@@ -6,12 +6,6 @@
 
 namespace mrpb::ompl_local {
 
-namespace {
-
-enum StatIndex { kReplanned, kSolved, kIterations, kPathCost, kPathPoints, kGoalDistance };
-
-}  // namespace
-
 const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
   using S = ParamSchema<Params>;
   using E = SceneEntries<Params>;
@@ -81,10 +75,7 @@ const ParamSchema<GeometricPlanner::Params>& GeometricPlanner::schema() {
 GeometricPlanner::GeometricPlanner(const mrpb_robot& robot, const Host& host)
     : robot_(robot),
       host_(host),
-      tracker_(VelocityLimits::of(robot), robot.control_period, params) {
-  stats_ = {Stat{"replanned", 0}, Stat{"solved", 0},      Stat{"iterations", 0},
-            Stat{"path_cost", 0}, Stat{"path_points", 0}, Stat{"goal_distance", 0}};
-}
+      tracker_(VelocityLimits::of(robot), robot.control_period, params) {}
 
 void GeometricPlanner::reset(std::uint64_t seed) {
   episode_.reset(seed);
@@ -110,22 +101,22 @@ bool GeometricPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
                              geometry_.enabled() ? &tree_ : nullptr};
   Replanning r = replanGeometric(params, query, scene.checker(), host_);
   keepTree(geometry_, tree_);
-  stats_[kReplanned].value = 1;
-  stats_[kSolved].value = r.solved;
-  stats_[kIterations].value = r.iterations;
+  stats_[StatSlot::kReplanned] = 1;
+  stats_[StatSlot::kSolved] = r.solved;
+  stats_[StatSlot::kIterations] = r.iterations;
   if (!r.solution) return false;
   GeometricSolution& sol = *r.solution;
-  stats_[kPathCost].value = sol.cost;
-  stats_[kPathPoints].value = static_cast<double>(sol.path.size());
+  stats_[StatSlot::kPathCost] = sol.cost;
+  stats_[StatSlot::kPathPoints] = static_cast<double>(sol.path.size());
   tracker_.setPath(std::move(sol.path), sol.exact && scene.goal().is_final, obs.goal.theta);
   planned_at_ = obs.time;
   return true;
 }
 
 mrpb_status GeometricPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
-  for (Stat& s : stats_) s.value = 0;
+  stats_.reset();
   const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
-  stats_[kGoalDistance].value =
+  stats_[StatSlot::kGoalDistance] =
       std::hypot(scene.goal().pose.x - obs.pose.x, scene.goal().pose.y - obs.pose.y);
   tracker_.setDef(params);
   if (needsReplan(obs, scene) && !replan(obs, scene) &&

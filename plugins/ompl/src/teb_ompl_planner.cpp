@@ -8,12 +8,6 @@
 
 namespace mrpb::ompl_local {
 
-namespace {
-
-enum StatIndex { kReplanned, kSolved, kIterations, kBandReset, kFallback, kTebStats };
-
-}  // namespace
-
 const ParamSchema<TebOmplPlanner::Params>& TebOmplPlanner::schema() {
   using S = ParamSchema<Params>;
   using E = SceneEntries<Params>;
@@ -34,12 +28,6 @@ const ParamSchema<TebOmplPlanner::Params>& TebOmplPlanner::schema() {
 TebOmplPlanner::TebOmplPlanner(const mrpb_robot& robot, const Host& host)
     : robot_(robot), host_(host), teb_(robot) {
   teb_.collectGeometry(&geometry_);
-  // The host reads the names once, before the first call: TEB's are named here, in the order of
-  // TebPlanner::stats().
-  stats_ = {Stat{"ompl_replanned", 0}, Stat{"ompl_solved", 0},    Stat{"ompl_iterations", 0},
-            Stat{"band_reset", 0},     Stat{"fallback", 0},       Stat{"solver_status", 0},
-            Stat{"iterations", 0},     Stat{"objective", 0},      Stat{"band_size", 0},
-            Stat{"obstacles", 0},      Stat{"obstacle_edges", 0}, Stat{"goal_reached", 0}};
 }
 
 void TebOmplPlanner::reset(std::uint64_t seed) {
@@ -69,9 +57,9 @@ bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
                              geometry_.enabled() ? &tree_ : nullptr};
   Replanning r = replanGeometric(params, query, scene.checker(), host_);
   keepTree(geometry_, tree_);
-  stats_[kReplanned].value = 1;
-  stats_[kSolved].value = r.solved;
-  stats_[kIterations].value = r.iterations;
+  stats_[StatSlot::kReplanned] = 1;
+  stats_[StatSlot::kSolved] = r.solved;
+  stats_[StatSlot::kIterations] = r.iterations;
   if (!r.solution) return false;
   path_ = std::move(r.solution->path);
   return true;
@@ -126,7 +114,7 @@ teb::Solver& TebOmplPlanner::solver() {
 }
 
 mrpb_status TebOmplPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd) {
-  for (Stat& s : stats_) s.value = 0;
+  stats_.reset();
   const Scene scene(obs, episode_.globalPath(), robot_.radius, params);
   const Replan why = replanReason(obs, scene);
   const bool replanned = why != Replan::kNo && replan(obs, scene);
@@ -134,20 +122,15 @@ mrpb_status TebOmplPlanner::plan(const mrpb_observation& obs, mrpb_command& cmd)
   // A band laid on a path that became invalid, or through an obstacle, starts afresh on the path.
   if ((replanned && why == Replan::kInvalid) || bandBlocked(scene)) {
     teb_.reset();
-    stats_[kBandReset].value = 1;
+    stats_[StatSlot::kBandReset] = 1;
   }
-  stats_[kFallback].value = path_.empty() ? 1 : 0;
+  stats_[StatSlot::kFallback] = path_.empty() ? 1 : 0;
   if (geometry_.enabled()) keepPolyline(geometry_, "path", MRPB_STYLE_REFERENCE, path_);
   const std::vector<mrpb_pose2> source = bandSource(obs, scene);
   mrpb_observation shown = obs;
   shown.global_path = {sizeof(mrpb_path_view), static_cast<std::uint32_t>(source.size()),
                        source.data()};
-  auto copyTebStats = [&] {
-    const std::span<const Stat> t = teb_.stats();
-    for (std::size_t i = 0; i < t.size() && kTebStats + i < stats_.size(); ++i) {
-      stats_[kTebStats + i].value = t[i].value;
-    }
-  };
+  auto copyTebStats = [&] { stats_.copyFrom(StatSlot::kTebSolverStatus, teb_.stats()); };
   try {
     teb_.plan(params, solver(), shown, cmd);
   } catch (const NoCommand&) {

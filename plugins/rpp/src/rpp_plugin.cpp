@@ -84,7 +84,7 @@ mrpb_twist2 Rpp::turnInPlace(double angle, const mrpb_observation& obs) const {
 mrpb_twist2 Rpp::track(const mrpb_observation& obs, const std::vector<Point>& path,
                        const Point& target) {
   const double kappa = curvature(target);
-  stats_[2].value = kappa;
+  stats_[StatSlot::kCurvature] = kappa;
   const double free = clearance(plugin::CostmapView(obs.local_costmap), obs.pose.x, obs.pose.y,
                                 params.cost_scaling_dist);
   double v = regulatedSpeed(params, std::min(params.max_linear_vel, robot_.max_vx), kappa, free,
@@ -103,7 +103,7 @@ mrpb_twist2 Rpp::command(const mrpb_observation& obs, Mode& mode, double& carrot
   const Point target = carrot(path, lookahead);
   if (geometry_.enabled()) keepCarrot(obs.pose, target);
   carrot_distance = std::hypot(target.x, target.y);
-  stats_[1].value = lookahead;
+  stats_[StatSlot::kLookahead] = lookahead;
   const double to_goal = std::hypot(obs.goal.x - obs.pose.x, obs.goal.y - obs.pose.y);
   const double bearing = std::atan2(target.y, target.x);
   if (params.use_rotate_to_heading && to_goal < params.goal_dist_tolerance) {
@@ -144,7 +144,7 @@ mrpb_status Rpp::plan(const mrpb_observation& obs, mrpb_command& cmd) {
   Mode mode = Mode::kTrack;
   double carrot_distance = 0.0;
   const mrpb_twist2 out = command(obs, mode, carrot_distance);
-  stats_[0].value = static_cast<double>(mode);
+  stats_[StatSlot::kMode] = static_cast<double>(mode);
   const Projection proj{out.vx, out.omega, params.max_allowed_time_to_collision_up_to_carrot,
                         carrot_distance};
   if (params.use_collision_detection &&

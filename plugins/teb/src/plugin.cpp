@@ -137,6 +137,11 @@ template <class Traits>
 class TebPlugin {
  public:
   static constexpr const char* kId = Traits::kId;
+  // The band avoids costmap obstacles and the moving obstacles, starting from the global path;
+  // deterministic.
+  static constexpr const char* kFeatures[] = {MRPB_FEATURE_USES_COSTMAP,
+                                              MRPB_FEATURE_USES_GLOBAL_PATH,
+                                              MRPB_FEATURE_TRACKS_PEDESTRIANS, nullptr};
   static constexpr const char* kName = Traits::kName;
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary = Traits::kSummary;

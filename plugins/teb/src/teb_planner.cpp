@@ -56,19 +56,11 @@ SaturationLimits limitsOf(const TebConfig& cfg, const mrpb_robot& robot) {
 
 }  // namespace
 
-std::array<Stat, 10> TebPlanner::freshStats() {
-  return {Stat{"solver_status", 0.0},  Stat{"iterations", 0.0},
-          Stat{"objective", 0.0},      Stat{"band_size", 0.0},
-          Stat{"obstacles", 0.0},      Stat{"obstacle_edges", 0.0},
-          Stat{"goal_reached", 0.0},   Stat{"band_reset", 0.0},
-          Stat{"preferred_turn", 0.0}, Stat{"objective_gap", std::nan("")}};
-}
-
 void TebPlanner::reset() {
   global_path_.clear();
   band_.clear();
   oscillation_.reset();
-  stats_ = freshStats();
+  stats_.reset();
 }
 
 void TebPlanner::setGlobalPath(const mrpb_path_view& path) {
@@ -135,10 +127,10 @@ void TebPlanner::keepBand() const {
 void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observation& obs,
                       mrpb_command& cmd) {
   checkObservation(obs);
-  stats_ = freshStats();
+  stats_.reset();
   cmd.velocity = {0.0, 0.0, 0.0};
   if (goalReached(cfg, obs)) {
-    stats_[6].value = 1.0;
+    stats_[StatSlot::kGoalReached] = 1.0;
     band_.clear();
     return;
   }
@@ -160,18 +152,18 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
           : std::vector<Vec2>{};
   const std::vector<MovingObstacle> moving = movingObstacles(obs);
   const int turn = oscillation_.preferredTurn(cfg, obs.time, obs.velocity.omega);
-  stats_[8].value = turn;
+  stats_[StatSlot::kPreferredTurn] = turn;
   const ProblemInputs inputs{obstacles, moving, via, {obs.velocity.vx, obs.velocity.omega}, turn};
   if (cfg.stats_objective_gap && !reference_) reference_ = std::make_shared<ReferenceSolve>();
   const OptimizeReport r = optimizeBand(band_, cfg, inputs, solver,
                                         cfg.stats_objective_gap ? reference_.get() : nullptr);
-  stats_[0].value = r.status;
-  stats_[1].value = r.iterations;
-  stats_[2].value = r.objective;
-  stats_[3].value = band_.size();
-  stats_[4].value = static_cast<double>(obstacles.size());
-  stats_[5].value = r.obstacle_edges;
-  stats_[9].value = r.objective_gap;
+  stats_[StatSlot::kSolverStatus] = r.status;
+  stats_[StatSlot::kIterations] = r.iterations;
+  stats_[StatSlot::kObjective] = r.objective;
+  stats_[StatSlot::kBandSize] = band_.size();
+  stats_[StatSlot::kObstacles] = static_cast<double>(obstacles.size());
+  stats_[StatSlot::kObstacleEdges] = r.obstacle_edges;
+  stats_[StatSlot::kObjectiveGap] = r.objective_gap;
   if (!r.ok)
     fail(cfg, obs.time, "the optimiser failed (solver status " + std::to_string(r.status) + ")");
   if (!bandFeasible(costmap, band_, robot_.radius, cfg.feasibility_check_no_poses)) {
@@ -192,7 +184,7 @@ void TebPlanner::plan(const TebConfig& cfg, Solver& solver, const mrpb_observati
   // next call starts again from the global plan. This command stands, its poses having passed.
   if (!bandPathFree(costmap, band_)) {
     band_.clear();
-    stats_[7].value = 1.0;
+    stats_[StatSlot::kBandReset] = 1.0;
   }
 }
 

@@ -11,12 +11,16 @@
 #include "mrpb/ompl_local/scene.hpp"
 #include "mrpb/ompl_local/tracking_controller.hpp"
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/stat_slots.hpp"
 
 namespace mrpb::ompl_local {
 
 class ControlPlanner {
  public:
   static constexpr const char* kId = "ompl_control";
+  // OMPL samples from the seed in a scene of the costmap, toward a point on the global path.
+  static constexpr const char* kFeatures[] = {
+      MRPB_FEATURE_USES_COSTMAP, MRPB_FEATURE_USES_GLOBAL_PATH, MRPB_FEATURE_RANDOMIZED, nullptr};
   static constexpr const char* kName = "OMPL control-based planner (SST / KPIECE1)";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
@@ -35,7 +39,7 @@ class ControlPlanner {
   void reset(std::uint64_t seed);
   void setGlobalPath(const mrpb_path_view& path) { episode_.setGlobalPath(path); }
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
-  std::span<const Stat> stats() const { return stats_; }
+  std::span<const Stat> stats() const { return stats_.view(); }
   // The call's solution ("path", its states) and search tree ("tree").
   DebugGeometry& debugGeometry() { return geometry_; }
 
@@ -48,7 +52,9 @@ class ControlPlanner {
   VelocityLimits limits_;
   Host host_;
   PlannerEpisode episode_;
-  std::array<Stat, 5> stats_{};
+  enum class StatSlot { kSolved, kIterations, kControls, kGoalGap, kGoalDistance, kCount };
+  plugin::StatSlots<StatSlot> stats_{Stat{"solved", 0}, Stat{"iterations", 0}, Stat{"controls", 0},
+                                     Stat{"goal_gap", 0}, Stat{"goal_distance", 0}};
   DebugGeometry geometry_;
   std::vector<mrpb_point2> tree_;
 };

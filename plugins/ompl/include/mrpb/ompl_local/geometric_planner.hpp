@@ -11,12 +11,16 @@
 #include "mrpb/ompl_local/scene.hpp"
 #include "mrpb/ompl_local/tracking_controller.hpp"
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/stat_slots.hpp"
 
 namespace mrpb::ompl_local {
 
 class GeometricPlanner {
  public:
   static constexpr const char* kId = "ompl_geometric";
+  // OMPL samples from the seed in a scene of the costmap, toward a point on the global path.
+  static constexpr const char* kFeatures[] = {
+      MRPB_FEATURE_USES_COSTMAP, MRPB_FEATURE_USES_GLOBAL_PATH, MRPB_FEATURE_RANDOMIZED, nullptr};
   static constexpr const char* kName = "OMPL geometric planner + regulated pure pursuit";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
@@ -34,7 +38,7 @@ class GeometricPlanner {
   void reset(std::uint64_t seed);
   void setGlobalPath(const mrpb_path_view& path) { episode_.setGlobalPath(path); }
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
-  std::span<const Stat> stats() const { return stats_; }
+  std::span<const Stat> stats() const { return stats_.view(); }
   // The path it tracks ("path") and, on calls that replanned, the search tree ("tree").
   DebugGeometry& debugGeometry() { return geometry_; }
 
@@ -50,7 +54,18 @@ class GeometricPlanner {
   PlannerEpisode episode_;
   TrackingController tracker_;
   double planned_at_ = 0.0;
-  std::array<Stat, 6> stats_{};
+  enum class StatSlot {
+    kReplanned,
+    kSolved,
+    kIterations,
+    kPathCost,
+    kPathPoints,
+    kGoalDistance,
+    kCount
+  };
+  plugin::StatSlots<StatSlot> stats_{Stat{"replanned", 0},   Stat{"solved", 0},
+                                     Stat{"iterations", 0},  Stat{"path_cost", 0},
+                                     Stat{"path_points", 0}, Stat{"goal_distance", 0}};
   DebugGeometry geometry_;
   std::vector<mrpb_point2> tree_;
 };

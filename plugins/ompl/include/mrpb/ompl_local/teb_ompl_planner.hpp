@@ -15,6 +15,7 @@
 #include "mrpb/ompl_local/planner_episode.hpp"
 #include "mrpb/ompl_local/scene.hpp"
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/stat_slots.hpp"
 #include "mrpb/teb/config.hpp"
 #include "mrpb/teb/ipopt_solver.hpp"
 #include "mrpb/teb/nlopt_solver.hpp"
@@ -25,6 +26,11 @@ namespace mrpb::ompl_local {
 class TebOmplPlanner {
  public:
   static constexpr const char* kId = "teb_ompl";
+  // An OMPL path (seeded) through the costmap scene, then TEB, which also avoids the moving
+  // obstacles.
+  static constexpr const char* kFeatures[] = {
+      MRPB_FEATURE_USES_COSTMAP, MRPB_FEATURE_USES_GLOBAL_PATH, MRPB_FEATURE_TRACKS_PEDESTRIANS,
+      MRPB_FEATURE_RANDOMIZED, nullptr};
   static constexpr const char* kName = "TEB on an OMPL initial band";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
@@ -43,7 +49,7 @@ class TebOmplPlanner {
   void reset(std::uint64_t seed);
   void setGlobalPath(const mrpb_path_view& path) { episode_.setGlobalPath(path); }
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
-  std::span<const Stat> stats() const { return stats_; }
+  std::span<const Stat> stats() const { return stats_.view(); }
   const teb::Band& band() const { return teb_.band(); }
   // The OMPL path the band was laid on (empty when TEB follows the global path).
   const std::vector<PathPoint>& path() const { return path_; }
@@ -74,7 +80,28 @@ class TebOmplPlanner {
   teb::TebPlanner teb_;
   teb::NloptSolver nlopt_;
   teb::IpoptSolver ipopt_;
-  std::array<Stat, 12> stats_{};
+  // The host reads the names once, before the first call: TEB's first seven are named here, in
+  // the order of TebPlanner::stats().
+  enum class StatSlot {
+    kReplanned,
+    kSolved,
+    kIterations,
+    kBandReset,
+    kFallback,
+    kTebSolverStatus,
+    kTebIterations,
+    kTebObjective,
+    kTebBandSize,
+    kTebObstacles,
+    kTebObstacleEdges,
+    kTebGoalReached,
+    kCount
+  };
+  plugin::StatSlots<StatSlot> stats_{
+      Stat{"ompl_replanned", 0}, Stat{"ompl_solved", 0},    Stat{"ompl_iterations", 0},
+      Stat{"band_reset", 0},     Stat{"fallback", 0},       Stat{"solver_status", 0},
+      Stat{"iterations", 0},     Stat{"objective", 0},      Stat{"band_size", 0},
+      Stat{"obstacles", 0},      Stat{"obstacle_edges", 0}, Stat{"goal_reached", 0}};
 };
 
 }  // namespace mrpb::ompl_local

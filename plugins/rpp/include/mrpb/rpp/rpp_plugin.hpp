@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/stat_slots.hpp"
 #include "mrpb/rpp/params.hpp"
 #include "mrpb/rpp/regulation.hpp"
 
@@ -15,6 +16,9 @@ namespace mrpb::rpp {
 class Rpp {
  public:
   static constexpr const char* kId = "rpp";
+  // Tracks the pruned global path, checks the costmap for collisions; deterministic.
+  static constexpr const char* kFeatures[] = {MRPB_FEATURE_USES_COSTMAP,
+                                              MRPB_FEATURE_USES_GLOBAL_PATH, nullptr};
   static constexpr const char* kName = "Regulated Pure Pursuit (Nav2)";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary =
@@ -31,7 +35,7 @@ class Rpp {
   mrpb_status plan(const mrpb_observation& obs, mrpb_command& cmd);
   // mode (0 tracking, 1 turning to the path, 2 turning to the goal's yaw), lookahead (m),
   // curvature (1/m).
-  std::span<const mrpb::Stat> stats() const { return stats_; }
+  std::span<const mrpb::Stat> stats() const { return stats_.view(); }
   // The carrot ("carrot") and the arc through it that tracking steers along ("arc").
   mrpb::DebugGeometry& debugGeometry() { return geometry_; }
 
@@ -39,6 +43,7 @@ class Rpp {
 
  private:
   enum class Mode { kTrack = 0, kRotateToPath = 1, kRotateToGoal = 2 };
+  enum class StatSlot { kMode, kLookahead, kCurvature, kCount };
   // The velocities reachable within one control period from the measured ones.
   struct Window {
     double v_lo, v_hi, w_lo, w_hi;
@@ -53,7 +58,8 @@ class Rpp {
 
   mrpb_robot robot_;
   mrpb::DebugGeometry geometry_;
-  std::array<mrpb::Stat, 3> stats_{{{"mode", 0.0}, {"lookahead", 0.0}, {"curvature", 0.0}}};
+  mrpb::plugin::StatSlots<StatSlot> stats_{mrpb::Stat{"mode", 0.0}, mrpb::Stat{"lookahead", 0.0},
+                                           mrpb::Stat{"curvature", 0.0}};
 };
 
 }  // namespace mrpb::rpp

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "mrpb/planner.hpp"
+#include "mrpb/plugin/stat_slots.hpp"
 #include "mrpb/teb/band.hpp"
 #include "mrpb/teb/config.hpp"
 #include "mrpb/teb/oscillation.hpp"
@@ -36,22 +38,40 @@ class TebPlanner {
   // band_reset (1 when the band was dropped after this call because it runs through a lethal
   // cell, see bandPathFree), preferred_turn (oscillation recovery: +1 left, -1 right, 0 none),
   // objective_gap (OptimizeReport::objective_gap with stats_objective_gap, else NaN).
-  std::span<const Stat> stats() const { return stats_; }
+  std::span<const Stat> stats() const { return stats_.view(); }
 
  private:
+  enum class StatSlot {
+    kSolverStatus,
+    kIterations,
+    kObjective,
+    kBandSize,
+    kObstacles,
+    kObstacleEdges,
+    kGoalReached,
+    kBandReset,
+    kPreferredTurn,
+    kObjectiveGap,
+    kCount
+  };
+
   std::vector<Pose2> planSource(const mrpb_observation& obs) const;
   bool goalReached(const TebConfig& cfg, const mrpb_observation& obs) const;
   void prepareBand(const TebConfig& cfg, const std::vector<Pose2>& window);
   void keepBand() const;
   [[noreturn]] void fail(const TebConfig& cfg, double time, const std::string& why);
-  // Named before the first call: the host reads the names once, up front.
-  static std::array<Stat, 10> freshStats();
 
   mrpb_robot robot_;
   std::vector<Pose2> global_path_;
   Band band_;
   OscillationRecovery oscillation_;
-  std::array<Stat, 10> stats_ = freshStats();
+  // Named before the first call: the host reads the names once, up front.
+  plugin::StatSlots<StatSlot> stats_{
+      Stat{"solver_status", 0.0},  Stat{"iterations", 0.0},
+      Stat{"objective", 0.0},      Stat{"band_size", 0.0},
+      Stat{"obstacles", 0.0},      Stat{"obstacle_edges", 0.0},
+      Stat{"goal_reached", 0.0},   Stat{"band_reset", 0.0},
+      Stat{"preferred_turn", 0.0}, Stat{"objective_gap", std::nan("")}};
   // Made on the first call that asks for it; copies of the planner share it.
   std::shared_ptr<ReferenceSolve> reference_;
   DebugGeometry* geometry_ = nullptr;
