@@ -18,6 +18,7 @@ packages=(
   chromium  # headless, for the tests that load the report and the viewer
   clang libfuzzer-14-dev  # scripts/fuzz.sh: libFuzzer targets of tests/fuzz
   slurmctld slurmd slurm-client munge  # the e2e test of `mrpb slurm` starts a one-node Slurm
+  abi-compliance-checker abi-dumper  # tests/abi: planner.h against the ABI 1.0 baseline
 )
 
 missing=()
