@@ -241,6 +241,19 @@ TEST_F(ClosedLoop, StandingStillEndsAsNoProgress) {
   const mrpb::EpisodeResult r = run(corridor(), "forward_cxx", {{"speed", "0.0"}});
   EXPECT_EQ(r.outcome, mrpb::Outcome::kNoProgress);
   EXPECT_NEAR(r.log.back().t, 15.0, 0.21);
+  EXPECT_THAT(r.detail, ::testing::HasSubstr("no progress toward the goal for 15"));
+}
+
+// A robot that stops within the position tolerance but turned the wrong way is told how far off
+// it is in both, not only "no progress".
+TEST_F(ClosedLoop, StoppingBesideTheGoalTurnedAwaySaysHowFarOffItIs) {
+  mrpb::EpisodeDef def = corridor();
+  def.start = {def.goal.x - 0.1, def.goal.y, def.goal.theta + 1.0};
+  const mrpb::EpisodeResult r = run(def, "forward_cxx", {{"speed", "0.0"}});
+  ASSERT_EQ(r.outcome, mrpb::Outcome::kNoProgress) << r.detail;
+  EXPECT_THAT(r.detail, ::testing::HasSubstr(
+                            "; stopped 0.100 m and 1.000 rad from the goal (tolerances 0.2 m, "
+                            "0.1 rad)"));
 }
 
 // A 16 x 10 m room whose middle band is unknown in the prior; the truth has a wall across it

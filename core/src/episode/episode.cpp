@@ -4,8 +4,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -162,11 +164,23 @@ class EpisodeRunner {
            std::abs(normalizeAngle(p.theta - def_.goal.theta)) <= def_.goal_yaw_tolerance;
   }
 
+  // Where the robot ended against the goal, so that an episode that stops beside the goal but
+  // turned the wrong way says so instead of only "no progress".
+  std::string goalGap(const Pose2& p) const {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "; stopped %.3f m and %.3f rad from the goal (tolerances %.3g m, %.3g rad)",
+                  distance(p, def_.goal), std::abs(normalizeAngle(p.theta - def_.goal.theta)),
+                  def_.goal_xy_tolerance, def_.goal_yaw_tolerance);
+    return text;
+  }
+
   void tick() {
     const double t = world_.time();
     const Pose2 truth = world_.robotPose();
     if (atGoal(truth)) return finish(Outcome::kSuccess, "goal reached");
-    if (t >= result_.time_limit) return finish(Outcome::kTimeout, "time limit reached");
+    if (t >= result_.time_limit)
+      return finish(Outcome::kTimeout, "time limit reached" + goalGap(truth));
     const Pose2 pose = sense(t, truth);
     if (supervisor_.clearing()) return recover(t, pose);
     bool new_path = false;
@@ -180,8 +194,8 @@ class EpisodeRunner {
     const double patience =
         supervisor_.enabled() ? def_.supervision.no_progress_timeout : def_.no_progress_timeout;
     if (t - last_progress_time_ >= patience)
-      return finish(Outcome::kNoProgress,
-                    "no progress toward the goal for " + std::to_string(patience) + " s");
+      return finish(Outcome::kNoProgress, "no progress toward the goal for " +
+                                              std::to_string(patience) + " s" + goalGap(truth));
     if (supervisor_.planning() || supervisor_.clearing()) return drive({});  // move_base waits
     callPlanner(t, pose, new_path);
   }

@@ -23,6 +23,9 @@ class MyPlanner {
   static constexpr const char* kName = "My planner (carrot follower)";
   static constexpr const char* kVersion = "1.0.0";
   static constexpr const char* kSummary = "Follows the global path's carrot, brakes for obstacles.";
+  // What it reads of the observation, for `mrpb plugins` and reports (planner.h's MRPB_FEATURE_*).
+  static constexpr const char* kFeatures[] = {MRPB_FEATURE_USES_GLOBAL_PATH, MRPB_FEATURE_USES_SCAN,
+                                              nullptr};
 
   struct Params {
     double lookahead = 0.8;       // m
@@ -77,7 +80,7 @@ class MyPlanner {
     cmd.velocity.vx = approach(obs.velocity.vx, v, robot_.acc_vx * dt);
     cmd.velocity.omega = std::clamp(approach(obs.velocity.omega, omega, robot_.acc_omega * dt),
                                     -robot_.max_omega, robot_.max_omega);
-    stats_[1].value = clearance;
+    stats_[kClearance].value = clearance;
     return MRPB_STATUS_OK;
   }
 
@@ -93,7 +96,7 @@ class MyPlanner {
     while (i + 1 < path.count && std::hypot(path.poses[i].x - obs.pose.x,
                                             path.poses[i].y - obs.pose.y) < params.lookahead)
       ++i;
-    stats_[0].value = i;
+    stats_[kCarrotIndex].value = i;
     return i;
   }
 
@@ -111,7 +114,9 @@ class MyPlanner {
   }
 
   mrpb_robot robot_;
-  std::array<mrpb::Stat, 2> stats_{{{"carrot_index", 0.0}, {"clearance", 0.0}}};
+  // Statistics by name, never by a bare index: the slots in the order of their names below.
+  enum StatSlot { kCarrotIndex, kClearance, kStatCount };
+  std::array<mrpb::Stat, kStatCount> stats_{{{"carrot_index", 0.0}, {"clearance", 0.0}}};
 };
 
 }  // namespace
