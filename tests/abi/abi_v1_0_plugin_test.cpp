@@ -3,9 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "mrpb/episode.hpp"
+#include "mrpb/episode_setup.hpp"
+#include "mrpb/planner_instance.hpp"
 #include "mrpb/plugin_loader.hpp"
 #include "mrpb/scenario.hpp"
 #include "test_scenes.hpp"

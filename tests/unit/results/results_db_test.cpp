@@ -171,6 +171,7 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
   for (const char* sql :
        {"ALTER TABLE episodes DROP COLUMN library_sha256", "ALTER TABLE episodes DROP COLUMN log",
         "ALTER TABLE episodes DROP COLUMN skipped_periods",
+        "ALTER TABLE episodes DROP COLUMN planner_features_json",
         "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
     ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
   sqlite3_close(h);
