@@ -6,71 +6,12 @@
 #include <limits>
 #include <vector>
 
+#include "mrpb/plugin/distance_transform.hpp"
+
 namespace mrpb {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Work space of the 1-D transform, reused across the rows and columns of one 2-D transform.
-class LowerEnvelope {
- public:
-  explicit LowerEnvelope(int n) : f_(n), d_(n), v_(n), z_(n + 1) {}
-
-  double* input() { return f_.data(); }
-  const double* output() const { return d_.data(); }
-
-  // d(q) = min_p (q - p)^2 + f(p) over the finite f(p); +infinity when every f(p) is infinite.
-  void transform(int n) {
-    const int k = build(n);
-    if (k < 0) {
-      std::fill(d_.begin(), d_.begin() + n, kInf);
-      return;
-    }
-    int j = 0;
-    for (int q = 0; q < n; ++q) {
-      while (j < k && z_[j + 1] < q) ++j;
-      const double dq = q - v_[j];
-      d_[q] = dq * dq + f_[v_[j]];
-    }
-  }
-
- private:
-  // The lower envelope of the parabolas rooted at finite f: parabola v_[j] is lowest on
-  // [z_[j], z_[j+1]]. Returns the index of the last parabola, or -1 when there is none.
-  int build(int n) {
-    int k = -1;
-    for (int q = 0; q < n; ++q) {
-      if (std::isinf(f_[q])) continue;
-      if (k < 0) {
-        k = 0;
-        v_[0] = q;
-        z_[0] = -kInf;
-        z_[1] = kInf;
-        continue;
-      }
-      double s = intersection(q, v_[k]);
-      while (s <= z_[k]) {
-        --k;
-        s = intersection(q, v_[k]);
-      }
-      ++k;
-      v_[k] = q;
-      z_[k] = s;
-      z_[k + 1] = kInf;
-    }
-    return k;
-  }
-
-  double intersection(int q, int p) const {
-    return ((f_[q] + static_cast<double>(q) * q) - (f_[p] + static_cast<double>(p) * p)) /
-           (2.0 * q - 2.0 * p);
-  }
-
-  std::vector<double> f_;
-  std::vector<double> d_;
-  std::vector<int> v_;
-  std::vector<double> z_;
-};
 
 // Keys' cubic convolution weights (a = -0.5) for the samples at -1, 0, 1, 2 around t in [0, 1).
 std::array<double, 4> cubicWeights(double t) {
@@ -102,12 +43,12 @@ Grid<double> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles) {
     for (std::size_t x = 0; x < w; ++x) row[x] = std::min(row[x], above[x] + 1.0);
   }
   for (double& d : out.data) d *= d;
-  LowerEnvelope env(info.width);
+  plugin::LowerEnvelope envelope(kInf);
+  std::vector<double> line(w);
   for (int my = 0; my < info.height; ++my) {
     double* row = &out.at(0, my);
-    std::copy(row, row + info.width, env.input());
-    env.transform(info.width);
-    std::copy(env.output(), env.output() + info.width, row);
+    std::copy(row, row + info.width, line.begin());
+    envelope.transform(line, {row, w});
   }
   return out;
 }

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "costmap_raytrace.hpp"
 #include "costmap_window.hpp"
 
 namespace mrpb::costmap {
 namespace {
-
-constexpr int kCircleVertices = 16;
-
-double sign0(double v) { return v < 0.0 ? -1.0 : (v > 0.0 ? 1.0 : 0.0); }
 
 double distanceToSegment(const Vec2& a, const Vec2& b) {
   const double dx = b.x - a.x;
@@ -25,18 +20,6 @@ double distanceToSegment(const Vec2& a, const Vec2& b) {
 }
 
 }  // namespace
-
-Polygon paddedCircleFootprint(double radius, double padding) {
-  Polygon polygon;
-  polygon.reserve(kCircleVertices);
-  for (int i = 0; i < kCircleVertices; ++i) {
-    const double angle = i * 2.0 * std::numbers::pi / kCircleVertices;
-    const double x = radius * std::cos(angle);
-    const double y = radius * std::sin(angle);
-    polygon.push_back({x + sign0(x) * padding, y + sign0(y) * padding});
-  }
-  return polygon;
-}
 
 double inscribedRadius(const Polygon& footprint) {
   double r = std::numeric_limits<double>::max();

@@ -1,4 +1,5 @@
-// The robot footprint as costmap_2d builds it from a radius, and filling it into a grid.
+// The robot footprint placed and filled into a grid as costmap_2d does it; the footprint of a
+// radius is mrpb/plugin/footprint.hpp, the planners' one.
 #pragma once
 
 #include <cstdint>
@@ -10,10 +11,6 @@
 namespace mrpb::costmap {
 
 using Polygon = std::vector<Vec2>;
-
-// costmap_2d's makeFootprintFromRadius (16 vertices) followed by padFootprint, which pushes
-// each coordinate away from zero by padding (a coordinate of exactly zero stays).
-Polygon paddedCircleFootprint(double radius, double padding);
 
 // The smallest distance from the polygon's origin to a vertex or an edge
 // (costmap_2d's calculateMinAndMaxDistances).

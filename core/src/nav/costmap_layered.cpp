@@ -13,6 +13,7 @@
 #include "costmap_window.hpp"
 #include "mrpb/costmap.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/plugin/footprint.hpp"
 
 namespace mrpb {
 
@@ -123,7 +124,7 @@ LayeredCostmap::LayeredCostmap(const CostmapDef& def, const OccupancyGrid* stati
   master_ =
       CostGrid(masterGeometry(def, static_map), def.track_unknown_space ? kCostUnknown : kCostFree);
   const costmap::Polygon footprint =
-      costmap::paddedCircleFootprint(def.robot_radius, def.footprint_padding);
+      plugin::paddedCircleFootprint<Vec2>(def.robot_radius, def.footprint_padding);
   inscribed_radius_ = costmap::inscribedRadius(footprint);
   if (def.static_layer) layers_->static_layer.emplace(def, *static_map);
   if (def.obstacle_layer) {

@@ -3,47 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-namespace mrpb::plugin {
+#include "mrpb/plugin/distance_transform.hpp"
 
-void squaredDistance1d(std::span<const double> f, std::span<double> d) {
-  const int n = static_cast<int>(f.size());
-  std::vector<int> v(n);         // parabola vertices of the lower envelope
-  std::vector<double> z(n + 1);  // boundaries between envelope parabolas
-  int k = -1;
-  auto intersect = [&](int q, int p) {
-    return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * q - 2.0 * p);
-  };
-  for (int q = 0; q < n; ++q) {
-    if (f[q] >= kFarSquared) continue;
-    if (k < 0) {
-      k = 0;
-      v[0] = q;
-      z[0] = -HUGE_VAL;
-      z[1] = HUGE_VAL;
-      continue;
-    }
-    double s = intersect(q, v[k]);
-    while (k > 0 && s <= z[k]) s = intersect(q, v[--k]);
-    // s <= z[0] = -inf cannot happen, so k = 0 always keeps its parabola.
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = HUGE_VAL;
-  }
-  if (k < 0) {
-    std::fill(d.begin(), d.end(), kFarSquared);
-    return;
-  }
-  int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[j + 1] < q) ++j;
-    const double dq = q - v[j];
-    d[q] = dq * dq + f[v[j]];
-  }
-}
+namespace mrpb::plugin {
 
 namespace {
 
+// What a cell with no obstacle in its line holds: far beyond any window, and finite, so that
+// the square root below stays finite.
+constexpr double kFarSquared = 1e20;
 constexpr double kHalfDiagonal = 0.70710678118654752;  // sqrt(2) / 2, in cells
 
 bool isObstacle(std::uint8_t cost, const ObstacleRuleDef& rule) {
@@ -64,18 +32,19 @@ void DistanceField::build(const mrpb_costmap_view& view, const ObstacleRuleDef& 
   for (std::size_t i = 0; i < cells; ++i)
     sq[i] = isObstacle(view.data[i], rule) ? 0.0 : kFarSquared;
 
+  LowerEnvelope envelope(kFarSquared);
   std::vector<double> line_in(std::max(width_, height_));
   std::vector<double> line_out(line_in.size());
   for (int x = 0; x < width_; ++x) {  // columns first, then rows of that result
     for (int y = 0; y < height_; ++y) line_in[y] = sq[std::size_t(y) * width_ + x];
-    squaredDistance1d({line_in.data(), std::size_t(height_)},
-                      {line_out.data(), std::size_t(height_)});
+    envelope.transform({line_in.data(), std::size_t(height_)},
+                       {line_out.data(), std::size_t(height_)});
     for (int y = 0; y < height_; ++y) sq[std::size_t(y) * width_ + x] = line_out[y];
   }
   distance_.resize(cells);
   for (int y = 0; y < height_; ++y) {
     std::span<const double> row(sq.data() + std::size_t(y) * width_, std::size_t(width_));
-    squaredDistance1d(row, {line_out.data(), std::size_t(width_)});
+    envelope.transform(row, {line_out.data(), std::size_t(width_)});
     for (int x = 0; x < width_; ++x) {
       distance_[std::size_t(y) * width_ + x] = std::sqrt(line_out[x]) * resolution_;
     }

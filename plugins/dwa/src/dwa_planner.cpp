@@ -63,7 +63,7 @@ void DwaPlanner::configure(const Params& p) {
   const double res = map_.resolution();
   obstacle_.setScale(p.occdist_scale);
   obstacle_.configure({p.max_vel_trans, p.scaling_speed, p.max_scaling_factor, p.sum_scores});
-  obstacle_.setFootprint(circleFootprint(robot_.radius, p.footprint_padding));
+  obstacle_.setFootprint(plugin::paddedCircleFootprint<Point2>(robot_.radius, p.footprint_padding));
   obstacle_.setCostmap(&map_);
   obstacle_.prepare();
   for (MapGridCritic* c : {&goal_front_, &alignment_, &path_, &goal_}) c->setCostmap(&map_);

@@ -2,30 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
-#include "mrpb/dwa/line_iterator.hpp"
+#include "mrpb/plugin/grid_walk.hpp"
 
 namespace mrpb::dwa {
-namespace {
-
-double sign0(double v) { return v < 0.0 ? -1.0 : (v > 0.0 ? 1.0 : 0.0); }
-
-}  // namespace
-
-std::vector<Point2> circleFootprint(double radius, double padding) {
-  constexpr int kSides = 16;
-  std::vector<Point2> pts;
-  pts.reserve(kSides);
-  for (int i = 0; i < kSides; ++i) {
-    const double a = i * 2.0 * std::numbers::pi / kSides;
-    Point2 p{std::cos(a) * radius, std::sin(a) * radius};
-    p.x += sign0(p.x) * padding;
-    p.y += sign0(p.y) * padding;
-    pts.push_back(p);
-  }
-  return pts;
-}
 
 double pointCost(const mrpb::plugin::CostmapView& map, int mx, int my) {
   const std::uint8_t c = map.cost(mx, my);
@@ -36,7 +16,7 @@ double pointCost(const mrpb::plugin::CostmapView& map, int mx, int my) {
 
 double lineCost(const mrpb::plugin::CostmapView& map, int x0, int y0, int x1, int y1) {
   double line = 0.0;
-  for (LineIterator it(x0, y0, x1, y1); it.valid(); it.advance()) {
+  for (plugin::LineIterator it(x0, y0, x1, y1); it.valid(); it.advance()) {
     const double c = pointCost(map, it.x(), it.y());
     if (c < 0.0) return c;
     line = std::max(line, c);

@@ -3,35 +3,24 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
+#include <numbers>
 
 #include "mrpb/plugin/costmap_view.hpp"
+#include "mrpb/plugin/footprint.hpp"
+#include "mrpb/plugin/grid_walk.hpp"
 
 namespace mrpb::teb {
 
 namespace {
 
-constexpr int kFootprintVertices = 16;  // costmap_2d's makeFootprintFromRadius
+using plugin::kCircleFootprintVertices;
 
 // Bresenham over the cells from (x0, y0) to (x1, y1); false at the first lethal cell.
 bool lineFree(const plugin::CostmapView& map, int x0, int y0, int x1, int y1) {
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  while (true) {
-    if (map.contains(x0, y0) && map.cost(x0, y0) == MRPB_COST_LETHAL) return false;
-    if (x0 == x1 && y0 == y1) return true;
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x0 += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y0 += sy;
-    }
-  }
+  for (plugin::LineIterator it(x0, y0, x1, y1); it.valid(); it.advance())
+    if (map.contains(it.x(), it.y()) && map.cost(it.x(), it.y()) == MRPB_COST_LETHAL) return false;
+  return true;
 }
 
 // Whether the segment from a to b passes through no lethal cell: every cell it touches is
@@ -69,16 +58,16 @@ bool footprintFree(const mrpb_costmap_view& costmap, const Pose2& pose, double r
   const plugin::CostmapView map(costmap);
   int cx, cy;
   if (!map.worldToMap(pose.x, pose.y, cx, cy)) return false;
-  std::array<int, 2 * kFootprintVertices> cells;
-  for (int k = 0; k < kFootprintVertices; ++k) {
-    const double a = pose.theta + 2.0 * std::numbers::pi * k / kFootprintVertices;
+  std::array<int, 2 * kCircleFootprintVertices> cells;
+  for (int k = 0; k < kCircleFootprintVertices; ++k) {
+    const double a = plugin::circleFootprintAngle(k, pose.theta);
     cells[2 * k] = static_cast<int>(
         std::floor((pose.x + radius * std::cos(a) - map.originX()) / map.resolution()));
     cells[2 * k + 1] = static_cast<int>(
         std::floor((pose.y + radius * std::sin(a) - map.originY()) / map.resolution()));
   }
-  for (int k = 0; k < kFootprintVertices; ++k) {
-    const int next = (k + 1) % kFootprintVertices;
+  for (int k = 0; k < kCircleFootprintVertices; ++k) {
+    const int next = (k + 1) % kCircleFootprintVertices;
     if (!lineFree(map, cells[2 * k], cells[2 * k + 1], cells[2 * next], cells[2 * next + 1])) {
       return false;
     }
@@ -90,8 +79,7 @@ bool bandFeasible(const mrpb_costmap_view& costmap, const Band& band, double rad
                   int look_ahead) {
   if (band.empty()) return false;
   const int last = look_ahead < 0 || look_ahead >= band.size() ? band.size() - 1 : look_ahead;
-  // costmap_2d's inscribed radius of the 16-gon
-  const double inscribed = radius * std::cos(std::numbers::pi / kFootprintVertices);
+  const double inscribed = plugin::circleFootprintInscribedRadius(radius);
   for (int i = 0; i <= last; ++i) {
     const Pose2& p = band.poses[i];
     if (!footprintFree(costmap, p, radius)) return false;

@@ -1,12 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
-#include <utility>
 
 #include "mrpb/dwa/critics/obstacle_critic.hpp"
 #include "mrpb/dwa/footprint.hpp"
-#include "mrpb/dwa/line_iterator.hpp"
 #include "test_scene.hpp"
 
 namespace mrpb::dwa {
@@ -14,36 +11,13 @@ namespace {
 
 using testing::TestMap;
 
-TEST(DwaFootprint, SixteenGonPaddedAwayFromZeroBySign) {
-  const std::vector<Point2> fp = circleFootprint(0.17, 0.01);
-  ASSERT_EQ(fp.size(), 16u);
-  EXPECT_DOUBLE_EQ(fp[0].x, 0.18);
-  EXPECT_DOUBLE_EQ(fp[0].y, 0.0);  // sin(0) = 0 exactly: no padding
-  EXPECT_NEAR(fp[2].x, 0.17 * std::cos(M_PI / 4) + 0.01, 1e-15);
-  // cos(pi/2) is a tiny positive number, so x is padded to about +0.01.
-  EXPECT_NEAR(fp[4].x, 0.01, 1e-15);
-  EXPECT_DOUBLE_EQ(fp[4].y, 0.18);
-  EXPECT_DOUBLE_EQ(fp[8].x, -0.18);
-  EXPECT_NEAR(fp[8].y, 0.01, 1e-15);
-}
-
-TEST(DwaFootprint, LineIteratorVisitsBothEndsOnePerMajorStep) {
-  std::vector<std::pair<int, int>> cells;
-  for (LineIterator it(0, 0, 5, 2); it.valid(); it.advance()) cells.emplace_back(it.x(), it.y());
-  const std::vector<std::pair<int, int>> expected{{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 2}, {5, 2}};
-  EXPECT_EQ(cells, expected);
-  cells.clear();
-  for (LineIterator it(3, 3, 3, 3); it.valid(); it.advance()) cells.emplace_back(it.x(), it.y());
-  EXPECT_EQ(cells.size(), 1u);
-}
-
 // Robot at (1, 1) on a 40 x 40 map of 0.05 m cells: centre cell (20, 20), vertex 0 at x = 1.18,
 // in cell (23, 20).
 class DwaObstacleTest : public ::testing::Test {
  protected:
   TestMap map{40, 40, 0.05};
   plugin::CostmapView view{map.view()};
-  const std::vector<Point2> fp = circleFootprint(0.17, 0.01);
+  const std::vector<Point2> fp = plugin::paddedCircleFootprint<Point2>(0.17, 0.01);
 
   double cost(double x, double y, double scale = 1.0) {
     return footprintCost(view, {x, y, 0.0}, scale, fp);
@@ -121,7 +95,7 @@ TEST(DwaObstacleCrossCheck, ShortcutMatchesFullRasterisation) {
   for (int i = 0; i < 40; ++i) map.set(next() % 60, next() % 60, (next() % 3) ? 254 : 90);
   plugin::CostmapView view(map.view());
   ObstacleCritic critic;
-  const std::vector<Point2> fp = circleFootprint(0.17, 0.01);
+  const std::vector<Point2> fp = plugin::paddedCircleFootprint<Point2>(0.17, 0.01);
   critic.setFootprint(fp);
   critic.setCostmap(&view);
   critic.prepare();

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "mrpb/planner.h"
@@ -15,12 +14,6 @@ struct ObstacleRuleDef {
   int lethal_threshold = MRPB_COST_LETHAL;  // cells >= this (and != unknown) are obstacles
   bool unknown_is_obstacle = true;          // whether MRPB_COST_UNKNOWN cells are obstacles
 };
-
-// D(q) = min_p (q - p)^2 + f(p) for one line of samples, in cells^2. Entries of f at or above
-// kFarSquared are "no obstacle"; a line without any gives kFarSquared everywhere.
-void squaredDistance1d(std::span<const double> f, std::span<double> d);
-
-inline constexpr double kFarSquared = 1e20;
 
 class DistanceField {
  public:

@@ -1,5 +1,6 @@
-// The robot footprint as costmap_2d builds it, and its cost on a costmap as
-// base_local_planner's CostmapModel lays it down (polygon edges rasterised, interior unseen).
+// The robot footprint's cost on a costmap as base_local_planner's CostmapModel lays it down
+// (polygon edges rasterised, interior unseen); the footprint itself is costmap_2d's 16-gon
+// (mrpb/plugin/footprint.hpp).
 #pragma once
 
 #include <cmath>
@@ -7,16 +8,13 @@
 #include <vector>
 
 #include "mrpb/plugin/costmap_view.hpp"
+#include "mrpb/plugin/footprint.hpp"
 
 namespace mrpb::dwa {
 
 struct Point2 {
   double x, y;
 };
-
-// costmap_2d makeFootprintFromRadius (a 16-gon with a vertex at angle 0) followed by
-// padFootprint: each coordinate moves `padding` away from 0 by its sign.
-std::vector<Point2> circleFootprint(double radius, double padding);
 
 // Cell values as CostmapModel::pointCost: 255 -> -2, 254 -> -1, else the cost.
 double pointCost(const mrpb::plugin::CostmapView& map, int mx, int my);

@@ -1,9 +1,11 @@
-// Integer Bresenham walk between two cells, both ends included (costmap_2d LineIterator).
+// The integer Bresenham walk between two cells, both ends included, in costmap_2d's LineIterator
+// form: DWA's footprint cost and TEB's feasibility check rasterise the footprint's edges with it.
+// Header-only so that the per-cell work inlines into the loop.
 #pragma once
 
 #include <cstdlib>
 
-namespace mrpb::dwa {
+namespace mrpb::plugin {
 
 class LineIterator {
  public:
@@ -42,4 +44,4 @@ class LineIterator {
   int den_ = 0, num_ = 0, add_ = 0, pixels_ = 0, cur_ = 0;
 };
 
-}  // namespace mrpb::dwa
+}  // namespace mrpb::plugin
