@@ -2,7 +2,9 @@
 find_package(ompl REQUIRED)
 
 # The testable planner code; the MODULE, the unit tests and the benchmark link it.
-# Only ompl_runtime, geometric_solver and control_solver include OMPL headers.
+# Only ompl_runtime, geometric_solver and control_solver include OMPL headers. teb_ompl is TEB
+# whose band starts on an OMPL path, so this links the TEB band optimiser (plugins/teb) for the
+# band, its optimisation and the command, rather than keep a second copy of them.
 add_library(mrpb_ompl_local STATIC
   src/clearance_checker.cpp
   src/unicycle.cpp
@@ -17,7 +19,8 @@ add_library(mrpb_ompl_local STATIC
   src/teb_ompl_planner.cpp)
 target_include_directories(mrpb_ompl_local PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mrpb_ompl_local SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(mrpb_ompl_local PUBLIC mrpb::planner_api mrpb::teb_core mrpb::plugin_distance_field
+target_link_libraries(mrpb_ompl_local
+  PUBLIC mrpb::planner_api mrpb::teb_band_optimizer mrpb::plugin_distance_field
   PRIVATE ${OMPL_LIBRARIES})
 set_target_properties(mrpb_ompl_local PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

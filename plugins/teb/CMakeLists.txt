@@ -3,8 +3,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
 find_package(NLopt REQUIRED)
 
-# The formulation and both solvers; linked by the MODULE, the unit tests and the benchmark.
-add_library(mrpb_teb_core STATIC
+# The TEB band optimiser: the band, its formulation, both solvers, the feasibility check and the
+# command. Two planner modules are built on it: this folder's teb_ipopt / teb_nlopt and the ompl
+# plugin's teb_ompl (plugins/ompl), which seeds the same band on an OMPL path; the unit tests and
+# the benchmark link it too.
+add_library(mrpb_teb_band_optimizer STATIC
   src/auto_resize.cpp
   src/band.cpp
   src/command.cpp
@@ -21,24 +24,24 @@ add_library(mrpb_teb_core STATIC
   src/reference_solve.cpp
   src/teb_planner.cpp
   src/whitened_problem.cpp)
-add_library(mrpb::teb_core ALIAS mrpb_teb_core)
-target_include_directories(mrpb_teb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrpb_teb_core
+add_library(mrpb::teb_band_optimizer ALIAS mrpb_teb_band_optimizer)
+target_include_directories(mrpb_teb_band_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrpb_teb_band_optimizer
   PUBLIC mrpb::planner_api mrpb::plugin_common Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT NLopt::nlopt)
-set_target_properties(mrpb_teb_core PROPERTIES
+set_target_properties(mrpb_teb_band_optimizer PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # Nothing here reads errno: without it sqrt is one instruction, not a call guarded by a branch
 # in the obstacle loop (the values are the same).
-target_compile_options(mrpb_teb_core PRIVATE -fno-math-errno)
-mrpb_warnings(mrpb_teb_core)
+target_compile_options(mrpb_teb_band_optimizer PRIVATE -fno-math-errno)
+mrpb_warnings(mrpb_teb_band_optimizer)
 
-mrpb_add_planner_plugin(mrpb_teb SOURCES src/plugin.cpp LIBS mrpb_teb_core)
+mrpb_add_planner_plugin(mrpb_teb SOURCES src/plugin.cpp LIBS mrpb_teb_band_optimizer)
 
 # mrpb_bench is defined after the plugins; link it once the whole project is configured.
 function(mrpb_teb_link_bench)
   if(TARGET mrpb_bench)
-    target_link_libraries(mrpb_bench PRIVATE mrpb_teb_core mrpb_teb_testing)
+    target_link_libraries(mrpb_bench PRIVATE mrpb_teb_band_optimizer mrpb_teb_testing)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mrpb_teb_link_bench)

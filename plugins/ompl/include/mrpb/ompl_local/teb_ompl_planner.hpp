@@ -1,7 +1,7 @@
 // teb_ompl: TEB whose band is initialised on an OMPL path through the local window instead of on
 // the global plan, so that the band can start in another homotopy class than the plan (the
 // free side of an obstacle the plan runs into). The band optimisation, the feasibility check and
-// the command are TEB's (mrpb_teb_core), unchanged.
+// the command are TEB's (mrpb_teb_band_optimizer), unchanged.
 #pragma once
 
 #include <array>
