@@ -1,6 +1,6 @@
-// One closed-loop episode, as DESIGN.md "One episode, as data flows": the world steps at a fixed
-// rate, the laser feeds a rolling local costmap and the global costmap, the global planner
-// replans at a set rate, and the planner is called (and timed) once per control period.
+// One closed-loop episode (docs/architecture.md, "One episode, as data flows"): the world
+// steps at a fixed rate, the laser feeds a rolling local costmap and the global costmap, the global
+// planner replans at a set rate, and the planner is called (and timed) once per control period.
 // Simulated time never depends on wall-clock time: the same definition, seed and planner give
 // the same trajectory bit for bit (only the compute times c_i vary).
 #pragma once

@@ -8,10 +8,10 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
-// Transcribed from the paper's tables; scenario letters (a)-(h) named as in ../shared/mrpb's
-// README: (a) office02, (b) shopping_mall, (c) maze, (d) room02, (e) office01add,
-// (f) narrow_graph, (g) track; partially unknown and dynamic (a) and (b) are the office and mall
-// variants, (h) six_people.
+// Transcribed from the paper's tables; the paper's scenario letters (a)-(h) name these maps of
+// the MRPB data (docs/scenarios.md, "MRPB 1.0 import"): (a) office02, (b) shopping_mall, (c) maze,
+// (d) room02, (e) office01add, (f) narrow_graph, (g) track; partially unknown and dynamic (a) and
+// (b) are the office and mall variants, (h) six_people.
 // clang-format off
 constexpr PaperTest kTables[] = {
     {"static", "office02", 1, {0.2, 10.1, 38.5, 46.7, 0.05, 0.16, 18.65}, {0.29, 1.1, 35.0, 3.7, 0.02, 0.03, 18.84}},

@@ -1,4 +1,5 @@
-// The MRPB 1.0 repository layout -> scenario files (mapping: ../shared/mrpb/README.md).
+// The MRPB 1.0 data repository's layout -> scenario files (mapping: docs/scenarios.md,
+// "MRPB 1.0 import").
 #include <algorithm>
 #include <fstream>
 #include <map>

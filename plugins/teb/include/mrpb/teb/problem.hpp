@@ -1,5 +1,5 @@
 // One optimisation round of the band as an unconstrained (bound-constrained) least-squares
-// problem f(z) = sum over edges of sum_k w_k e_k(z)^2 (ALGORITHMS.md 5a).
+// problem f(z) = sum over edges of sum_k w_k e_k(z)^2 (docs/planners/teb.md, "Formulation").
 //
 // Variables: the interior poses and all intervals, interleaved as
 //   z = [dt_0, s_1, dt_1, s_2, ..., s_{n-2}, dt_{n-2}],  s_i = (x, y, theta),
