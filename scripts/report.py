@@ -20,14 +20,13 @@ its replay viewer (the pages `mrpb report --viewers` wrote into DIR/episodes, li
 viewers.json) or giving the `mrpb view` command that writes it.
 """
 import argparse
-import csv
 import json
 import os
 import re
 import shlex
-import sqlite3
 import sys
 
+from report_common import load, write_csv
 from report_tables import Code, Details, Link, Part, Table, bold, fmt, write_index, write_markdown, write_table_files
 
 PAPER_DIGITS = {"d_o": 3, "p_o": 2, "T": 2, "C": 2, "f_ps": 3, "f_vs": 3, "S": 2}  # as the paper prints them
@@ -38,25 +37,6 @@ PAPER_TABLES = {"static": "Table II", "partially_unknown": "Table III", "dynamic
 MAX_VALUE_COLUMNS = 8
 # Beyond this many pairs of labels, each pair's tables are folded under the overview.
 FOLD_PAIRS = 3
-
-
-def load(db):
-    """The database, its episodes (metrics_json parsed into "metrics") in report order, and its
-    metric_info rows in registry order."""
-    con = sqlite3.connect(db)
-    con.row_factory = sqlite3.Row
-    metrics = [dict(r) for r in con.execute('SELECT name, unit, metric_group AS "group", paper, better, description'
-                                            " FROM metric_info ORDER BY position")]
-    episodes = [dict(r) for r in con.execute("SELECT * FROM episodes")]
-    for e in episodes:
-        e["metrics"] = json.loads(e["metrics_json"])
-    episodes.sort(key=lambda e: (e["scenario"], natural_key(e["test"]), e["planner_id"], e["config_id"], e["seed"]))
-    return con, episodes, metrics
-
-
-def natural_key(text):
-    """test2 before test10."""
-    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", text)]
 
 
 def digits(m):
@@ -71,13 +51,6 @@ def legend(metrics):
     """One sentence per metric: unit, direction and the registry's description (which says which
     clearance a d_o is and where the BARN score clips)."""
     return [f'{heading(m)}, {m["better"]} is better: {m["description"]}.' for m in metrics]
-
-
-def write_csv(path, header, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
 
 
 def slug(text):
@@ -456,7 +429,7 @@ def main():
     if barn:
         parts.append(Part("BARN protocol", "Generated BARN worlds and pillar fields: outcomes, BARN score, and both "
                           "against the worlds' difficulty metrics (docs/barn.md).", barn))
-    import sweep_report  # imports this module's helpers, so not at the top
+    import sweep_report
     if sweep_report.sweep_planners(episodes) or a.bench_json:
         tables, sweep_figures = sweep_report.write(a.out, episodes, metrics, a.objectives.split(","), a.bench_json,
                                                    not a.no_plots)

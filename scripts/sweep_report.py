@@ -24,7 +24,7 @@ import os
 import re
 import sys
 
-from report import load, write_csv
+from report_common import load, write_csv
 from report_tables import Figure, Part, Table, fmt, markdown, safe_name, write_table_files
 
 DEFAULT_OBJECTIVES = ["success", "T", "p_o", "C"]

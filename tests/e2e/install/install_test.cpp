@@ -107,6 +107,7 @@ TEST_F(Installed, ThePrefixHoldsTheProgramHeadersPackageScenariosAndScripts) {
                             fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report_tables.py",
                             fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report_plots.py",
                             fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/compute_report.py",
+                            fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scripts/report_common.py",
                             fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/office.yaml",
                             fs::path(MRPB_INSTALL_DATADIR) / "mrpb/scenarios/maps/office.pgm"})
     EXPECT_TRUE(fs::exists(prefix() / f)) << f;
