@@ -2,7 +2,6 @@
 // (analysis.json) are computed here and the maps of the scenarios exported, so that
 // scripts/report.py only renders: tables, CSV, plots and index.html. The viewer pages of the
 // episodes it links to are written here, by `mrpb view`'s own code (docs/viewer.md).
-#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,29 +35,15 @@ namespace fs = std::filesystem;
 
 // The rows of a one-statement query of text columns (NULL as "").
 std::vector<std::vector<std::string>> queryText(const std::string& db_file, const char* sql) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(db_file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    sqlite3_close(db);
-    throw Error(db_file + ": cannot open results database");
-  }
-  std::vector<std::vector<std::string>> rows;
-  sqlite3_stmt* s = nullptr;
-  int rc = sqlite3_prepare_v2(db, sql, -1, &s, nullptr);
-  while (rc == SQLITE_OK && (rc = sqlite3_step(s)) == SQLITE_ROW) {
-    auto& row = rows.emplace_back();
-    for (int i = 0; i < sqlite3_column_count(s); ++i) {
-      const auto* text = sqlite3_column_text(s, i);
-      row.emplace_back(text == nullptr ? "" : reinterpret_cast<const char*>(text));
+  return readingResults(db_file, [sql](SqliteDb& db) {
+    std::vector<std::vector<std::string>> rows;
+    SqliteStatement s = db.prepare(sql);
+    while (s.step()) {
+      auto& row = rows.emplace_back();
+      for (int i = 0; i < s.columnCount(); ++i) row.push_back(s.text(i));
     }
-    rc = SQLITE_OK;
-  }
-  sqlite3_finalize(s);
-  if (rc == SQLITE_DONE) {
-    sqlite3_close(db);
     return rows;
-  }
-  std::unique_ptr<sqlite3, decltype(&sqlite3_close)> closer(db, &sqlite3_close);
-  throwReadError(db, db_file);
+  });
 }
 
 std::set<std::string> scenarioFiles(const std::string& db_file) {

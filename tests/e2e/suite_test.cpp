@@ -1,7 +1,6 @@
 // Suites: isolation of misbehaving plugins, resume after a kill, and shards that merge back.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,32 +19,20 @@ const std::filesystem::path kTestPlugins = MRPB_TEST_PLUGIN_DIR;
 
 std::map<std::string, std::string> outcomesByPlanner(const std::filesystem::path& db) {
   std::map<std::string, std::string> out;
-  sqlite3* h = nullptr;
-  sqlite3_open(db.c_str(), &h);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(h, "SELECT planner_id, outcome FROM episodes", -1, &s, nullptr);
-  while (sqlite3_step(s) == SQLITE_ROW)
-    out[reinterpret_cast<const char*>(sqlite3_column_text(s, 0))] =
-        reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
-  sqlite3_finalize(s);
-  sqlite3_close(h);
+  mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly);
+  mrpb::SqliteStatement s = h.prepare("SELECT planner_id, outcome FROM episodes");
+  while (s.step()) out[s.text(0)] = s.text(1);
   return out;
 }
 
 int count(const std::filesystem::path& db, const char* sql) {
-  sqlite3* h = nullptr;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    sqlite3_close(h);
+  try {  // 0 until the suite has created the file and its tables
+    mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly, 2000);
+    mrpb::SqliteStatement s = h.prepare(sql);
+    return s.step() ? s.integer(0) : 0;
+  } catch (const mrpb::SqliteError&) {
     return 0;
   }
-  sqlite3_busy_timeout(h, 2000);
-  sqlite3_stmt* s = nullptr;
-  int n = 0;
-  if (sqlite3_prepare_v2(h, sql, -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
-    n = sqlite3_column_int(s, 0);
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return n;
 }
 
 mrpb::SuiteDef corridorSuite(const std::filesystem::path& dir, int tests) {

@@ -19,8 +19,7 @@
 #include "mrpb/episode.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/planner.h"
-
-struct sqlite3;
+#include "mrpb/sqlite_db.hpp"
 
 namespace mrpb {
 
@@ -77,11 +76,23 @@ struct BenchRecord {
 // A stable id of a parameter set: FNV-1a over the sorted key=value pairs, 12 hex digits.
 std::string configId(const std::map<std::string, std::string>& params);
 
-// After an SQLite call on a results database failed: throws mrpb::Error saying "not an mrpb
-// results database" for a readable file without our tables, and "cannot read the results
-// database" for a file SQLite could not read (permissions; a WAL file whose folder is not
-// writable, as SQLite must create its -shm file there; a damaged page).
-[[noreturn]] void throwReadError(sqlite3* db, const std::filesystem::path& file);
+// After reading a results database failed: throws mrpb::Error saying "not an mrpb results
+// database" for a readable file without our tables, and "cannot read the results database" for
+// a file SQLite could not read (permissions; a WAL file whose folder is not writable, as SQLite
+// must create its -shm file there; a damaged page).
+[[noreturn]] void throwReadError(const SqliteError& error, const std::filesystem::path& file);
+
+// read(db) on the results database `file` opened read-only; an SQLite failure, opening it
+// included, becomes throwReadError's message.
+template <class Read>
+auto readingResults(const std::filesystem::path& file, Read read) {
+  try {
+    SqliteDb db(file, SqliteDb::Mode::kReadOnly);
+    return read(db);
+  } catch (const SqliteError& e) {
+    throwReadError(e, file);
+  }
+}
 
 class ResultsDb {
  public:
@@ -114,7 +125,7 @@ class ResultsDb {
                                       const std::string& planner_id, const std::string& config_id);
 
  private:
-  void exec(const char* sql);
+  void insertCalls(std::int64_t episode_id, const EpisodeResult& result);
   void insertFrames(std::int64_t episode_id, std::string_view frames);
   void checkSchemaVersion();
   void requireWritable();
@@ -122,8 +133,9 @@ class ResultsDb {
   void writeMetricInfo();
   // The test's difficulty row (generated worlds), inside insert()'s transaction.
   void insertDifficulty(const EpisodeKey& key, const Difficulty& d);
+  void copyNewEpisodes(const std::filesystem::path& other);
   std::vector<std::string> columnsOf(const char* table, const char* skip);
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<SqliteDb> db_;
   std::filesystem::path file_;
 };
 

@@ -1,70 +1,41 @@
 // Reads a results database for the analysis: metric_info and one row per episode.
-#include <sqlite3.h>
-
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 
 namespace mrpb {
 
 namespace {
 
-using Db = std::unique_ptr<sqlite3, decltype(&sqlite3_close)>;
-using Query = std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)>;
-
-Db openReadOnly(const std::filesystem::path& file) {
-  sqlite3* h = nullptr;
-  const int rc = sqlite3_open_v2(file.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
-  Db db(h, &sqlite3_close);
-  if (rc != SQLITE_OK) throw Error(file.string() + ": cannot open results database");
-  return db;
-}
-
-Query prepare(sqlite3* db, const std::string& sql, const std::filesystem::path& file) {
-  sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
-    sqlite3_finalize(s);
-    throwReadError(db, file);
-  }
-  return Query(s, &sqlite3_finalize);
-}
-
-std::string text(sqlite3_stmt* s, int column) {
-  const auto* t = sqlite3_column_text(s, column);
-  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
-}
-
-bool hasColumn(sqlite3* db, const char* table, const char* column,
-               const std::filesystem::path& file) {
-  Query q = prepare(db, std::string("SELECT name FROM pragma_table_info('") + table + "')", file);
-  while (sqlite3_step(q.get()) == SQLITE_ROW)
-    if (text(q.get(), 0) == column) return true;
+bool hasColumn(SqliteDb& db, const char* table, const char* column) {
+  SqliteStatement q = db.prepare("SELECT name FROM pragma_table_info(?)");
+  q.bind(1, table);
+  while (q.step())
+    if (q.text(0) == column) return true;
   return false;
 }
 
 // One `Row` per result row of `sql`, filled by fill(statement, row).
 template <class Row, class Fill>
-std::vector<Row> readRows(sqlite3* db, const std::string& sql, const std::filesystem::path& file,
-                          Fill fill) {
-  Query q = prepare(db, sql, file);
+std::vector<Row> readRows(SqliteDb& db, const std::string& sql, Fill fill) {
+  SqliteStatement q = db.prepare(sql);
   std::vector<Row> out;
-  int rc = 0;
-  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) fill(q.get(), out.emplace_back());
-  if (rc != SQLITE_DONE) throwReadError(db, file);
+  while (q.step()) fill(q, out.emplace_back());
   return out;
 }
 
-std::vector<MetricSpec> readMetricInfo(sqlite3* db, const std::filesystem::path& file) {
+std::vector<MetricSpec> readMetricInfo(SqliteDb& db) {
   const char* sql =
       "SELECT name, unit, metric_group, description, paper, better FROM metric_info"
       " ORDER BY position";
-  return readRows<MetricSpec>(db, sql, file, [](sqlite3_stmt* s, MetricSpec& m) {
-    m.name = text(s, 0), m.unit = text(s, 1), m.group = text(s, 2), m.description = text(s, 3);
-    m.paper = sqlite3_column_int(s, 4) != 0;
-    m.better = text(s, 5) == "higher" ? Better::kHigher : Better::kLower;
+  return readRows<MetricSpec>(db, sql, [](const SqliteStatement& s, MetricSpec& m) {
+    m.name = s.text(0), m.unit = s.text(1), m.group = s.text(2), m.description = s.text(3);
+    m.paper = s.integer(4) != 0;
+    m.better = s.text(5) == "higher" ? Better::kHigher : Better::kLower;
   });
 }
 
@@ -83,22 +54,22 @@ std::map<std::string, double> parseMetrics(const std::string& json,
 }
 
 // A column, or '' where a database from before it lacks it.
-std::string columnOrEmpty(sqlite3* db, const char* column, const std::filesystem::path& file) {
-  return hasColumn(db, "episodes", column, file) ? column : "''";
+std::string columnOrEmpty(SqliteDb& db, const char* column) {
+  return hasColumn(db, "episodes", column) ? column : "''";
 }
 
-std::vector<EpisodeRow> readEpisodes(sqlite3* db, const std::filesystem::path& file) {
-  const std::string sql = "SELECT id, planner_id, config_id, " + columnOrEmpty(db, "preset", file) +
-                          ", " + columnOrEmpty(db, "setup_id", file) +
+std::vector<EpisodeRow> readEpisodes(SqliteDb& db) {
+  const std::string sql = "SELECT id, planner_id, config_id, " + columnOrEmpty(db, "preset") +
+                          ", " + columnOrEmpty(db, "setup_id") +
                           ", scenario, test, family, outcome, seed, metrics_json FROM episodes"
                           " ORDER BY id";
-  return readRows<EpisodeRow>(db, sql, file, [&file](sqlite3_stmt* s, EpisodeRow& e) {
-    e.id = sqlite3_column_int64(s, 0);
+  return readRows<EpisodeRow>(db, sql, [&db](const SqliteStatement& s, EpisodeRow& e) {
+    e.id = s.int64(0);
     std::string* texts[] = {&e.planner_id, &e.config_id, &e.preset, &e.setup_id,
                             &e.scenario,   &e.test,      &e.family, &e.outcome};
-    for (int i = 0; i < 8; ++i) *texts[i] = text(s, i + 1);
-    e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s, 9));
-    e.metrics = parseMetrics(text(s, 10), file, e.id);
+    for (int i = 0; i < 8; ++i) *texts[i] = s.text(i + 1);
+    e.seed = static_cast<std::uint64_t>(s.int64(9));
+    e.metrics = parseMetrics(s.text(10), db.file(), e.id);
   });
 }
 
@@ -119,8 +90,9 @@ double EpisodeRow::metric(const std::string& name) const {
 
 Results readResults(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such results database");
-  Db db = openReadOnly(file);
-  Results r{readMetricInfo(db.get(), file), readEpisodes(db.get(), file)};
+  Results r = readingResults(file, [](SqliteDb& db) {
+    return Results{readMetricInfo(db), readEpisodes(db)};
+  });
   assignLabels(r.episodes);
   return r;
 }
@@ -141,37 +113,33 @@ std::map<std::string, std::string> parseParams(const std::string& json,
 
 StoredEpisode readStoredEpisode(const std::filesystem::path& file, const std::string& key) {
   if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such results database");
-  Db db = openReadOnly(file);
-  const std::string sql =
-      "SELECT key, planner_id, config_id, setup_id, preset, setup_json, scenario_file, test, seed,"
-      " params_json, id FROM episodes WHERE key = ?";
-  Query q = prepare(db.get(), sql, file);
-  sqlite3_bind_text(q.get(), 1, key.c_str(), -1, SQLITE_TRANSIENT);
-  const int rc = sqlite3_step(q.get());
-  if (rc == SQLITE_DONE) throw Error(file.string() + ": no episode with key '" + key + "'");
-  if (rc != SQLITE_ROW) throwReadError(db.get(), file);
-  StoredEpisode e;
-  std::string* texts[] = {&e.key,    &e.planner_id, &e.config_id,     &e.setup_id,
-                          &e.preset, &e.setup_json, &e.scenario_file, &e.test};
-  for (int i = 0; i < 8; ++i) *texts[i] = text(q.get(), i);
-  e.seed = static_cast<std::uint64_t>(sqlite3_column_int64(q.get(), 8));
-  e.params = parseParams(text(q.get(), 9), file);
-  const std::string id = std::to_string(sqlite3_column_int64(q.get(), 10));
-  const std::string calls = "SELECT x, y FROM calls WHERE episode_id = " + id + " ORDER BY i";
-  using Position = std::pair<double, double>;
-  e.positions = readRows<Position>(db.get(), calls, file, [](sqlite3_stmt* s, Position& p) {
-    p = {sqlite3_column_double(s, 0), sqlite3_column_double(s, 1)};
+  return readingResults(file, [&key](SqliteDb& db) {
+    SqliteStatement q = db.prepare(
+        "SELECT key, planner_id, config_id, setup_id, preset, setup_json, scenario_file, test,"
+        " seed, params_json, id FROM episodes WHERE key = ?");
+    q.bind(1, key);
+    if (!q.step()) throw Error(db.file().string() + ": no episode with key '" + key + "'");
+    StoredEpisode e;
+    std::string* texts[] = {&e.key,    &e.planner_id, &e.config_id,     &e.setup_id,
+                            &e.preset, &e.setup_json, &e.scenario_file, &e.test};
+    for (int i = 0; i < 8; ++i) *texts[i] = q.text(i);
+    e.seed = static_cast<std::uint64_t>(q.int64(8));
+    e.params = parseParams(q.text(9), db.file());
+    const std::string id = std::to_string(q.int64(10));
+    using Position = std::pair<double, double>;
+    e.positions =
+        readRows<Position>(db, "SELECT x, y FROM calls WHERE episode_id = " + id + " ORDER BY i",
+                           [](const SqliteStatement& s, Position& p) {
+                             p = {s.real(0), s.real(1)};
+                           });
+    if (hasColumn(db, "frames", "bytes")) {  // a database from before frames has none
+      const auto blobs =
+          readRows<std::string>(db, "SELECT bytes FROM frames WHERE episode_id = " + id,
+                                [](const SqliteStatement& s, std::string& b) { b = s.blob(0); });
+      if (!blobs.empty()) e.frames = blobs.front();
+    }
+    return e;
   });
-  if (hasColumn(db.get(), "frames", "bytes", file)) {  // a database from before frames has none
-    const auto blobs =
-        readRows<std::string>(db.get(), "SELECT bytes FROM frames WHERE episode_id = " + id, file,
-                              [](sqlite3_stmt* s, std::string& b) {
-                                b.assign(static_cast<const char*>(sqlite3_column_blob(s, 0)),
-                                         static_cast<std::size_t>(sqlite3_column_bytes(s, 0)));
-                              });
-    if (!blobs.empty()) e.frames = blobs.front();
-  }
-  return e;
 }
 
 }  // namespace mrpb

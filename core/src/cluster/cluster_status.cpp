@@ -1,12 +1,12 @@
 // The progress of each shard of a cluster run, as `mrpb slurm status` prints it.
 #include <fcntl.h>
-#include <sqlite3.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdio>
 
 #include "mrpb/cluster_run.hpp"
+#include "mrpb/sqlite_db.hpp"
 
 namespace mrpb {
 
@@ -18,20 +18,13 @@ namespace {
 // writes. The count may lag while the task runs; it is whole once the task closed its database.
 int storedEpisodes(const std::filesystem::path& db) {
   if (!std::filesystem::exists(db)) return 0;
-  const std::string uri = "file:" + db.string() + "?immutable=1";
-  sqlite3* h = nullptr;
-  int n = 0;
-  if (sqlite3_open_v2(uri.c_str(), &h, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr) ==
-      SQLITE_OK) {
-    sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(h, "SELECT COUNT(DISTINCT key) FROM episodes", -1, &s, nullptr) ==
-            SQLITE_OK &&
-        sqlite3_step(s) == SQLITE_ROW)
-      n = sqlite3_column_int(s, 0);
-    sqlite3_finalize(s);
+  try {
+    SqliteDb shard(db, SqliteDb::Mode::kImmutable);
+    SqliteStatement s = shard.prepare("SELECT COUNT(DISTINCT key) FROM episodes");
+    return s.step() ? s.integer(0) : 0;
+  } catch (const SqliteError&) {
+    return 0;  // not yet a database with episodes: a task that has just created its file
   }
-  sqlite3_close(h);
-  return n;
 }
 
 // Whether a task holds the shard's lock (the kernel, or the NFS lock manager, drops it when

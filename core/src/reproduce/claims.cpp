@@ -1,7 +1,5 @@
 #include "mrpb/claims.hpp"
 
-#include <sqlite3.h>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,6 +7,7 @@
 
 #include "mrpb/error.hpp"
 #include "mrpb/paper_tables.hpp"
+#include "mrpb/sqlite_db.hpp"
 
 namespace mrpb {
 
@@ -134,15 +133,6 @@ std::string interval(const Interval& ci) {
   return "[" + number(ci.lo) + ", " + number(ci.hi) + "]";
 }
 
-void exec(sqlite3* db, const std::filesystem::path& file, const char* sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string why = err != nullptr ? err : "unknown error";
-    sqlite3_free(err);
-    throw Error(file.string() + ": " + why);
-  }
-}
-
 }  // namespace
 
 const char* verdictText(ClaimResult::Verdict v) {
@@ -167,46 +157,29 @@ std::vector<ClaimResult> paperClaims(const Results& results, const std::string& 
 
 void writeClaims(const std::filesystem::path& file, const std::vector<ClaimResult>& claims,
                  const std::string& setup_id) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-    sqlite3_close(db);
-    throw Error(file.string() + ": cannot open results database");
+  SqliteDb db(file, SqliteDb::Mode::kReadWrite);
+  SqliteTransaction t(db);
+  db.exec(
+      "DROP TABLE IF EXISTS claims; CREATE TABLE claims ("
+      "position INTEGER PRIMARY KEY, setup TEXT, solver TEXT, claim TEXT, metric TEXT,"
+      " paper TEXT, ours TEXT, \"median TEB - DWA\" TEXT, \"95 % CI\" TEXT, verdict TEXT)");
+  SqliteStatement s = db.prepare("INSERT INTO claims VALUES (?,?,?,?,?,?,?,?,?,?)");
+  int position = 0;
+  for (const ClaimResult& c : claims) {
+    const std::string texts[] = {setup_id,
+                                 c.solver,
+                                 c.statement,
+                                 c.metric,
+                                 share(c.paper_holds, c.paper_tests),
+                                 share(c.ours_holds, c.ours_tests),
+                                 number(c.median),
+                                 interval(c.ci),
+                                 verdictText(c.verdict)};
+    s.bind(1, position++);
+    for (int k = 0; k < 9; ++k) s.bind(k + 2, texts[k]);
+    s.run();
   }
-  try {
-    exec(db, file,
-         "BEGIN IMMEDIATE; DROP TABLE IF EXISTS claims; CREATE TABLE claims ("
-         "position INTEGER PRIMARY KEY, setup TEXT, solver TEXT, claim TEXT, metric TEXT,"
-         " paper TEXT, ours TEXT, \"median TEB - DWA\" TEXT, \"95 % CI\" TEXT, verdict TEXT)");
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO claims VALUES (?,?,?,?,?,?,?,?,?,?)", -1, &s, nullptr);
-    int position = 0;
-    for (const ClaimResult& c : claims) {
-      const std::string texts[] = {setup_id,
-                                   c.solver,
-                                   c.statement,
-                                   c.metric,
-                                   share(c.paper_holds, c.paper_tests),
-                                   share(c.ours_holds, c.ours_tests),
-                                   number(c.median),
-                                   interval(c.ci),
-                                   verdictText(c.verdict)};
-      sqlite3_bind_int(s, 1, position++);
-      for (int k = 0; k < 9; ++k)
-        sqlite3_bind_text(s, k + 2, texts[k].c_str(), -1, SQLITE_TRANSIENT);
-      if (sqlite3_step(s) != SQLITE_DONE) {
-        sqlite3_finalize(s);
-        throw Error(file.string() + ": " + sqlite3_errmsg(db));
-      }
-      sqlite3_reset(s);
-    }
-    sqlite3_finalize(s);
-    exec(db, file, "COMMIT");
-  } catch (...) {
-    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
-    sqlite3_close(db);
-    throw;
-  }
-  sqlite3_close(db);
+  t.commit();
 }
 
 std::string claimsMarkdown(const std::vector<ClaimResult>& claims) {

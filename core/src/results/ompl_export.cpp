@@ -1,7 +1,5 @@
 #include "mrpb/ompl_export.hpp"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -26,75 +24,21 @@ namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kOutcomeCount = static_cast<int>(Outcome::kHang) + 1;
 
-// A read-only query on the results database; NULL reals read as NaN.
-class Query {
- public:
-  Query(sqlite3* db, const char* sql, const fs::path& file) : file_(file) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) == SQLITE_OK) return;
-    sqlite3_finalize(stmt_);
-    throwReadError(db, file);
-  }
-  ~Query() { sqlite3_finalize(stmt_); }
-  Query(const Query&) = delete;
-  Query& operator=(const Query&) = delete;
-
-  void bind(int i, const std::string& v) {
-    sqlite3_bind_text(stmt_, i, v.c_str(), -1, SQLITE_TRANSIENT);
-  }
-  void bind(int i, sqlite3_int64 v) { sqlite3_bind_int64(stmt_, i, v); }
-  bool next() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-      throw Error(file_.string() + ": " + sqlite3_errstr(rc));
-    return rc == SQLITE_ROW;
-  }
-  void rewind() {
-    sqlite3_reset(stmt_);
-    sqlite3_clear_bindings(stmt_);
-  }
-  std::string text(int i) const {
-    const auto* p = sqlite3_column_text(stmt_, i);
-    return p != nullptr ? reinterpret_cast<const char*>(p) : "";
-  }
-  double real(int i) const {
-    return sqlite3_column_type(stmt_, i) == SQLITE_NULL ? kNaN : sqlite3_column_double(stmt_, i);
-  }
-  sqlite3_int64 integer(int i) const { return sqlite3_column_int64(stmt_, i); }
-
- private:
-  sqlite3_stmt* stmt_ = nullptr;
-  fs::path file_;
-};
-
-class ReadOnlyDb {
- public:
-  explicit ReadOnlyDb(const fs::path& file) {
-    if (!fs::is_regular_file(file)) throw Error(file.string() + ": no such results database");
-    if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-      sqlite3_close(db_);
-      throw Error(file.string() + ": cannot open results database");
-    }
-    sqlite3_busy_timeout(db_, 10000);
-  }
-  ~ReadOnlyDb() { sqlite3_close(db_); }
-  ReadOnlyDb(const ReadOnlyDb&) = delete;
-  ReadOnlyDb& operator=(const ReadOnlyDb&) = delete;
-  sqlite3* get() const { return db_; }
-
- private:
-  sqlite3* db_ = nullptr;
-};
+// NULL reals (non-finite values) read as NaN.
+double realOrNaN(const SqliteStatement& s, int column) {
+  return s.isNull(column) ? kNaN : s.real(column);
+}
 
 struct Episode {
-  sqlite3_int64 id = 0;
+  std::int64_t id = 0;
   std::string suite, planner_id, planner_version, config_id, params_json;
   std::string scenario, scenario_file, family, test;
-  sqlite3_int64 seed = 0;
+  std::int64_t seed = 0;
   int status = 0;        // index of the outcome in the status enum
   double paper[7] = {};  // d_o, p_o, T, C (s), f_ps, f_vs, S; NaN where NULL
   double time_limit = kNaN, wall_time = kNaN;
   std::string started, mrpb_version, git_revision, hostname, cpu_model;
-  sqlite3_int64 cores = 0;
+  std::int64_t cores = 0;
 };
 
 int outcomeIndex(const std::string& name, const fs::path& file, const std::string& key) {
@@ -105,30 +49,30 @@ int outcomeIndex(const std::string& name, const fs::path& file, const std::strin
   }
 }
 
-std::vector<Episode> readEpisodes(sqlite3* db, const fs::path& file, const std::string& suite) {
-  Query q(db,
-          "SELECT id, key, suite, planner_id, planner_version, config_id, params_json, scenario,"
-          " scenario_file, family, test, seed, outcome, d_o, p_o, T, C, f_ps, f_vs, S, time_limit,"
-          " wall_time, started, mrpb_version, git_revision, hostname, cpu_model, cores"
-          " FROM episodes WHERE ?1 = '' OR suite = ?1",
-          file);
+std::vector<Episode> readEpisodes(SqliteDb& db, const std::string& suite) {
+  const fs::path& file = db.file();
+  SqliteStatement q = db.prepare(
+      "SELECT id, key, suite, planner_id, planner_version, config_id, params_json, scenario,"
+      " scenario_file, family, test, seed, outcome, d_o, p_o, T, C, f_ps, f_vs, S, time_limit,"
+      " wall_time, started, mrpb_version, git_revision, hostname, cpu_model, cores"
+      " FROM episodes WHERE ?1 = '' OR suite = ?1");
   q.bind(1, suite);
   std::vector<Episode> out;
-  while (q.next()) {
+  while (q.step()) {
     Episode e;
-    e.id = q.integer(0);
+    e.id = q.int64(0);
     std::string* texts[] = {&e.suite,         &e.planner_id,  &e.planner_version,
                             &e.config_id,     &e.params_json, &e.scenario,
                             &e.scenario_file, &e.family,      &e.test};
     for (int i = 0; i < 9; ++i) *texts[i] = q.text(2 + i);
-    e.seed = q.integer(11);
+    e.seed = q.int64(11);
     e.status = outcomeIndex(q.text(12), file, q.text(1));
-    for (int i = 0; i < 7; ++i) e.paper[i] = q.real(13 + i);
-    e.time_limit = q.real(20);
-    e.wall_time = q.real(21);
+    for (int i = 0; i < 7; ++i) e.paper[i] = realOrNaN(q, 13 + i);
+    e.time_limit = realOrNaN(q, 20);
+    e.wall_time = realOrNaN(q, 21);
     std::string* meta[] = {&e.started, &e.mrpb_version, &e.git_revision, &e.hostname, &e.cpu_model};
     for (int i = 0; i < 5; ++i) *meta[i] = q.text(22 + i);
-    e.cores = q.integer(27);
+    e.cores = q.int64(27);
     out.push_back(std::move(e));
   }
   return out;
@@ -283,7 +227,7 @@ void writeHeader(std::ostream& out, const Experiment& x) {
 void writeLimits(std::ostream& out, const Experiment& x) {
   double limit = 0.0, total = 0.0;
   std::set<std::size_t> run_counts;
-  std::set<sqlite3_int64> seeds;
+  std::set<std::int64_t> seeds;
   for (const auto& [label, runs] : x.planners) {
     run_counts.insert(runs.size());
     for (const Episode* e : runs) {
@@ -332,18 +276,18 @@ void writeRun(std::ostream& out, const Experiment& x, const Episode& e) {
   out << "\n";
 }
 
-void writeProgress(std::ostream& out, Query& calls, const Episode& e) {
-  calls.rewind();
+void writeProgress(std::ostream& out, SqliteStatement& calls, const Episode& e) {
+  calls.reset();
   calls.bind(1, e.id);
-  while (calls.next()) {
-    for (int i = 0; i < 4; ++i) out << num(calls.real(i)) << ",";
+  while (calls.step()) {
+    for (int i = 0; i < 4; ++i) out << num(realOrNaN(calls, i)) << ",";
     out << ";";
   }
   out << "\n";
 }
 
 void writePlanner(std::ostream& out, const Experiment& x, const std::string& label,
-                  const std::vector<const Episode*>& runs, Query& calls) {
+                  const std::vector<const Episode*>& runs, SqliteStatement& calls) {
   out << label << "\n";
   writeCommon(out, *runs.front());
   out << std::size(kRunProperties) << " properties for each run\n";
@@ -356,7 +300,7 @@ void writePlanner(std::ostream& out, const Experiment& x, const std::string& lab
   out << ".\n";
 }
 
-void writeExperiment(std::ostream& out, const Experiment& x, Query& calls) {
+void writeExperiment(std::ostream& out, const Experiment& x, SqliteStatement& calls) {
   writeHeader(out, x);
   writeLimits(out, x);
   out << x.planners.size() << " planners\n";
@@ -367,24 +311,27 @@ void writeExperiment(std::ostream& out, const Experiment& x, Query& calls) {
 
 std::vector<fs::path> exportOmpl(const fs::path& db_file, const fs::path& out_dir,
                                  const OmplExportDef& def) {
-  ReadOnlyDb db(db_file);
-  const std::vector<Episode> episodes = readEpisodes(db.get(), db_file, def.suite);
-  if (episodes.empty())
-    throw Error(db_file.string() + ": no episodes" +
-                (def.suite.empty() ? "" : " of suite '" + def.suite + "'"));
-  Query calls(db.get(), "SELECT t, d, c, v FROM calls WHERE episode_id = ? ORDER BY i", db_file);
-  fs::create_directories(out_dir);
-  std::vector<fs::path> files;
-  for (const Experiment& x : experiments(episodes)) {
-    const fs::path file = out_dir / (token(x.name) + ".log");
-    if (std::find(files.begin(), files.end(), file) != files.end())
-      throw Error(db_file.string() + ": two scenarios would both be written to " + file.string());
-    files.push_back(file);
-    std::ofstream out(files.back(), std::ios::binary);
-    writeExperiment(out, x, calls);
-    if (!out.flush()) throw Error(files.back().string() + ": cannot write");
-  }
-  return files;
+  if (!fs::is_regular_file(db_file)) throw Error(db_file.string() + ": no such results database");
+  return readingResults(db_file, [&](SqliteDb& db) {
+    const std::vector<Episode> episodes = readEpisodes(db, def.suite);
+    if (episodes.empty())
+      throw Error(db_file.string() + ": no episodes" +
+                  (def.suite.empty() ? "" : " of suite '" + def.suite + "'"));
+    SqliteStatement calls =
+        db.prepare("SELECT t, d, c, v FROM calls WHERE episode_id = ? ORDER BY i");
+    fs::create_directories(out_dir);
+    std::vector<fs::path> files;
+    for (const Experiment& x : experiments(episodes)) {
+      const fs::path file = out_dir / (token(x.name) + ".log");
+      if (std::find(files.begin(), files.end(), file) != files.end())
+        throw Error(db_file.string() + ": two scenarios would both be written to " + file.string());
+      files.push_back(file);
+      std::ofstream out(files.back(), std::ios::binary);
+      writeExperiment(out, x, calls);
+      if (!out.flush()) throw Error(files.back().string() + ": cannot write");
+    }
+    return files;
+  });
 }
 
 }  // namespace mrpb

@@ -4,11 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sqlite3.h>
-
 #include <nlohmann/json.hpp>
 
 #include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "process.hpp"
 #include "test_scenes.hpp"
 
@@ -96,20 +95,14 @@ TEST_F(BenchCommand, AScaledLatencyIsKTimesTheStoredMedianAndNeedsABenchmark) {
   EXPECT_THAT(ran.out, HasSubstr("latency none: "));
   EXPECT_THAT(ran.out, HasSubstr("latency scaled=1000: "));
 
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
-  sqlite3_stmt* st = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(h,
-                               "SELECT json_extract(setup_json, '$.latency.seconds'),"
-                               " (SELECT median_ms FROM bench_runs) FROM episodes"
-                               " WHERE json_extract(setup_json, '$.latency.kind') = 'scaled'",
-                               -1, &st, nullptr),
-            SQLITE_OK);
-  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
-  EXPECT_DOUBLE_EQ(sqlite3_column_double(st, 0), 1000 * sqlite3_column_double(st, 1) / 1e3);
-  EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);  // one test, one scaled episode
-  sqlite3_finalize(st);
-  sqlite3_close(h);
+  mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly);
+  mrpb::SqliteStatement st = h.prepare(
+      "SELECT json_extract(setup_json, '$.latency.seconds'),"
+      " (SELECT median_ms FROM bench_runs) FROM episodes"
+      " WHERE json_extract(setup_json, '$.latency.kind') = 'scaled'");
+  ASSERT_TRUE(st.step());
+  EXPECT_DOUBLE_EQ(st.real(0), 1000 * st.real(1) / 1e3);
+  EXPECT_FALSE(st.step());  // one test, one scaled episode
 }
 
 }  // namespace

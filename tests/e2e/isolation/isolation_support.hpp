@@ -4,7 +4,6 @@
 
 #include <dirent.h>
 #include <signal.h>
-#include <sqlite3.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "mrpb/sqlite_db.hpp"
 #include "mrpb/suite.hpp"
 #include "test_scenes.hpp"
 
@@ -44,37 +44,25 @@ struct EpisodeRow {
   int stat_count = 0;
 };
 
-inline std::string column(sqlite3_stmt* s, int i) {
-  const unsigned char* t = sqlite3_column_text(s, i);
-  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
-}
-
 inline std::map<std::string, EpisodeRow> episodeRows(const std::filesystem::path& db) {
   std::map<std::string, EpisodeRow> out;
-  sqlite3* h = nullptr;
-  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(h, "SELECT planner_id, outcome, detail, log, stat_names_json FROM episodes",
-                     -1, &s, nullptr);
-  while (sqlite3_step(s) == SQLITE_ROW)
-    out[column(s, 0)] = {column(s, 1), column(s, 2), column(s, 3),
-                         static_cast<int>(nlohmann::json::parse(column(s, 4)).size())};
-  sqlite3_finalize(s);
-  sqlite3_close(h);
+  SqliteDb h(db, SqliteDb::Mode::kReadOnly);
+  SqliteStatement s =
+      h.prepare("SELECT planner_id, outcome, detail, log, stat_names_json FROM episodes");
+  while (s.step())
+    out[s.text(0)] = {s.text(1), s.text(2), s.text(3),
+                      static_cast<int>(nlohmann::json::parse(s.text(4)).size())};
   return out;
 }
 
 inline std::string integrityCheck(const std::filesystem::path& db) {
-  sqlite3* h = nullptr;
-  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* s = nullptr;
-  std::string result = "cannot read";
-  if (sqlite3_prepare_v2(h, "PRAGMA integrity_check", -1, &s, nullptr) == SQLITE_OK &&
-      sqlite3_step(s) == SQLITE_ROW)
-    result = column(s, 0);
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return result;
+  try {
+    SqliteDb h(db, SqliteDb::Mode::kReadOnly);
+    SqliteStatement s = h.prepare("PRAGMA integrity_check");
+    return s.step() ? s.text(0) : "cannot read";
+  } catch (const SqliteError&) {
+    return "cannot read";
+  }
 }
 
 // Processes whose parent is `parent` (zombies included).

@@ -1,8 +1,6 @@
 #include "report_check.hpp"
 
 #include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include <tuple>
 
 #include "mrpb/analysis.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "report_check_internal.hpp"
 
 namespace mrpb::testing {
@@ -30,36 +29,28 @@ const std::map<std::string, int> kPaperDigits = {{"d_o", 3},  {"p_o", 2},  {"T",
                                                  {"f_ps", 3}, {"f_vs", 3}, {"S", 2}};
 constexpr std::size_t kMaxValueColumns = 8;
 
-std::string column(sqlite3_stmt* s, int i) {
-  const auto* t = sqlite3_column_text(s, i);
-  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
-}
-
 // Runs `sql` and calls `row` for each result row.
 template <class Row>
-void query(sqlite3* h, const std::string& sql, Row row) {
-  sqlite3_stmt* s = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
-  while (sqlite3_step(s) == SQLITE_ROW) row(s);
-  sqlite3_finalize(s);
+void query(SqliteDb& h, const std::string& sql, Row row) {
+  SqliteStatement s = h.prepare(sql);
+  while (s.step()) row(s);
 }
 
-std::vector<MetricRow> readMetricInfo(sqlite3* h) {
+std::vector<MetricRow> readMetricInfo(SqliteDb& h) {
   std::vector<MetricRow> out;
   query(h, "SELECT name, unit, metric_group, paper, better FROM metric_info ORDER BY position",
-        [&](sqlite3_stmt* s) {
-          MetricRow m{column(s, 0), column(s, 1), column(s, 2), sqlite3_column_int(s, 3) != 0,
-                      column(s, 4) == "higher"};
+        [&](const SqliteStatement& s) {
+          MetricRow m{s.text(0), s.text(1), s.text(2), s.integer(3) != 0, s.text(4) == "higher"};
           if (m.paper) m.digits = kPaperDigits.at(m.name);
           out.push_back(m);
         });
   return out;
 }
 
-std::vector<Episode> readEpisodes(sqlite3* h) {
+std::vector<Episode> readEpisodes(SqliteDb& h) {
   std::set<std::string> columns;  // preset and setup_id came with presets
   query(h, "SELECT name FROM pragma_table_info('episodes')",
-        [&](sqlite3_stmt* s) { columns.insert(column(s, 0)); });
+        [&](const SqliteStatement& s) { columns.insert(s.text(0)); });
   auto orEmpty = [&](const char* c) { return columns.count(c) ? std::string(c) : "''"; };
   std::vector<Episode> out;
   query(h,
@@ -67,18 +58,18 @@ std::vector<Episode> readEpisodes(sqlite3* h) {
             orEmpty("setup_id") +
             ", scenario, test, family, outcome, metrics_json, reference_json,"
             " (SELECT COUNT(*) FROM calls WHERE episode_id = episodes.id) FROM episodes",
-        [&](sqlite3_stmt* s) {
+        [&](const SqliteStatement& s) {
           Episode e;
-          e.id = sqlite3_column_int64(s, 0);
-          e.seed = sqlite3_column_int64(s, 1);
+          e.id = s.int64(0);
+          e.seed = s.int64(1);
           std::string* texts[] = {&e.key,      &e.planner_id, &e.config_id, &e.preset, &e.setup_id,
                                   &e.scenario, &e.test,       &e.family,    &e.outcome};
-          for (int i = 0; i < 9; ++i) *texts[i] = column(s, i + 2);
-          const auto metrics = nlohmann::json::parse(column(s, 11));
+          for (int i = 0; i < 9; ++i) *texts[i] = s.text(i + 2);
+          const auto metrics = nlohmann::json::parse(s.text(11));
           for (const auto& [k, v] : metrics.items())
             e.metrics[k] = v.is_number() ? v.get<double>() : NAN;
-          e.reference = column(s, 12);
-          e.calls = sqlite3_column_int(s, 13);
+          e.reference = s.text(12);
+          e.calls = s.integer(13);
           out.push_back(e);
         });
   return out;
@@ -292,11 +283,9 @@ void expectEpisodesTable(const fs::path& report, const Db& db) {
 
 Db readDb(const fs::path& file) {
   Db db;
-  sqlite3* h = nullptr;
-  EXPECT_EQ(sqlite3_open_v2(file.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << file;
+  SqliteDb h(file, SqliteDb::Mode::kReadOnly);
   db.metrics = readMetricInfo(h);
   db.episodes = readEpisodes(h);
-  sqlite3_close(h);
   label(db.episodes);
   std::sort(db.episodes.begin(), db.episodes.end(), [](const Episode& a, const Episode& b) {
     if (a.scenario != b.scenario) return a.scenario < b.scenario;

@@ -116,11 +116,7 @@ TEST_F(CorridorReport, AClaimsTableIsShownAsStoredInTheHeadline) {
       "CREATE TABLE claims (claim TEXT, metric TEXT, share REAL, tests INTEGER, note TEXT);"
       "INSERT INTO claims VALUES ('TEB is safer than DWA', 'd_o', 0.875, 8, NULL),"
       " ('TEB is faster', 'T', 0.25, 8, 'not reproduced');";
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(with_claims.c_str(), &h), SQLITE_OK);
-  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
-      << sqlite3_errmsg(h);
-  sqlite3_close(h);
+  mrpb::SqliteDb(with_claims, mrpb::SqliteDb::Mode::kReadWrite).exec(sql);
   const fs::path out = *dir_ / "report-claims";
   ASSERT_EQ(
       runCli("report " + with_claims.string() + " --out " + out.string(), *dir_ / "claims.txt"), 0);

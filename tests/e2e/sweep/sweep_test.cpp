@@ -3,7 +3,6 @@
 // plots; the best configuration's exported parameter file reruns to the same metrics.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mrpb/sqlite_db.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -23,31 +23,25 @@ const char* const kGrid[] = {"--grid", "max_vel_x=0.3,0.5", "--grid", "sim_time=
 // The first column of the first row of a query, read by `read` (`fallback` when there is none).
 template <class T, class Read>
 T query(const std::filesystem::path& db, const std::string& sql, T fallback, Read read) {
-  sqlite3* h = nullptr;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-    sqlite3_busy_timeout(h, 2000);
-    sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr) == SQLITE_OK &&
-        sqlite3_step(s) == SQLITE_ROW && sqlite3_column_type(s, 0) != SQLITE_NULL)
-      fallback = read(s);
-    sqlite3_finalize(s);
+  try {  // the fallback until the sweep has created the file and its tables
+    mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly, 2000);
+    mrpb::SqliteStatement s = h.prepare(sql);
+    if (s.step() && !s.isNull(0)) return read(s);
+  } catch (const mrpb::SqliteError&) {
   }
-  sqlite3_close(h);
   return fallback;
 }
 
 int count(const std::filesystem::path& db, const std::string& sql) {
-  return query(db, sql, 0, [](sqlite3_stmt* s) { return sqlite3_column_int(s, 0); });
+  return query(db, sql, 0, [](const mrpb::SqliteStatement& s) { return s.integer(0); });
 }
 
 double real(const std::filesystem::path& db, const std::string& sql) {
-  return query(db, sql, -1.0, [](sqlite3_stmt* s) { return sqlite3_column_double(s, 0); });
+  return query(db, sql, -1.0, [](const mrpb::SqliteStatement& s) { return s.real(0); });
 }
 
 std::string text(const std::filesystem::path& db, const std::string& sql) {
-  return query(db, sql, std::string(), [](sqlite3_stmt* s) {
-    return std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
-  });
+  return query(db, sql, std::string(), [](const mrpb::SqliteStatement& s) { return s.text(0); });
 }
 
 // Runs `mrpb ARGS > log` in its own process group, so the test can kill it with its workers.

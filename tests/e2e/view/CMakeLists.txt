@@ -2,6 +2,5 @@
 # planner hands over geometry, and `mrpb run` / `mrpb view` on the command line.
 mrpb_add_test(mrpb_view_e2e_tests SOURCES frames_e2e_test.cpp view_cli_test.cpp)
 target_compile_definitions(mrpb_view_e2e_tests PRIVATE MRPB_CLI="$<TARGET_FILE:mrpb>")
-target_link_libraries(mrpb_view_e2e_tests PRIVATE SQLite::SQLite3)
 add_dependencies(mrpb_view_e2e_tests mrpb mrpb_dwa mrpb_teb mrpb_ompl mrpb_mppi mrpb_rpp
   mrpb_pure_pursuit_c test_two_planners)

@@ -1,8 +1,6 @@
 // Reading a results database written by ResultsDb: metric_info, episodes, presets, nulls, and
 // analysis.json.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +9,7 @@
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -42,12 +41,7 @@ fs::path twoPlannerDb(const fs::path& dir) {
 }
 
 void exec(const fs::path& file, const std::string& sql) {
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &h), SQLITE_OK);
-  char* err = nullptr;
-  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << err;
-  sqlite3_free(err);
-  sqlite3_close(h);
+  mrpb::SqliteDb(file, mrpb::SqliteDb::Mode::kReadWriteCreate).exec(sql);
 }
 
 TEST(ReadResults, ReadsTheRegistryAndEveryEpisode) {

@@ -1,2 +1,2 @@
-mrpb_add_test(mrpb_cluster_tests SOURCES cluster_run_test.cpp LIBS SQLite::SQLite3)
+mrpb_add_test(mrpb_cluster_tests SOURCES cluster_run_test.cpp)
 add_dependencies(mrpb_cluster_tests test_two_planners)

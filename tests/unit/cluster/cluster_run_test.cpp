@@ -2,7 +2,6 @@
 // mrpb that records its arguments; the status is read from hand-made shard databases and locks.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -12,6 +11,7 @@
 
 #include "mrpb/cluster_run.hpp"
 #include "mrpb/error.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "mrpb/suite.hpp"
 #include "process.hpp"
 #include "test_scenes.hpp"
@@ -56,13 +56,10 @@ std::vector<std::string> lines(const std::string& text) {
 
 // A shard database holding `episodes` distinct keys (all that the status reads).
 void writeShardDb(const std::filesystem::path& file, int episodes) {
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &h), SQLITE_OK);
   std::string sql = "CREATE TABLE episodes (key TEXT);";
   for (int i = 0; i < episodes; ++i)
     sql += "INSERT INTO episodes VALUES ('k" + std::to_string(i) + "');";
-  ASSERT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(h);
+  mrpb::SqliteDb(file, mrpb::SqliteDb::Mode::kReadWriteCreate).exec(sql);
 }
 
 TEST(ClusterRun, ShellQuoteSurvivesBash) {

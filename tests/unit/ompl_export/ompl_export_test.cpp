@@ -1,8 +1,6 @@
 // The OMPL benchmark log export: exact text for a hand-made database, the suite filter, and a
 // round trip through OMPL's own parser (ompl_benchmark_statistics, Debian's ompl-demos).
 #include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>

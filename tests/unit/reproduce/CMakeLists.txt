@@ -1,1 +1,1 @@
-mrpb_add_test(mrpb_reproduce_tests SOURCES claims_test.cpp paper_tables_test.cpp LIBS SQLite::SQLite3)
+mrpb_add_test(mrpb_reproduce_tests SOURCES claims_test.cpp paper_tables_test.cpp)

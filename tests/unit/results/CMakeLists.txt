@@ -1,2 +1,2 @@
-mrpb_add_test(mrpb_results_tests SOURCES results_db_test.cpp param_file_test.cpp
-  hostile_results_test.cpp LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+mrpb_add_test(mrpb_results_tests SOURCES results_db_test.cpp param_file_test.cpp sqlite_db_test.cpp
+  hostile_results_test.cpp LIBS nlohmann_json::nlohmann_json)

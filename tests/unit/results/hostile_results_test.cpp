@@ -3,7 +3,6 @@
 // that is not ours is left exactly as it was.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <sys/stat.h>
 
 #include <cstdint>
@@ -22,6 +21,7 @@
 #include "mrpb/preset.hpp"
 #include "mrpb/record_codec.hpp"
 #include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "process.hpp"
 #include "test_scenes.hpp"
 
@@ -132,11 +132,8 @@ std::string bytesOf(const std::filesystem::path& file) {
 }
 
 void writeForeignDb(const std::filesystem::path& file) {
-  sqlite3* h = nullptr;
-  sqlite3_open(file.c_str(), &h);
-  sqlite3_exec(h, "CREATE TABLE notes (t TEXT); INSERT INTO notes VALUES ('mine')", nullptr,
-               nullptr, nullptr);
-  sqlite3_close(h);
+  mrpb::SqliteDb(file, mrpb::SqliteDb::Mode::kReadWriteCreate)
+      .exec("CREATE TABLE notes (t TEXT); INSERT INTO notes VALUES ('mine')");
 }
 
 TEST(HostileResultsDb, AForeignSqliteFileIsRefusedAndLeftUntouched) {
@@ -214,11 +211,8 @@ TEST(HostileResultsDb, DamagedMetricsAreACleanError) {
     db.insert(mrpb::EpisodeRecord{}, mrpb::currentMachine());
   }
   for (const char* bad : {"'{'", "'[1, 2]'", "x'00ff'"}) {
-    sqlite3* h = nullptr;
-    sqlite3_open(file.c_str(), &h);
-    sqlite3_exec(h, (std::string("UPDATE episodes SET metrics_json = ") + bad).c_str(), nullptr,
-                 nullptr, nullptr);
-    sqlite3_close(h);
+    mrpb::SqliteDb(file, mrpb::SqliteDb::Mode::kReadWrite)
+        .exec(std::string("UPDATE episodes SET metrics_json = ") + bad);
     try {
       mrpb::readResults(file);
       ADD_FAILURE() << bad << " was read";
@@ -231,16 +225,13 @@ TEST(HostileResultsDb, DamagedMetricsAreACleanError) {
 // A damaged file may hold NULL where our schema says NOT NULL (found by fuzz_results_db).
 TEST(HostileResultsDb, NullKeysAreSkipped) {
   const auto dir = mrpb::testing::freshDir("hostile");
-  sqlite3* h = nullptr;
-  sqlite3_open((dir / "r.db").c_str(), &h);
-  sqlite3_exec(h,
-               "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT);"
-               "INSERT INTO meta VALUES ('schema_version', '2');"
-               "CREATE TABLE episodes (id INTEGER PRIMARY KEY, key TEXT, planner_id TEXT,"
-               " scenario TEXT, test TEXT);"
-               "INSERT INTO episodes (key) VALUES (NULL), ('a/b');",
-               nullptr, nullptr, nullptr);
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWriteCreate)
+      .exec(
+          "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT);"
+          "INSERT INTO meta VALUES ('schema_version', '2');"
+          "CREATE TABLE episodes (id INTEGER PRIMARY KEY, key TEXT, planner_id TEXT,"
+          " scenario TEXT, test TEXT);"
+          "INSERT INTO episodes (key) VALUES (NULL), ('a/b');");
   mrpb::ResultsDb db(dir / "r.db");
   EXPECT_EQ(db.doneKeys(), (std::map<std::string, std::string>{{"a/b", ""}}));
 }

@@ -1,12 +1,11 @@
 // The results database keeps every field, skips known keys, and merges shards exactly once.
+#include "mrpb/results_db.hpp"
 #include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/metric_fields.hpp"
 #include "mrpb/record_codec.hpp"
-#include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -31,14 +30,9 @@ mrpb::EpisodeRecord record(const std::string& test, double t_end) {
 }
 
 double scalar(const std::filesystem::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  sqlite3_open(db.c_str(), &h);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
-  double v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_double(s, 0) : -1.0;
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return v;
+  mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly);
+  mrpb::SqliteStatement s = h.prepare(sql);
+  return s.step() ? s.real(0) : -1.0;
 }
 
 TEST(ConfigId, IsStableAndOrderInsensitiveButValueSensitive) {
@@ -135,10 +129,8 @@ TEST(ResultsDb, CarriesTheMetricRegistryAndRefusesAnotherSchema) {
                           "SELECT paper FROM metric_info WHERE name = 'd_o' AND better = 'higher'"),
                    1.0);
   // A file of schema 1 (no meta table): refused with both versions named.
-  sqlite3* h = nullptr;
-  sqlite3_open((dir / "old.db").c_str(), &h);
-  sqlite3_exec(h, "CREATE TABLE episodes (id INTEGER PRIMARY KEY)", nullptr, nullptr, nullptr);
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "old.db", mrpb::SqliteDb::Mode::kReadWriteCreate)
+      .exec("CREATE TABLE episodes (id INTEGER PRIMARY KEY)");
   try {
     mrpb::ResultsDb old(dir / "old.db");
     FAIL() << "an old schema was opened";
@@ -154,14 +146,11 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
     mrpb::ResultsDb db(dir / "r.db");
     db.insert(record("test1", 5.0), mrpb::currentMachine());
   }
-  sqlite3* h = nullptr;  // turn it into what schema 2 wrote
-  sqlite3_open((dir / "r.db").c_str(), &h);
-  for (const char* sql :
-       {"ALTER TABLE episodes DROP COLUMN library_sha256", "ALTER TABLE episodes DROP COLUMN log",
-        "ALTER TABLE episodes DROP COLUMN skipped_periods",
-        "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
-    ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite)  // what schema 2 wrote
+      .exec(
+          "ALTER TABLE episodes DROP COLUMN library_sha256; ALTER TABLE episodes DROP COLUMN log;"
+          " ALTER TABLE episodes DROP COLUMN skipped_periods;"
+          " UPDATE meta SET value = '2' WHERE key = 'schema_version'");
   {
     mrpb::ResultsDb db(dir / "r.db");
     EXPECT_EQ(db.doneKeys().at(record("test1", 5.0).key.text()), "");  // build unknown
