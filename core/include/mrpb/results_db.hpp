@@ -82,12 +82,17 @@ std::string configId(const std::map<std::string, std::string>& params);
 // must create its -shm file there; a damaged page).
 [[noreturn]] void throwReadError(const SqliteError& error, const std::filesystem::path& file);
 
-// read(db) on the results database `file` opened read-only; an SQLite failure, opening it
-// included, becomes throwReadError's message.
+// Throws mrpb::Error naming the file and both versions when the database's PRAGMA user_version
+// says a newer mrpb wrote it (its columns may mean other things than this mrpb thinks).
+void refuseNewerSchema(SqliteDb& db);
+
+// read(db) on the results database `file` opened read-only, once refuseNewerSchema passed; an
+// SQLite failure, opening it included, becomes throwReadError's message.
 template <class Read>
 auto readingResults(const std::filesystem::path& file, Read read) {
   try {
     SqliteDb db(file, SqliteDb::Mode::kReadOnly);
+    refuseNewerSchema(db);
     return read(db);
   } catch (const SqliteError& e) {
     throwReadError(e, file);

@@ -20,8 +20,16 @@ namespace mrpb {
 namespace {
 
 // Raised whenever a column's meaning changes, so that results of different definitions never
-// share a file (docs/results-database.md lists what each version changed).
+// share a file (docs/results-database.md lists what each version changed). Stored twice: in
+// meta.schema_version, and as the file's PRAGMA user_version, which SQLite keeps in the file
+// header, so that any tool reads it without knowing our tables.
 constexpr int kSchemaVersion = 3;
+
+// The file header's schema version; 0 for a new file and for one written before mrpb set it.
+int userVersion(SqliteDb& db) {
+  SqliteStatement s = db.prepare("PRAGMA user_version");
+  return s.step() ? s.integer(0) : 0;
+}
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -180,6 +188,15 @@ std::string joined(const std::vector<std::string>& columns, const std::string& p
 
 }  // namespace
 
+void refuseNewerSchema(SqliteDb& db) {
+  const int version = userVersion(db);
+  if (version > kSchemaVersion)
+    throw Error(db.file().string() + ": results database of schema " + std::to_string(version) +
+                ", written by a newer mrpb; this mrpb reads and writes schema " +
+                std::to_string(kSchemaVersion) +
+                " (docs/results-database.md): use that mrpb, or a new --db file");
+}
+
 void throwReadError(const SqliteError& error, const std::filesystem::path& file) {
   const int code = error.code();
   const std::string& why = error.reason();
@@ -233,7 +250,8 @@ ResultsDb::ResultsDb(const std::filesystem::path& file) : db_(openForWriting(fil
   requireWritable();
   db_->exec(kSchema);
   db_->exec("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', '" +
-            std::to_string(kSchemaVersion) + "')");
+            std::to_string(kSchemaVersion) +
+            "'); PRAGMA user_version = " + std::to_string(kSchemaVersion));
   writeMetricInfo();
 }
 
@@ -260,6 +278,7 @@ void ResultsDb::checkSchemaVersion() {
     throw Error(file_.string() + ": not an mrpb results database (it holds the tables " + list +
                 "): use a new --db file");
   }
+  refuseNewerSchema(*db_);
   int version = 1;
   if (contains(tables, "meta")) {
     SqliteStatement v = db_->prepare("SELECT value FROM meta WHERE key = 'schema_version'");
@@ -538,6 +557,7 @@ void ResultsDb::checkMergeSource(const std::filesystem::path& other) {
   const std::vector<std::string> tables = tableNames(*db, other);
   if (!contains(tables, "episodes") || !contains(tables, "calls") || !contains(tables, "meta"))
     throw Error(other.string() + ": not an mrpb results database (no episodes, calls and meta)");
+  refuseNewerSchema(*db);
   SqliteStatement v = db->prepare("SELECT value FROM meta WHERE key = 'schema_version'");
   const int version = v.step() ? v.integer(0) : 1;
   if (version != kSchemaVersion)

@@ -1,6 +1,8 @@
 // The results database keeps every field, skips known keys, and merges shards exactly once.
 #include "mrpb/results_db.hpp"
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/metric_fields.hpp"
@@ -150,13 +152,53 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
       .exec(
           "ALTER TABLE episodes DROP COLUMN library_sha256; ALTER TABLE episodes DROP COLUMN log;"
           " ALTER TABLE episodes DROP COLUMN skipped_periods;"
-          " UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+          " UPDATE meta SET value = '2' WHERE key = 'schema_version'; PRAGMA user_version = 0");
   {
     mrpb::ResultsDb db(dir / "r.db");
     EXPECT_EQ(db.doneKeys().at(record("test1", 5.0).key.text()), "");  // build unknown
   }
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 3);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 3);
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
+}
+
+TEST(ResultsDb, TheFileHeaderCarriesTheSchemaVersion) {
+  auto dir = mrpb::testing::freshDir("db");
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 3);
+  // A schema-3 file from before mrpb set the header gains it when opened.
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite).exec("PRAGMA user_version = 0");
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 3);
+}
+
+// A newer mrpb's file may give its columns other meanings: every way in refuses it, naming the
+// file and both versions, and leaves it as it was.
+TEST(ResultsDb, AFileOfANewerSchemaIsRefusedEverywhere) {
+  auto dir = mrpb::testing::freshDir("db");
+  const auto newer = dir / "newer.db";
+  {
+    mrpb::ResultsDb db(newer);
+    db.insert(record("test1", 5.0), mrpb::currentMachine());
+  }
+  mrpb::SqliteDb(newer, mrpb::SqliteDb::Mode::kReadWrite).exec("PRAGMA user_version = 4");
+  const std::string expected =
+      newer.string() +
+      ": results database of schema 4, written by a newer mrpb; this mrpb reads "
+      "and writes schema 3";
+  auto expectRefused = [&](auto open, const char* what) {
+    try {
+      open();
+      ADD_FAILURE() << what << " opened a newer schema";
+    } catch (const mrpb::Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr(expected)) << what;
+    }
+  };
+  expectRefused([&] { mrpb::ResultsDb db(newer); }, "ResultsDb");
+  expectRefused([&] { mrpb::readResults(newer); }, "readResults");
+  expectRefused([&] { mrpb::ResultsDb(dir / "all.db").mergeFrom(newer); }, "mergeFrom");
+  EXPECT_DOUBLE_EQ(scalar(newer, "PRAGMA user_version"), 4);
+  EXPECT_DOUBLE_EQ(scalar(newer, "SELECT COUNT(*) FROM episodes"), 1);
 }
 
 // The same key from another build of the planner's library supersedes the stored one.
