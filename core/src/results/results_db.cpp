@@ -31,7 +31,8 @@ int userVersion(SqliteDb& db) {
   return s.step() ? s.integer(0) : 0;
 }
 
-constexpr const char* kSchema = R"sql(
+// The tables before episodes, whose columns are kEpisodeColumns.
+constexpr const char* kSchemaHead = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS metric_info (
   position INTEGER PRIMARY KEY,
@@ -42,45 +43,10 @@ CREATE TABLE IF NOT EXISTS metric_info (
   better TEXT NOT NULL,
   description TEXT NOT NULL
 );
-CREATE TABLE IF NOT EXISTS episodes (
-  id INTEGER PRIMARY KEY,
-  key TEXT NOT NULL UNIQUE,
-  suite TEXT NOT NULL,
-  planner_id TEXT NOT NULL,
-  planner_version TEXT NOT NULL,
-  config_id TEXT NOT NULL,
-  params_json TEXT NOT NULL,
-  preset TEXT NOT NULL,
-  setup_id TEXT NOT NULL,
-  setup_json TEXT NOT NULL,
-  scenario TEXT NOT NULL,
-  scenario_file TEXT NOT NULL,
-  family TEXT NOT NULL,
-  test TEXT NOT NULL,
-  seed INTEGER NOT NULL,
-  outcome TEXT NOT NULL,
-  detail TEXT NOT NULL,
-  d_o REAL, p_o REAL, T REAL, C REAL, f_ps REAL, f_vs REAL, S REAL,
-  metrics_json TEXT NOT NULL,
-  shortest_path_length REAL,
-  reference_json TEXT NOT NULL,
-  time_limit REAL,
-  no_command_calls INTEGER,
-  limit_violations INTEGER,
-  recoveries INTEGER,
-  stat_names_json TEXT NOT NULL,
-  wall_time REAL,
-  started TEXT NOT NULL,
-  finished TEXT NOT NULL,
-  mrpb_version TEXT NOT NULL,
-  git_revision TEXT NOT NULL,
-  hostname TEXT NOT NULL,
-  cpu_model TEXT NOT NULL,
-  cores INTEGER NOT NULL,
-  library_sha256 TEXT NOT NULL DEFAULT '',
-  log TEXT NOT NULL DEFAULT '',
-  skipped_periods INTEGER NOT NULL DEFAULT 0
-);
+)sql";
+
+// The tables after episodes (their order is the file's, as sqlite3's .schema lists them).
+constexpr const char* kSchemaTail = R"sql(
 CREATE TABLE IF NOT EXISTS calls (
   episode_id INTEGER NOT NULL REFERENCES episodes(id) ON DELETE CASCADE,
   i INTEGER NOT NULL,
@@ -151,6 +117,109 @@ nlohmann::json metricsJson(const Metrics& m) {
   for (const MetricField& f : metricFields(m))
     j[f.name] = std::isfinite(f.value) ? nlohmann::json(f.value) : nlohmann::json(nullptr);
   return j;
+}
+
+// What an episode's row is made from.
+struct EpisodeFields {
+  const EpisodeRecord& r;
+  const MachineInfo& machine;
+};
+
+// One column of the episodes table: its name, its declaration in CREATE TABLE, and its value.
+// The CREATE, the INSERT and the schema-2 migration are all made from kEpisodeColumns, so a
+// column is added in one place.
+struct EpisodeColumn {
+  const char* name;
+  const char* declaration;
+  void (*bind)(SqliteStatement& s, int index, const EpisodeFields& f);
+};
+
+using Row = SqliteStatement&;
+using Of = const EpisodeFields&;
+
+// After the row id, in the file's order (the columns schema 3 added last).
+const EpisodeColumn kEpisodeColumns[] = {
+    {"key", "TEXT NOT NULL UNIQUE", [](Row s, int i, Of f) { s.bind(i, f.r.key.text()); }},
+    {"suite", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.suite); }},
+    {"planner_id", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.key.planner_id); }},
+    {"planner_version", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, f.r.planner_version); }},
+    {"config_id", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.key.config_id); }},
+    {"params_json", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, nlohmann::json(f.r.params).dump()); }},
+    {"preset", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.preset); }},
+    {"setup_id", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.key.setup_id); }},
+    {"setup_json", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.setup_json); }},
+    {"scenario", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.key.scenario); }},
+    {"scenario_file", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.scenario_file); }},
+    {"family", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.family); }},
+    {"test", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.key.test); }},
+    {"seed", "INTEGER NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, static_cast<std::int64_t>(f.r.key.seed)); }},
+    {"outcome", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, outcomeName(f.r.result.outcome)); }},
+    {"detail", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.result.detail); }},
+    {"d_o", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.d_o); }},
+    {"p_o", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.p_o); }},
+    {"T", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.T); }},
+    {"C", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.C); }},
+    {"f_ps", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.f_ps); }},
+    {"f_vs", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.f_vs); }},
+    {"S", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.metrics.S); }},
+    {"metrics_json", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, metricsJson(f.r.result.metrics).dump()); }},
+    {"shortest_path_length", "REAL",
+     [](Row s, int i, Of f) { s.bind(i, f.r.result.shortest_path_length); }},
+    {"reference_json", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, referenceJson(f.r.result.reference)); }},
+    {"time_limit", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.time_limit); }},
+    {"no_command_calls", "INTEGER",
+     [](Row s, int i, Of f) { s.bind(i, f.r.result.no_command_calls); }},
+    {"limit_violations", "INTEGER",
+     [](Row s, int i, Of f) { s.bind(i, f.r.result.limit_violations); }},
+    {"recoveries", "INTEGER",
+     [](Row s, int i, Of f) { s.bind(i, static_cast<int>(f.r.result.recoveries.size())); }},
+    {"stat_names_json", "TEXT NOT NULL",
+     [](Row s, int i, Of f) { s.bind(i, nlohmann::json(f.r.result.stat_names).dump()); }},
+    {"wall_time", "REAL", [](Row s, int i, Of f) { s.bind(i, f.r.result.wall_time); }},
+    {"started", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.started); }},
+    {"finished", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.r.finished); }},
+    {"mrpb_version", "TEXT NOT NULL", [](Row s, int i, Of) { s.bind(i, version()); }},
+    {"git_revision", "TEXT NOT NULL", [](Row s, int i, Of) { s.bind(i, gitRevision()); }},
+    {"hostname", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.machine.hostname); }},
+    {"cpu_model", "TEXT NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.machine.cpu_model); }},
+    {"cores", "INTEGER NOT NULL", [](Row s, int i, Of f) { s.bind(i, f.machine.cores); }},
+    {"library_sha256", "TEXT NOT NULL DEFAULT ''",
+     [](Row s, int i, Of f) { s.bind(i, f.r.library_sha256); }},
+    {"log", "TEXT NOT NULL DEFAULT ''", [](Row s, int i, Of f) { s.bind(i, f.r.log); }},
+    {"skipped_periods", "INTEGER NOT NULL DEFAULT 0",
+     [](Row s, int i, Of f) { s.bind(i, f.r.result.skipped_periods); }},
+};
+
+// Schema 3 added these, in this order: a schema-2 file gains them when opened.
+constexpr const char* kAddedInSchema3[] = {"library_sha256", "log", "skipped_periods"};
+
+const EpisodeColumn& episodeColumn(std::string_view name) {
+  for (const EpisodeColumn& c : kEpisodeColumns)
+    if (name == c.name) return c;
+  throw Error("results database: no episodes column '" + std::string(name) + "'");
+}
+
+std::string schemaSql() {
+  std::string sql = kSchemaHead;
+  sql += "CREATE TABLE IF NOT EXISTS episodes (\n  id INTEGER PRIMARY KEY";
+  for (const EpisodeColumn& c : kEpisodeColumns)
+    sql.append(",\n  ").append(c.name).append(" ").append(c.declaration);
+  return sql + "\n);" + kSchemaTail;
+}
+
+std::string episodeInsertSql() {
+  std::string columns, marks;
+  for (const EpisodeColumn& c : kEpisodeColumns) {
+    columns.append(columns.empty() ? "" : ", ").append(c.name);
+    marks.append(marks.empty() ? "?" : ",?");
+  }
+  return "INSERT OR IGNORE INTO episodes (" + columns + ") VALUES (" + marks + ")";
 }
 
 bool contains(const std::vector<std::string>& names, const std::string& name) {
@@ -248,7 +317,7 @@ ResultsDb::ResultsDb(const std::filesystem::path& file) : db_(openForWriting(fil
   checkSchemaVersion();
   db_->exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
   requireWritable();
-  db_->exec(kSchema);
+  db_->exec(schemaSql());
   db_->exec("INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', '" +
             std::to_string(kSchemaVersion) +
             "'); PRAGMA user_version = " + std::to_string(kSchemaVersion));
@@ -286,11 +355,10 @@ void ResultsDb::checkSchemaVersion() {
   }
   if (version == 2) {  // schema 3 only added columns: the numbers keep their meaning
     SqliteTransaction t(*db_);
-    db_->exec(
-        "ALTER TABLE episodes ADD COLUMN library_sha256 TEXT NOT NULL DEFAULT '';"
-        " ALTER TABLE episodes ADD COLUMN log TEXT NOT NULL DEFAULT '';"
-        " ALTER TABLE episodes ADD COLUMN skipped_periods INTEGER NOT NULL DEFAULT 0;"
-        " UPDATE meta SET value = '3' WHERE key = 'schema_version'");
+    for (const char* name : kAddedInSchema3)
+      db_->exec(std::string("ALTER TABLE episodes ADD COLUMN ") + name + " " +
+                episodeColumn(name).declaration);
+    db_->exec("UPDATE meta SET value = '3' WHERE key = 'schema_version'");
     t.commit();
     return;
   }
@@ -339,55 +407,10 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
       .bind(1, r.key.text())
       .bind(2, r.library_sha256)
       .run();
-  SqliteStatement e = db_->prepare(
-      "INSERT OR IGNORE INTO episodes (key, suite, planner_id, planner_version, config_id,"
-      " params_json, preset, setup_id, setup_json, scenario, scenario_file, family, test, seed, "
-      "outcome, detail, d_o, p_o,"
-      " T, C, f_ps, f_vs, S, metrics_json, shortest_path_length, reference_json,"
-      " time_limit, no_command_calls, limit_violations, recoveries, stat_names_json,"
-      " wall_time, started, finished, mrpb_version, git_revision, hostname, cpu_model, cores,"
-      " library_sha256, log, skipped_periods) VALUES "
-      "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,"
-      "?,?,?,?,?,?,?,?,?,?,?)");
-  const EpisodeResult& res = r.result;
-  const Metrics& m = res.metrics;
-  int i = 1;
-  e.bind(i++, r.key.text());
-  e.bind(i++, r.suite);
-  e.bind(i++, r.key.planner_id);
-  e.bind(i++, r.planner_version);
-  e.bind(i++, r.key.config_id);
-  e.bind(i++, nlohmann::json(r.params).dump());
-  e.bind(i++, r.preset);
-  e.bind(i++, r.key.setup_id);
-  e.bind(i++, r.setup_json);
-  e.bind(i++, r.key.scenario);
-  e.bind(i++, r.scenario_file);
-  e.bind(i++, r.family);
-  e.bind(i++, r.key.test);
-  e.bind(i++, static_cast<std::int64_t>(r.key.seed));
-  e.bind(i++, outcomeName(res.outcome));
-  e.bind(i++, res.detail);
-  for (double v : {m.d_o, m.p_o, m.T, m.C, m.f_ps, m.f_vs, m.S}) e.bind(i++, v);
-  e.bind(i++, metricsJson(m).dump());
-  e.bind(i++, res.shortest_path_length);
-  e.bind(i++, referenceJson(res.reference));
-  e.bind(i++, res.time_limit);
-  e.bind(i++, res.no_command_calls);
-  e.bind(i++, res.limit_violations);
-  e.bind(i++, static_cast<int>(res.recoveries.size()));
-  e.bind(i++, nlohmann::json(res.stat_names).dump());
-  e.bind(i++, res.wall_time);
-  e.bind(i++, r.started);
-  e.bind(i++, r.finished);
-  e.bind(i++, version());
-  e.bind(i++, gitRevision());
-  e.bind(i++, machine.hostname);
-  e.bind(i++, machine.cpu_model);
-  e.bind(i++, machine.cores);
-  e.bind(i++, r.library_sha256);
-  e.bind(i++, r.log);
-  e.bind(i++, r.result.skipped_periods);
+  SqliteStatement e = db_->prepare(episodeInsertSql());
+  const EpisodeFields fields{r, machine};
+  for (int i = 0; i < static_cast<int>(std::size(kEpisodeColumns)); ++i)
+    kEpisodeColumns[i].bind(e, i + 1, fields);
   e.run();
   if (db_->changes() == 0) {  // already stored by an earlier run
     t.commit();
@@ -395,7 +418,7 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
   }
   const std::int64_t id = db_->lastInsertRowid();
   if (r.difficulty) insertDifficulty(r.key, *r.difficulty);
-  insertCalls(id, res);
+  insertCalls(id, r.result);
   if (!frames.empty()) insertFrames(id, frames);
   t.commit();
 }
