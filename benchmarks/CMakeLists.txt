@@ -9,7 +9,7 @@ add_executable(mrpb_bench ${bench_sources}
   support/observation_recordings.cpp)
 # The planners' own libraries, for the hot paths timed below the ABI (plugins/ is configured first).
 target_link_libraries(mrpb_bench PRIVATE mrpb::core mrpb::planner_bench benchmark::benchmark
-  mrpb::dwa_core mrpb_teb_core mrpb_teb_testing mrpb_ompl_local mrpb::mppi_core mrpb::rpp_core)
+  mrpb::dwa_core mrpb_teb_band_optimizer mrpb_teb_testing mrpb_ompl_local mrpb::mppi_core mrpb::rpp_core)
 target_include_directories(mrpb_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(mrpb_bench PRIVATE
   MRPB_DATA_DEFAULT_DIR="${PROJECT_SOURCE_DIR}/../shared/mrpb"

@@ -1,12 +1,13 @@
 // The results database keeps every field, skips known keys, and merges shards exactly once.
+#include "mrpb/results_db.hpp"
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sqlite3.h>
-
+#include "mrpb/analysis.hpp"
 #include "mrpb/error.hpp"
 #include "mrpb/machine_info.hpp"
 #include "mrpb/metric_fields.hpp"
 #include "mrpb/record_codec.hpp"
-#include "mrpb/results_db.hpp"
+#include "mrpb/sqlite_db.hpp"
 #include "test_scenes.hpp"
 
 namespace {
@@ -31,26 +32,9 @@ mrpb::EpisodeRecord record(const std::string& test, double t_end) {
 }
 
 double scalar(const std::filesystem::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  sqlite3_open(db.c_str(), &h);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
-  double v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_double(s, 0) : -1.0;
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return v;
-}
-
-std::string text(const std::filesystem::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  sqlite3_open(db.c_str(), &h);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
-  const unsigned char* t = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_text(s, 0) : nullptr;
-  std::string v = t != nullptr ? reinterpret_cast<const char*>(t) : "(none)";
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return v;
+  mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly);
+  mrpb::SqliteStatement s = h.prepare(sql);
+  return s.step() ? s.real(0) : -1.0;
 }
 
 TEST(ResultsDb, StoresMetricsAndCallsAndSkipsKnownKeys) {
@@ -140,10 +124,8 @@ TEST(ResultsDb, CarriesTheMetricRegistryAndRefusesAnotherSchema) {
                           "SELECT paper FROM metric_info WHERE name = 'd_o' AND better = 'higher'"),
                    1.0);
   // A file of schema 1 (no meta table): refused with both versions named.
-  sqlite3* h = nullptr;
-  sqlite3_open((dir / "old.db").c_str(), &h);
-  sqlite3_exec(h, "CREATE TABLE episodes (id INTEGER PRIMARY KEY)", nullptr, nullptr, nullptr);
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "old.db", mrpb::SqliteDb::Mode::kReadWriteCreate)
+      .exec("CREATE TABLE episodes (id INTEGER PRIMARY KEY)");
   try {
     mrpb::ResultsDb old(dir / "old.db");
     FAIL() << "an old schema was opened";
@@ -159,21 +141,25 @@ TEST(ResultsDb, MigratesSchemaTwoByAddingTheBuildAndLogColumns) {
     mrpb::ResultsDb db(dir / "r.db");
     db.insert(record("test1", 5.0), mrpb::currentMachine());
   }
-  sqlite3* h = nullptr;  // turn it into what schema 2 wrote
-  sqlite3_open((dir / "r.db").c_str(), &h);
-  for (const char* sql :
-       {"ALTER TABLE episodes DROP COLUMN library_sha256", "ALTER TABLE episodes DROP COLUMN log",
-        "ALTER TABLE episodes DROP COLUMN skipped_periods",
-        "ALTER TABLE episodes DROP COLUMN planner_features_json",
-        "UPDATE meta SET value = '2' WHERE key = 'schema_version'"})
-    ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite)  // what schema 2 wrote
+      .exec(
+          "ALTER TABLE episodes DROP COLUMN library_sha256; ALTER TABLE episodes DROP COLUMN log;"
+          " ALTER TABLE episodes DROP COLUMN skipped_periods;"
+          " ALTER TABLE episodes DROP COLUMN planner_features_json;"
+          " UPDATE meta SET value = '2' WHERE key = 'schema_version'; PRAGMA user_version = 0");
   {
     mrpb::ResultsDb db(dir / "r.db");
     EXPECT_EQ(db.doneKeys().at(record("test1", 5.0).key.text()), "");  // build unknown
   }
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 4);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 4);
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT T FROM episodes"), 5.0);
+}
+
+std::string text(const std::filesystem::path& db, const std::string& sql) {
+  mrpb::SqliteDb h(db, mrpb::SqliteDb::Mode::kReadOnly);
+  mrpb::SqliteStatement s = h.prepare(sql);
+  return s.step() ? s.text(0) : "(none)";
 }
 
 TEST(ResultsDb, MigratesSchemaThreeByAddingThePlannerFeatures) {
@@ -186,15 +172,52 @@ TEST(ResultsDb, MigratesSchemaThreeByAddingThePlannerFeatures) {
   }
   EXPECT_EQ(text(dir / "r.db", "SELECT planner_features_json FROM episodes"),
             R"(["uses-costmap","randomized"])");
-  sqlite3* h = nullptr;  // turn it into what schema 3 wrote
-  sqlite3_open((dir / "r.db").c_str(), &h);
-  for (const char* sql : {"ALTER TABLE episodes DROP COLUMN planner_features_json",
-                          "UPDATE meta SET value = '3' WHERE key = 'schema_version'"})
-    ASSERT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-  sqlite3_close(h);
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite)  // what schema 3 wrote
+      .exec("ALTER TABLE episodes DROP COLUMN planner_features_json;"
+            " UPDATE meta SET value = '3' WHERE key = 'schema_version'; PRAGMA user_version = 3");
   { mrpb::ResultsDb db(dir / "r.db"); }
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 4);
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 4);
   EXPECT_EQ(text(dir / "r.db", "SELECT planner_features_json FROM episodes"), "[]");
+}
+
+TEST(ResultsDb, TheFileHeaderCarriesTheSchemaVersion) {
+  auto dir = mrpb::testing::freshDir("db");
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 4);
+  // A file from before mrpb set the header gains it when opened.
+  mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite).exec("PRAGMA user_version = 0");
+  { mrpb::ResultsDb db(dir / "r.db"); }
+  EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 4);
+}
+
+// A newer mrpb's file may give its columns other meanings: every way in refuses it, naming the
+// file and both versions, and leaves it as it was.
+TEST(ResultsDb, AFileOfANewerSchemaIsRefusedEverywhere) {
+  auto dir = mrpb::testing::freshDir("db");
+  const auto newer = dir / "newer.db";
+  {
+    mrpb::ResultsDb db(newer);
+    db.insert(record("test1", 5.0), mrpb::currentMachine());
+  }
+  mrpb::SqliteDb(newer, mrpb::SqliteDb::Mode::kReadWrite).exec("PRAGMA user_version = 5");
+  const std::string expected =
+      newer.string() +
+      ": results database of schema 5, written by a newer mrpb; this mrpb reads "
+      "and writes schema 4";
+  auto expectRefused = [&](auto open, const char* what) {
+    try {
+      open();
+      ADD_FAILURE() << what << " opened a newer schema";
+    } catch (const mrpb::Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr(expected)) << what;
+    }
+  };
+  expectRefused([&] { mrpb::ResultsDb db(newer); }, "ResultsDb");
+  expectRefused([&] { mrpb::readResults(newer); }, "readResults");
+  expectRefused([&] { mrpb::ResultsDb(dir / "all.db").mergeFrom(newer); }, "mergeFrom");
+  EXPECT_DOUBLE_EQ(scalar(newer, "PRAGMA user_version"), 5);
+  EXPECT_DOUBLE_EQ(scalar(newer, "SELECT COUNT(*) FROM episodes"), 1);
 }
 
 // The same key from another build of the planner's library supersedes the stored one.
