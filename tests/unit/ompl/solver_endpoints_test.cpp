@@ -97,7 +97,8 @@ TEST(ControlSolver, AnInvalidGoalIsNoPath) {
 }
 
 // A goal walled in on every side: RRTConnect never connects, so only the budget ends the solve;
-// a budget far beyond any sensible one is cut by the wall-clock backstop.
+// a budget far beyond any sensible one is cut by the wall-clock backstop. (Checks two cells apart
+// keep the walled-off goal from being recognised before the search: see reachability_test.cpp.)
 TEST(GeometricSolver, TheWallClockBackstopEndsAnUnboundedSolve) {
   ompl_test::WallScene scene(false);
   for (int my = 0; my < scene.kCells; ++my) {
@@ -114,6 +115,7 @@ TEST(GeometricSolver, TheWallClockBackstopEndsAnUnboundedSolve) {
   GeometricSolverDef def;
   def.iterations = 10000000;
   def.wall_backstop = 0.05;
+  def.check_step = 2.0 * scene.kRes;
   const auto t0 = std::chrono::steady_clock::now();
   const auto sol = solveGeometric(def, {{-1.5, 0.0, 0.0}, {1.5, 0.0, 0.0}, 7}, checker, log.host());
   EXPECT_LT(secondsSince(t0), 1.0);
