@@ -20,6 +20,24 @@ std::vector<PathPoint> lShape() {
   return path;
 }
 
+// The distance field of a square costmap of 5 cm cells with its corner at (x0, y0), lethal where
+// `lethal(centre)` holds at a cell's centre.
+template <class Lethal>
+DistanceField lethalField(int cells, double x0, double y0, Lethal lethal) {
+  std::vector<std::uint8_t> costs(cells * cells, MRPB_COST_FREE);
+  for (int my = 0; my < cells; ++my) {
+    for (int mx = 0; mx < cells; ++mx) {
+      if (lethal(mrpb_point2{x0 + (mx + 0.5) * 0.05, y0 + (my + 0.5) * 0.05}))
+        costs[my * cells + mx] = 254;
+    }
+  }
+  DistanceField field;
+  field.build({sizeof(mrpb_costmap_view), static_cast<std::uint32_t>(cells),
+               static_cast<std::uint32_t>(cells), 0.05, x0, y0, costs.data()},
+              {});
+  return field;
+}
+
 // Drives the controller in closed loop with the unicycle model; checks every command.
 void driveAndCheck(TrackingController& c, mrpb_pose2 pose, int steps, double slack) {
   mrpb_twist2 measured{0.0, 0.0, 0.0};
@@ -73,16 +91,9 @@ TEST(TrackingController, ReachesTheGoalAndAlignsItsHeading) {
 // Pursuing a lookahead point beyond the corner cuts it; the pursuit arc check keeps the robot on
 // valid ground all the way.
 TEST(TrackingController, DoesNotCutACornerIntoAnObstacle) {
-  constexpr int kCells = 100;
-  std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
-  for (int my = 0; my < kCells; ++my) {
-    for (int mx = 0; mx < kCells; ++mx) {
-      const double x = -0.5 + (mx + 0.5) * 0.05, y = -2.0 + (my + 0.5) * 0.05;
-      if (x >= 1.0 && x <= 1.75 && y >= 0.25 && y <= 2.5) costs[my * kCells + mx] = 254;
-    }
-  }
-  DistanceField field;
-  field.build({sizeof(mrpb_costmap_view), kCells, kCells, 0.05, -0.5, -2.0, costs.data()}, {});
+  const DistanceField field = lethalField(100, -0.5, -2.0, [](mrpb_point2 c) {
+    return c.x >= 1.0 && c.x <= 1.75 && c.y >= 0.25 && c.y <= 2.5;
+  });
   const ClearanceChecker checker(field, 0.19);
   for (const PathPoint& p : lShape()) ASSERT_TRUE(checker.isValid(p.x, p.y)) << p.x << ", " << p.y;
 
@@ -107,16 +118,8 @@ TEST(TrackingController, DoesNotCutACornerIntoAnObstacle) {
 // pursuit arc is valid, and the robot turns on the spot (here: stands, the point is straight
 // ahead) instead of driving the nearest one.
 TEST(TrackingController, TurnsOnTheSpotWhenNoPursuitArcIsValid) {
-  constexpr int kCells = 60;
-  std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
-  for (int my = 0; my < kCells; ++my) {
-    for (int mx = 0; mx < kCells; ++mx) {
-      const double x = -0.5 + (mx + 0.5) * 0.05, y = -1.0 + (my + 0.5) * 0.05;
-      if (y >= 0.15 && y <= 0.3) costs[my * kCells + mx] = 254;
-    }
-  }
-  DistanceField field;
-  field.build({sizeof(mrpb_costmap_view), kCells, kCells, 0.05, -0.5, -1.0, costs.data()}, {});
+  const DistanceField field =
+      lethalField(60, -0.5, -1.0, [](mrpb_point2 c) { return c.y >= 0.15 && c.y <= 0.3; });
   const ClearanceChecker checker(field, 0.19);
   const mrpb_pose2 pose{1.0, 0.65, -std::numbers::pi / 2};
   ASSERT_TRUE(checker.isValid(pose.x, pose.y));
@@ -133,16 +136,8 @@ TEST(TrackingController, TurnsOnTheSpotWhenNoPursuitArcIsValid) {
 // robot's own position, whose bearing atan2(0, 0) read "straight ahead": the robot drove into
 // the wall. It must turn toward the path instead.
 TEST(TrackingController, TurnsTowardAPathBehindWhenOnlyItsOwnPointIsClear) {
-  constexpr int kCells = 60;
-  std::vector<std::uint8_t> costs(kCells * kCells, MRPB_COST_FREE);
-  for (int my = 0; my < kCells; ++my) {
-    for (int mx = 0; mx < kCells; ++mx) {
-      const double x = -1.0 + (mx + 0.5) * 0.05;
-      if (x >= -0.3 && x <= -0.25) costs[my * kCells + mx] = 254;
-    }
-  }
-  DistanceField field;
-  field.build({sizeof(mrpb_costmap_view), kCells, kCells, 0.05, -1.0, -1.5, costs.data()}, {});
+  const DistanceField field =
+      lethalField(60, -1.0, -1.5, [](mrpb_point2 c) { return c.x >= -0.3 && c.x <= -0.25; });
   const ClearanceChecker checker(field, 0.19);
   const mrpb_pose2 pose{0.0, 0.0, std::numbers::pi};
   ASSERT_TRUE(checker.isValid(pose.x, pose.y));
