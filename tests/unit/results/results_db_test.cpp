@@ -173,8 +173,9 @@ TEST(ResultsDb, MigratesSchemaThreeByAddingThePlannerFeatures) {
   EXPECT_EQ(text(dir / "r.db", "SELECT planner_features_json FROM episodes"),
             R"(["uses-costmap","randomized"])");
   mrpb::SqliteDb(dir / "r.db", mrpb::SqliteDb::Mode::kReadWrite)  // what schema 3 wrote
-      .exec("ALTER TABLE episodes DROP COLUMN planner_features_json;"
-            " UPDATE meta SET value = '3' WHERE key = 'schema_version'; PRAGMA user_version = 3");
+      .exec(
+          "ALTER TABLE episodes DROP COLUMN planner_features_json;"
+          " UPDATE meta SET value = '3' WHERE key = 'schema_version'; PRAGMA user_version = 3");
   { mrpb::ResultsDb db(dir / "r.db"); }
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "SELECT value FROM meta WHERE key = 'schema_version'"), 4);
   EXPECT_DOUBLE_EQ(scalar(dir / "r.db", "PRAGMA user_version"), 4);
