@@ -186,6 +186,7 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
   const std::optional<Point2> detour =
       detourFor(checker, {query.start.x, query.start.y}, {query.goal.x, query.goal.y},
                 def.goal_tolerance, def.check_step);
+  if (detour && !query.detour) return std::nullopt;
   if (detour) goal->setXY(detour->x, detour->y);
   auto objective = makeObjective(def, si, checker);
   auto pdef = positionQuery(si, start.get(), goal.get(), -1, def.goal_tolerance, objective);
@@ -202,7 +203,6 @@ std::optional<GeometricSolution> solveGeometric(const GeometricSolverDef& def,
 
   GeometricSolution out;
   out.exact = pdef->hasExactSolution() && !detour;
-  out.detour = detour.has_value();
   out.iterations = *used;
   out.cost = solved.cost(objective).value();
   out.path = toPathPoints(solved, def);

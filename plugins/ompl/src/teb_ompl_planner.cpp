@@ -53,16 +53,17 @@ TebOmplPlanner::Replan TebOmplPlanner::replanReason(const mrpb_observation& obs,
 
 bool TebOmplPlanner::replan(const mrpb_observation& obs, const Scene& scene) {
   tree_.clear();
+  // A goal walled off for OMPL's clearance is often open to TEB's (the radius and half a cell,
+  // not the margin too): the global path guides the band better than a path that stops short,
+  // so no detour is searched for.
   const GeometricQuery query{obs.pose, scene.goal().pose, episode_.nextQuerySeed(),
-                             geometry_.enabled() ? &tree_ : nullptr};
+                             geometry_.enabled() ? &tree_ : nullptr, false};
   Replanning r = replanGeometric(params, query, scene.checker(), host_);
   keepTree(geometry_, tree_);
   stats_[StatSlot::kReplanned] = 1;
   stats_[StatSlot::kSolved] = r.solved;
   stats_[StatSlot::kIterations] = r.iterations;
-  // A goal walled off for OMPL's clearance is often open to TEB's (the radius and half a cell,
-  // not the margin too): the global path guides the band better than a path that stops short.
-  if (!r.solution || r.solution->detour) return false;
+  if (!r.solution) return false;
   path_ = std::move(r.solution->path);
   return true;
 }

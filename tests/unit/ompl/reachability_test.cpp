@@ -154,6 +154,15 @@ TEST(GeometricSolver, BoxedGoalGivesAnApproximatePathToTheDetourWithoutTheWholeB
   EXPECT_TRUE(end.x < 0.9 || std::abs(end.y) > 0.6);
 }
 
+// teb_ompl asks for no detour: a walled-off goal gives no path, at once.
+TEST(GeometricSolver, BoxedGoalWithoutDetourGivesNoPath) {
+  const Boxed b;
+  ompl_test::LogCapture log;
+  GeometricQuery query{{0.0, 0.0, 0.0}, {1.5, 0.0, 0.0}, 3};
+  query.detour = false;
+  EXPECT_FALSE(solveGeometric(GeometricSolverDef{}, query, b.checker, log.host()).has_value());
+}
+
 TEST(ControlSolver, BoxedGoalIsJudgedAgainstTheGoalAskedFor) {
   const Boxed b;
   ControlSolverDef def;

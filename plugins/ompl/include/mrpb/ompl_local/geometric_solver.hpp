@@ -50,15 +50,16 @@ struct GeometricQuery {
   std::uint32_t seed = 1;  // OMPL's generator seed for this query
   // When set, receives the search tree's edges as point pairs (at most kMaxTreeEdges).
   std::vector<mrpb_point2>* tree = nullptr;
+  // A goal walled off for the clearance (Reachability): search toward the nearest reached point
+  // and return that path as approximate, or (false) return no path without searching.
+  bool detour = true;
 };
 
 inline constexpr std::size_t kMaxTreeEdges = 4000;
 
 struct GeometricSolution {
   std::vector<PathPoint> path;
-  bool exact = false;  // reached the goal region (else the closest approach)
-  // The goal was walled off (Reachability), and the search went to the nearest reached point.
-  bool detour = false;
+  bool exact = false;   // reached the goal region (else the closest approach)
   long iterations = 0;  // termination checks used
   double cost = 0.0;    // objective cost of the returned path
 };
