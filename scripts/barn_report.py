@@ -4,9 +4,8 @@ shares of successes, collisions and timeouts and the BARN score, per world set, 
 and success against each difficulty metric (docs/barn.md)."""
 import os
 import re
-import sys
 
-from report_tables import Figure, Table, fmt
+from report_tables import Figure, Table, fmt, pyplot
 
 METRICS = [("closest_obstacle", "distance to the closest obstacle (m)"),
            ("average_visibility", "average visibility (m)"),
@@ -100,12 +99,8 @@ def binned(eps, key, edges):
 
 
 def difficulty_plot(out, eps_of):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("report: matplotlib not found, skipping the BARN plots", file=sys.stderr)
+    plt = pyplot("the BARN plots")
+    if plt is None:
         return []
     fig, axes = plt.subplots(2, len(METRICS), figsize=(4 * len(METRICS), 7), squeeze=False)
     every = [e for eps in eps_of.values() for e in eps]

@@ -4,9 +4,8 @@ same test, and the compute-budget study: success and T against the latency at wh
 take effect, for every planner configuration run at several latencies (docs/bench.md)."""
 import json
 import os
-import sys
 
-from report_tables import Figure, Table, fmt
+from report_tables import Figure, Table, fmt, pyplot
 
 def has_table(con, name):
     return con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?", (name,)).fetchone() is not None
@@ -121,12 +120,8 @@ def budget_table(groups):
 
 
 def budget_plot(out, groups):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("report: matplotlib not found, skipping the compute-budget plot", file=sys.stderr)
+    plt = pyplot("the compute-budget plot")
+    if plt is None:
         return []
     fig, (ax_s, ax_t) = plt.subplots(1, 2, figsize=(10, 4))
     for key, levels in groups.items():

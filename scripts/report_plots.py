@@ -2,7 +2,6 @@
 the trajectories over the map (with the reference path) and the velocities over time."""
 import json
 import os
-import sys
 
 
 def calls_of(con, episode_id):
@@ -101,13 +100,9 @@ def compute_times(plt, path, episodes, labels, rows_of, colors):
 
 def write(out, con, episodes, labels, metrics, maps):
     """plots/*.png; returns the report's Figures, or none without matplotlib."""
-    from report_tables import Figure, safe_name
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("report: matplotlib not found, skipping plots", file=sys.stderr)
+    from report_tables import Figure, pyplot, safe_name
+    plt = pyplot("plots")
+    if plt is None:
         return []
     pdir = os.path.join(out, "plots")
     os.makedirs(pdir, exist_ok=True)

@@ -9,8 +9,21 @@ import html
 import math
 import os
 import re
+import sys
 
 PLAIN_NAME = re.compile(r"[A-Za-z0-9_@][A-Za-z0-9_.@-]{0,99}")
+
+
+def pyplot(skipping):
+    """matplotlib.pyplot on the Agg backend, or None (saying "skipping <skipping>") without it."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        return plt
+    except ImportError:
+        print(f"report: matplotlib not found, skipping {skipping}", file=sys.stderr)
+        return None
 
 
 def safe_name(text):
