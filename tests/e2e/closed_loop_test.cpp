@@ -100,6 +100,37 @@ TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
   }
 }
 
+// What a suite does: one scene built from the truth, shared by the episodes on it.
+TEST_F(ClosedLoop, AGivenSceneGivesTheTrajectoryTheEpisodeBuildsItself) {
+  MRPB_REQUIRE_DATA(data);
+  const MrpbTest t{"room02", {3.395, 6.140, 0.0}, {-4.187, -3.091, -3.140}};
+  mrpb::EpisodeDef shared = mrpbEpisode(data, t);
+  shared.scene = std::make_shared<const mrpb::EpisodeScene>(shared.truth);
+  const mrpb::EpisodeResult a = run(mrpbEpisode(data, t), "dwa");
+  const mrpb::EpisodeResult b = run(shared, "dwa");
+  ASSERT_EQ(a.outcome, mrpb::Outcome::kSuccess) << a.detail;
+  EXPECT_EQ(a.shortest_path_length, b.shortest_path_length);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    EXPECT_EQ(a.log[i].x, b.log[i].x);
+    EXPECT_EQ(a.log[i].y, b.log[i].y);
+    EXPECT_EQ(a.log[i].d, b.log[i].d);
+    EXPECT_EQ(a.log[i].d_mrpb, b.log[i].d_mrpb);
+  }
+}
+
+TEST_F(ClosedLoop, ASceneBuiltFromAnotherMapIsRefused) {
+  mrpb::EpisodeDef def = corridor();
+  mrpb::OccupancyGrid other = def.truth;
+  std::int8_t& cell = other.data[other.data.size() / 2];
+  cell = cell == 100 ? 0 : 100;
+  def.scene = std::make_shared<const mrpb::EpisodeScene>(other);
+  EXPECT_THAT([&] { run(def, "pure_pursuit_c"); },
+              ::testing::ThrowsMessage<mrpb::Error>(::testing::HasSubstr("another truth map")));
+  def.scene = std::make_shared<const mrpb::EpisodeScene>(def.truth);
+  EXPECT_EQ(run(def, "pure_pursuit_c").outcome, mrpb::Outcome::kSuccess);
+}
+
 TEST_F(ClosedLoop, ThePlainCPluginDrivesAnEpisode) {
   const mrpb::EpisodeResult r = run(corridor(), "pure_pursuit_c");
   EXPECT_EQ(r.outcome, mrpb::Outcome::kSuccess) << r.detail;

@@ -77,8 +77,9 @@ class EpisodeRunner {
         hooks_(hooks),
         world_(worldDef(def)),
         laser_(def.laser, def.truth),
-        truth_field_(def.truth),
-        surface_(def.truth),
+        scene_(sceneOf(def)),
+        truth_field_(scene_->field()),
+        surface_(scene_->surface()),
         local_(def.local_costmap, &def.prior),
         global_(globalCostmapDef(def), &def.prior),
         global_planner_(def.global_planner),
@@ -117,6 +118,13 @@ class EpisodeRunner {
     CostmapDef d = def.global_costmap;
     if (!d.rolling_window) d.resolution = def.prior.info.resolution;
     return d;
+  }
+
+  static std::shared_ptr<const EpisodeScene> sceneOf(const EpisodeDef& def) {
+    if (!def.scene) return std::make_shared<const EpisodeScene>(def.truth);
+    if (!def.scene->builtFrom(def.truth))
+      throw Error("episode: the scene it was given was built from another truth map");
+    return def.scene;
   }
 
   static WorldDef worldDef(const EpisodeDef& def) {
@@ -493,8 +501,9 @@ class EpisodeRunner {
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
   World world_;
   Laser laser_;
-  DistanceField truth_field_;  // MRPB's clearance, d_mrpb
-  SurfaceDistance surface_;    // the exact clearance d and the reference path
+  std::shared_ptr<const EpisodeScene> scene_;
+  const DistanceField& truth_field_;  // MRPB's clearance, d_mrpb
+  const SurfaceDistance& surface_;    // the exact clearance d and the reference path
   LayeredCostmap local_;
   LayeredCostmap global_;
   GlobalPlanner global_planner_;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <list>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "mrpb/episode_frames.hpp"
@@ -164,10 +166,48 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
 // Runs in the worker: the episode, with the planner's library loaded only here (and its frames
 // when kept). The report leaves before the planner's destroy() runs, so that a crash there
 // loses nothing.
-std::string runJob(const ResolvedConfig& config, const Job& job, bool keep_frames,
-                   std::size_t max_report, SandboxChannel& channel) {
-  const Scenario s = loadScenario(job.scenario_file);
+// The scenarios of the latest jobs, loaded and with their scenes built, in the parent: the
+// workers it forks find them in memory, so an episode neither reloads its maps nor rebuilds what
+// every episode on its truth map shares. A few are kept, as jobs come grouped by scenario.
+class SceneCache {
+ public:
+  struct Entry {
+    std::shared_ptr<const Scenario> scenario;  // null where loading failed: the worker retries
+    std::shared_ptr<const EpisodeScene> scene;
+  };
+
+  Entry get(const std::filesystem::path& file) {
+    const auto it = std::find_if(kept_.begin(), kept_.end(),
+                                 [&file](const auto& k) { return k.first == file; });
+    if (it != kept_.end()) {
+      kept_.splice(kept_.begin(), kept_, it);
+      return it->second;
+    }
+    Entry e;
+    try {
+      e.scenario = std::make_shared<const Scenario>(loadScenario(file));
+      e.scene = std::make_shared<const EpisodeScene>(e.scenario->truth);
+    } catch (const Error&) {
+      return {};  // the worker loads it again and reports the error as its episode's
+    }
+    kept_.emplace_front(file, e);
+    if (kept_.size() > kKept) kept_.pop_back();
+    return e;
+  }
+
+ private:
+  static constexpr std::size_t kKept = 8;
+  std::list<std::pair<std::filesystem::path, Entry>> kept_;  // most recent first
+};
+
+std::string runJob(const ResolvedConfig& config, const Job& job, const SceneCache::Entry& scene,
+                   bool keep_frames, std::size_t max_report, SandboxChannel& channel) {
+  const std::shared_ptr<const Scenario> loaded =
+      scene.scenario ? scene.scenario
+                     : std::make_shared<const Scenario>(loadScenario(job.scenario_file));
+  const Scenario& s = *loaded;
   EpisodeDef ed = episodeFromScenario(s, job.test, config.setup);
+  ed.scene = scene.scene;
   ed.seed = job.key.seed;
   auto planner = createPlanner(config.info, config.params, toPluginRobot(ed),
                                {jobLabel(job), job.key.scenario, job.key.test});
@@ -223,8 +263,9 @@ class Pool {
       store(job, r);
       return;
     }
-    job_of_[set_.start(limits_, [this, &job, &config](SandboxChannel& channel) {
-      return runJob(config, job, def_.frames, limits_.max_report, channel);
+    const SceneCache::Entry scene = scenes_.get(job.scenario_file);
+    job_of_[set_.start(limits_, [this, &job, &config, scene](SandboxChannel& channel) {
+      return runJob(config, job, scene, def_.frames, limits_.max_report, channel);
     })] = j;
   }
 
@@ -294,6 +335,7 @@ class Pool {
   MachineInfo machine_;
   Progress progress_;
   SandboxSet set_;
+  SceneCache scenes_;
   std::map<int, std::size_t> job_of_;
 };
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,6 +17,7 @@
 #include "mrpb/costmap.hpp"
 #include "mrpb/episode_log.hpp"
 #include "mrpb/episode_result.hpp"
+#include "mrpb/episode_scene.hpp"
 #include "mrpb/global_planner.hpp"
 #include "mrpb/laser.hpp"
 #include "mrpb/metrics.hpp"
@@ -78,6 +80,9 @@ struct LatencyDef {
 struct EpisodeDef {
   OccupancyGrid truth;  // ground-truth geometry (obstacle: occupancy >= 100)
   OccupancyGrid prior;  // the map the planner stack is given (may have unknown areas)
+  // What the episode derives from `truth`, built by whoever runs many episodes on it; null:
+  // the episode builds its own. Must be built from `truth` (runEpisode checks).
+  std::shared_ptr<const EpisodeScene> scene;
   std::vector<Pedestrian> pedestrians;
   Pose2 start;
   Pose2 goal;

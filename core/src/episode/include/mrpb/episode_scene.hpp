@@ -1,0 +1,33 @@
+// What every episode on one truth map derives from it before its first step and never changes.
+#pragma once
+
+#include <memory>
+
+#include "mrpb/distance_field.hpp"
+#include "mrpb/grid.hpp"
+#include "mrpb/surface_distance.hpp"
+
+namespace mrpb {
+
+// MRPB's distance field (d_mrpb) and the exact obstacle surface (d, the reference path) of one
+// truth map. Immutable once built, so any number of episodes may read one at once; a suite
+// builds it once per scenario in its parent, and the workers it forks find it computed and
+// paged in instead of each building its own.
+class EpisodeScene {
+ public:
+  // Throws mrpb::Error as DistanceField and SurfaceDistance do on a malformed grid.
+  explicit EpisodeScene(const OccupancyGrid& truth);
+
+  // Whether `truth` is the map this scene was built from (same geometry and cells).
+  bool builtFrom(const OccupancyGrid& truth) const;
+
+  const DistanceField& field() const { return field_; }
+  const SurfaceDistance& surface() const { return surface_; }
+
+ private:
+  OccupancyGrid truth_;
+  DistanceField field_;
+  SurfaceDistance surface_;
+};
+
+}  // namespace mrpb
