@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -16,8 +17,11 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <new>
 
 #include "mrpb/error.hpp"
@@ -89,6 +93,31 @@ void setLimit(int resource, rlim_t soft, rlim_t hard) {
   setrlimit(resource, &r);
 }
 
+// A worker is a fresh fork, so every first touch of its arrays (maps, costmaps, potentials: tens
+// of MB an episode) is a page fault, about 5 us each on a VM. Backed by 2 MB transparent huge
+// pages they are 512 x fewer. glibc's main heap grows in place from its end, and the kernel
+// advises a region, not future growth, so the heap is grown once by kHugeHeap here (untouched,
+// so it costs no memory), advised, and kept from shrinking back. Where THP is off or the limits
+// refuse the growth, nothing changes but the speed.
+void adviseHugePages(const SandboxDef& def) {
+  constexpr std::size_t kHugeHeap = std::size_t{256} << 20;
+  constexpr std::size_t kChunk = std::size_t{16} << 20;  // below glibc's largest mmap threshold
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (def.memory_limit > 0 && def.memory_limit < 4 * kHugeHeap) return;
+  mallopt(M_MMAP_THRESHOLD, 2 * kChunk);
+  mallopt(M_TRIM_THRESHOLD, 2 * kHugeHeap);
+  void* chunks[kHugeHeap / kChunk] = {};
+  for (void*& c : chunks) c = std::malloc(kChunk);
+  const auto lo = reinterpret_cast<std::uintptr_t>(chunks[0]);
+  const auto hi = reinterpret_cast<std::uintptr_t>(chunks[kHugeHeap / kChunk - 1]) + kChunk;
+  const bool contiguous =
+      std::all_of(std::begin(chunks), std::end(chunks), [](void* c) { return c != nullptr; }) &&
+      hi - lo < 2 * kHugeHeap;
+  for (void* c : chunks) std::free(c);
+  const std::uintptr_t a = (lo + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
+  if (contiguous && b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+}
+
 // Everything between fork() and the body: no descriptor of the parent survives but stdin
 // (/dev/null), stdout and stderr (the log pipe) and the report pipe.
 void enterChild(const SandboxDef& def, int report_fd, int log_fd) {
@@ -117,6 +146,7 @@ void enterChild(const SandboxDef& def, int report_fd, int log_fd) {
   }
   setLimit(RLIMIT_CORE, 0, 0);
   installFatalHandlers();
+  adviseHugePages(def);
 }
 
 [[noreturn]] void childMain(const SandboxDef& def, const SandboxBody& body, int report_fd,

@@ -143,6 +143,41 @@ TEST(Sandbox, BadAllocAtTheMemoryLimitIsOutOfMemory) {
 }
 #endif
 
+// The flags of the [heap] mappings in /proc/self/smaps ("hg": advised for huge pages; the advice
+// splits the heap into several).
+std::string heapFlags() {
+  std::FILE* f = std::fopen("/proc/self/smaps", "r");
+  if (f == nullptr) return "no smaps";
+  char line[512];
+  bool in_heap = false;
+  std::string flags;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    const std::string l(line);
+    const bool mapping = l.substr(0, l.find(' ')).find('-') != std::string::npos;  // "a-b rw-p"
+    if (mapping) in_heap = l.find("[heap]") != std::string::npos;
+    if (in_heap && l.rfind("VmFlags:", 0) == 0) flags += l;
+  }
+  std::fclose(f);
+  return flags.empty() ? "no [heap]" : flags;
+}
+
+TEST(Sandbox, TheWorkersHeapIsAdvisedForHugePages) {
+  if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
+    GTEST_SKIP() << "this kernel has no transparent huge pages";
+  const SandboxOutcome out = runSandboxed({}, [](SandboxChannel&) { return heapFlags(); });
+  ASSERT_EQ(out.end, SandboxEnd::kReported) << out.describe({});
+  EXPECT_NE(out.report.find(" hg"), std::string::npos) << out.report;
+  EXPECT_EQ(heapFlags().find(" hg"), std::string::npos) << "the parent's heap stays as it was";
+}
+
+TEST(Sandbox, ASmallMemoryLimitKeepsTheHeapAsItIs) {
+  SandboxDef def;
+  def.memory_limit = 256ull * 1024 * 1024;
+  const SandboxOutcome out = runSandboxed(def, [](SandboxChannel&) { return heapFlags(); });
+  ASSERT_EQ(out.end, SandboxEnd::kReported) << out.describe(def);
+  EXPECT_EQ(out.report.find(" hg"), std::string::npos) << out.report;
+}
+
 TEST(Sandbox, BusyLoopingPastTheCpuLimitIsCaught) {
   SandboxDef def;
   def.cpu_limit = 1.0;
