@@ -425,7 +425,9 @@ std::vector<std::pair<int, SandboxOutcome>> SandboxSet::wait(int timeout_ms) {
     munmap(c.peak, sizeof(SharedPeak));
     children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
   }
-  sweepStrays();
+  // Not at every wake-up: the sweep reads every process's stat file. A stray escaped a sandbox
+  // that still runs or just ended, and each one ends at its limits at the latest.
+  if (!ended.empty()) sweepStrays();
   return ended;
 }
 
