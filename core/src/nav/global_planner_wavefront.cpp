@@ -5,20 +5,22 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <utility>
 
 namespace mrpb::nav {
 namespace {
 
 constexpr float kInvSqrt2 = 0.70710678f;
+constexpr std::uint16_t kValueBits = 0xFF;  // a cell state without its pending flag
 
-// Potential of cell n (with cost c) from its 4 neighbours. Quadratic: the two-neighbour
-// Eikonal update, its square root replaced by global_planner's polynomial fit; otherwise the
-// cheapest neighbour plus c.
+// Potential of a cell with cost c from its 4 neighbours' (west, east, south, north).
+// Quadratic: the two-neighbour Eikonal update, its square root replaced by global_planner's
+// polynomial fit; otherwise the cheapest neighbour plus c.
 template <bool kQuadratic>
-inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t nx) {
-  const float tc = std::min(pot[n - 1], pot[n + 1]);
-  const float ta = std::min(pot[n - nx], pot[n + nx]);
+inline float cellPotential(float w, float e, float s, float n, float c) {
+  const float tc = std::min(w, e);
+  const float ta = std::min(s, n);
   if constexpr (!kQuadratic) {
     return std::min(ta, tc) + c;
   } else {
@@ -30,20 +32,25 @@ inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t
   }
 }
 
+template <bool kQuadratic>
+inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t nx) {
+  return cellPotential<kQuadratic>(pot[n - 1], pot[n + 1], pot[n - nx], pot[n + nx], c);
+}
+
 // Both planner modes' cycle budget (global_planner passes 2 nx ny).
 std::size_t cycleLimit(const CellCosts& costs) {
   return 2 * static_cast<std::size_t>(costs.width) * static_cast<std::size_t>(costs.height);
 }
 
 // One cycle's view of the grid and of the two blocks it pushes to. Kept in locals (not members)
-// so that the compiler can hold the block ends in registers: the pending flags are bytes,
-// which may alias anything.
+// so that the compiler can hold the block ends in registers.
 struct Band {
-  const std::uint8_t* value;
+  std::uint16_t* state;
   const float* table;
-  float lethal;
+  // kInvSqrt2 times the cost of each state; infinite for the pending and the lethal ones,
+  // which are never queued.
+  const float* gate;
   float* pot;
-  std::uint8_t* pending;
   std::size_t nx;
   float threshold;
   std::uint32_t* next;
@@ -56,17 +63,22 @@ struct Band {
 // queued in this band (below the threshold) or the next one.
 template <bool kQuadratic>
 inline void updateCell(Band& b, std::size_t n) {
-  const float p = cellPotential<kQuadratic>(b.pot, b.table[b.value[n]], n, b.nx);
+  const float* q = b.pot + n;
+  const std::array<float, 4> around{q[-1], q[1], q[-static_cast<std::ptrdiff_t>(b.nx)], q[b.nx]};
+  const float p =
+      cellPotential<kQuadratic>(around[0], around[1], around[2], around[3], b.table[b.state[n]]);
   if (!(p < b.pot[n])) return;
   b.pot[n] = p;
   const bool now = p < b.threshold;
   std::uint32_t* out = now ? b.next : b.over;
   std::size_t end = now ? b.next_end : b.over_end;
-  for (const std::size_t m : {n - 1, n + 1, n - b.nx, n + b.nx}) {
-    const float c = b.table[b.value[m]];
-    if (!b.pending[m] && c < b.lethal && b.pot[m] > p + kInvSqrt2 * c) {
+  const std::array<std::size_t, 4> cells{n - 1, n + 1, n - b.nx, n + b.nx};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t m = cells[k];
+    const std::uint16_t s = b.state[m];
+    if (around[k] > p + b.gate[s]) {
       out[end++] = static_cast<std::uint32_t>(m);
-      b.pending[m] = 1;
+      b.state[m] = s | CellCosts::kPending;
     }
   }
   (now ? b.next_end : b.over_end) = end;
@@ -77,33 +89,33 @@ inline void updateCell(Band& b, std::size_t n) {
 void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x, int robot_y,
                     CellCosts& out) {
   const float lethal = static_cast<float>(def.lethal_cost);
-  std::array<float, 256> lut{};
   for (int c = 0; c < 256; ++c) {
     const bool mapped = c < def.lethal_cost - 1 || (def.allow_unknown && c == kCostUnknown);
-    lut[c] =
+    out.table[c] =
         mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost), lethal - 1.0f)
                : lethal;
+    out.table[c + CellCosts::kPending] = out.table[c];
   }
   const int w = costmap.info.width, h = costmap.info.height;
   out.width = w;
   out.height = h;
   out.lethal = lethal;
   out.neutral = static_cast<float>(def.neutral_cost);
-  out.table = lut;
-  out.value = costmap.data;
-  out.value[out.index(robot_x, robot_y)] = kCostFree;
+  out.state.resize(costmap.data.size());
+  std::copy(costmap.data.begin(), costmap.data.end(), out.state.begin());
+  out.state[out.index(robot_x, robot_y)] = kCostFree;
   // kCostLethal maps to lethal for every lethal_cost (it is never below lethal_cost - 1).
   for (int x = 0; x < w; ++x) {
-    out.value[out.index(x, 0)] = kCostLethal;
-    out.value[out.index(x, h - 1)] = kCostLethal;
+    out.state[out.index(x, 0)] = kCostLethal;
+    out.state[out.index(x, h - 1)] = kCostLethal;
   }
   for (int y = 0; y < h; ++y) {
-    out.value[out.index(0, y)] = kCostLethal;
-    out.value[out.index(w - 1, y)] = kCostLethal;
+    out.state[out.index(0, y)] = kCostLethal;
+    out.state[out.index(w - 1, y)] = kCostLethal;
   }
 }
 
-bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, double start_x,
+bool Wavefront::propagate(CellCosts& costs, const GlobalPlannerDef& def, double start_x,
                           double start_y, int goal_x, int goal_y, std::vector<float>& potential) {
   potential.assign(costs.size(), kPotentialUnreached);
   float* pot = potential.data();
@@ -116,8 +128,7 @@ bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, d
                            : astar<false>(costs, start_x, start_y, goal_x, goal_y, pot);
 }
 
-std::size_t Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double start_y,
-                                    float* pot) {
+std::size_t Wavefront::seedDijkstra(CellCosts& costs, double start_x, double start_y, float* pot) {
   const int kx = static_cast<int>(start_x), ky = static_cast<int>(start_y);
   // Sub-cell offsets rounded to 1/100 cell, as global_planner does.
   const float dx = std::floor(static_cast<float>(start_x - kx) * 100.0f + 0.5f) / 100.0f;
@@ -142,39 +153,51 @@ std::size_t Wavefront::seedDijkstra(const CellCosts& costs, double start_x, doub
     const int x = kx + d[0], y = ky + d[1];
     if (!costs.inside(x, y)) continue;
     const std::size_t i = costs.index(x, y);
-    if (pending_[i] || !costs.passable(i)) continue;
+    if ((costs.state[i] & CellCosts::kPending) != 0 || !costs.passable(i)) continue;
     current_[queued++] = static_cast<std::uint32_t>(i);
-    pending_[i] = 1;
+    costs.state[i] |= CellCosts::kPending;
   }
   return queued;
 }
 
 template <bool kQuadratic>
-bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
+bool Wavefront::dijkstra(CellCosts& costs, double start_x, double start_y, std::size_t goal,
                          float* pot) {
   const std::size_t ns = costs.size();
   current_.resize(ns);
   next_.resize(ns);
   over_.resize(ns);
-  pending_.assign(ns, 0);
+  std::array<float, 512> gate{};
+  for (std::size_t s = 0; s < gate.size(); ++s) {
+    const bool closed = (s & CellCosts::kPending) != 0 || !(costs.table[s] < costs.lethal);
+    gate[s] = closed ? std::numeric_limits<float>::infinity() : kInvSqrt2 * costs.table[s];
+  }
   std::size_t current_end = seedDijkstra(costs, start_x, start_y, pot);
   std::uint32_t* current = current_.data();
-  Band b{costs.value.data(),
+  Band b{costs.state.data(),
          costs.table.data(),
-         costs.lethal,
+         gate.data(),
          pot,
-         pending_.data(),
          static_cast<std::size_t>(costs.width),
          costs.lethal,
          next_.data(),
          0,
          over_.data(),
          0};
+  const auto clear = [&](const std::uint32_t* block, std::size_t end) {
+    for (std::size_t i = 0; i < end; ++i) b.state[block[i]] &= kValueBits;
+  };
+  // Only the current and the over block hold cells between cycles.
+  const auto finish = [&](bool reached) {
+    clear(current, current_end);
+    clear(b.over, b.over_end);
+    return reached;
+  };
   const float increment = 2.0f * costs.neutral;
   const std::size_t cycles = cycleLimit(costs);
   for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
     if (current_end == 0 && b.next_end == 0) return false;
-    for (std::size_t i = 0; i < current_end; ++i) b.pending[current[i]] = 0;
+    clear(current, current_end);
     for (std::size_t i = 0; i < current_end; ++i) updateCell<kQuadratic>(b, current[i]);
     std::swap(current, b.next);
     current_end = std::exchange(b.next_end, 0);
@@ -183,9 +206,9 @@ bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y,
       std::swap(current, b.over);
       current_end = std::exchange(b.over_end, 0);
     }
-    if (pot[goal] < kPotentialUnreached) return true;
+    if (pot[goal] < kPotentialUnreached) return finish(true);
   }
-  return false;
+  return finish(false);
 }
 
 template <bool kQuadratic>

@@ -17,18 +17,22 @@
 namespace mrpb::nav {
 
 // Planner cost of every cell of one costmap. Cells costing `lethal` cannot be entered. Held as
-// each cell's costmap value and a table from values to costs: a byte per cell is copied per plan
-// instead of a float computed, and the wavefront's working set is smaller.
+// each cell's costmap value and a table from values to costs: a value per cell is copied per
+// plan instead of a float computed, and the wavefront's working set is smaller.
 struct CellCosts {
+  // A state's high byte is the wavefront's pending flag: one load gives the wavefront both.
+  static constexpr std::uint16_t kPending = 0x100;
+
   int width = 0;
   int height = 0;
   float lethal = 253.0f;
   float neutral = 50.0f;
-  std::vector<std::uint8_t> value;  // the costmap's, the robot's cell free, the outer ring lethal
-  std::array<float, 256> table{};   // planner cost of each costmap value
+  // The costmap's value (the robot's cell free, the outer ring lethal), or kPending with it.
+  std::vector<std::uint16_t> state;
+  std::array<float, 512> table{};  // planner cost of each state, pending or not
 
-  std::size_t size() const { return value.size(); }
-  float cost(std::size_t i) const { return table[value[i]]; }
+  std::size_t size() const { return state.size(); }
+  float cost(std::size_t i) const { return table[state[i]]; }
 
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
@@ -48,17 +52,17 @@ class Wavefront {
   // Fills `potential` from the start point (offset map coordinates) until the goal cell
   // (goal_x, goal_y) gets a potential; false if it never does. Dijkstra seeds the four cells
   // around the start point bilinearly; A* seeds the start cell.
-  bool propagate(const CellCosts& costs, const GlobalPlannerDef& def, double start_x,
-                 double start_y, int goal_x, int goal_y, std::vector<float>& potential);
+  // The pending flags it sets in `costs` are all clear again when it returns.
+  bool propagate(CellCosts& costs, const GlobalPlannerDef& def, double start_x, double start_y,
+                 int goal_x, int goal_y, std::vector<float>& potential);
 
  private:
   template <bool kQuadratic>
-  bool dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
+  bool dijkstra(CellCosts& costs, double start_x, double start_y, std::size_t goal,
                 float* potential);
   // Seeds the potential around the start and queues the ring around the seeds in current_;
   // returns how many cells it queued.
-  std::size_t seedDijkstra(const CellCosts& costs, double start_x, double start_y,
-                           float* potential);
+  std::size_t seedDijkstra(CellCosts& costs, double start_x, double start_y, float* potential);
   template <bool kQuadratic>
   bool astar(const CellCosts& costs, double start_x, double start_y, int goal_x, int goal_y,
              float* potential);
@@ -67,7 +71,6 @@ class Wavefront {
   // queued twice, so a block never holds more than every cell once. Lethal cells are never
   // queued.
   std::vector<std::uint32_t> current_, next_, over_;
-  std::vector<std::uint8_t> pending_;
   // A*'s open list: (f, cell) min-heap.
   std::vector<std::pair<float, std::uint32_t>> heap_;
 };
