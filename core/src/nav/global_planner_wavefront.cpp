@@ -42,22 +42,42 @@ std::size_t cycleLimit(const CellCosts& costs) {
   return 2 * static_cast<std::size_t>(costs.width) * static_cast<std::size_t>(costs.height);
 }
 
+// Offset of the cost table in Band::lut.
+constexpr std::size_t kCostTable = 512;
+
 // One cycle's view of the grid and of the two blocks it pushes to. Kept in locals (not members)
-// so that the compiler can hold the block ends in registers.
+// so that the compiler can hold the block tops in registers.
 struct Band {
   std::uint16_t* state;
-  const float* table;
-  // kInvSqrt2 times the cost of each state; infinite for the pending and the lethal ones,
-  // which are never queued.
-  const float* gate;
+  // Two tables over the cell states, in one array to keep a register free: first kInvSqrt2
+  // times the cost (infinite for the pending and the lethal states, which are never queued),
+  // then at kCostTable the cost.
+  const float* lut;
   float* pot;
   std::size_t nx;
   float threshold;
-  std::uint32_t* next;
-  std::size_t next_end;
-  std::uint32_t* over;
-  std::size_t over_end;
+  // Where the next cell queued in the next and in the over block goes.
+  std::uint32_t* next_top;
+  std::uint32_t* over_top;
 };
+
+// Queues at `top` (returned advanced) the neighbours of cell n, whose potentials are `around`,
+// that n's new potential p may lower.
+inline std::uint32_t* queueAround(Band& b, std::size_t n, float p,
+                                  const std::array<float, 4>& around, std::uint32_t* top) {
+  const std::array<std::size_t, 4> cells{n - 1, n + 1, n - b.nx, n + b.nx};
+  for (std::size_t k = 0; k < 4; ++k) {
+    // The gate is >= 0, so a neighbour not above p fails without its state being loaded.
+    if (!(around[k] > p)) continue;
+    const std::size_t m = cells[k];
+    const std::uint16_t s = b.state[m];
+    if (around[k] > p + b.lut[s]) {
+      *top++ = static_cast<std::uint32_t>(m);
+      b.state[m] = s | CellCosts::kPending;
+    }
+  }
+  return top;
+}
 
 // Lowers cell n's potential from its neighbours; neighbours that this may lower in turn are
 // queued in this band (below the threshold) or the next one.
@@ -65,23 +85,15 @@ template <bool kQuadratic>
 inline void updateCell(Band& b, std::size_t n) {
   const float* q = b.pot + n;
   const std::array<float, 4> around{q[-1], q[1], q[-static_cast<std::ptrdiff_t>(b.nx)], q[b.nx]};
-  const float p =
-      cellPotential<kQuadratic>(around[0], around[1], around[2], around[3], b.table[b.state[n]]);
+  const float p = cellPotential<kQuadratic>(around[0], around[1], around[2], around[3],
+                                            b.lut[kCostTable + b.state[n]]);
   if (!(p < b.pot[n])) return;
   b.pot[n] = p;
-  const bool now = p < b.threshold;
-  std::uint32_t* out = now ? b.next : b.over;
-  std::size_t end = now ? b.next_end : b.over_end;
-  const std::array<std::size_t, 4> cells{n - 1, n + 1, n - b.nx, n + b.nx};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const std::size_t m = cells[k];
-    const std::uint16_t s = b.state[m];
-    if (around[k] > p + b.gate[s]) {
-      out[end++] = static_cast<std::uint32_t>(m);
-      b.state[m] = s | CellCosts::kPending;
-    }
+  if (p < b.threshold) {
+    b.next_top = queueAround(b, n, p, around, b.next_top);
+  } else {
+    b.over_top = queueAround(b, n, p, around, b.over_top);
   }
-  (now ? b.next_end : b.over_end) = end;
 }
 
 }  // namespace
@@ -154,7 +166,7 @@ std::size_t Wavefront::seedDijkstra(CellCosts& costs, double start_x, double sta
     if (!costs.inside(x, y)) continue;
     const std::size_t i = costs.index(x, y);
     if ((costs.state[i] & CellCosts::kPending) != 0 || !costs.passable(i)) continue;
-    current_[queued++] = static_cast<std::uint32_t>(i);
+    blocks_[queued++] = static_cast<std::uint32_t>(i);
     costs.state[i] |= CellCosts::kPending;
   }
   return queued;
@@ -164,47 +176,55 @@ template <bool kQuadratic>
 bool Wavefront::dijkstra(CellCosts& costs, double start_x, double start_y, std::size_t goal,
                          float* pot) {
   const std::size_t ns = costs.size();
-  current_.resize(ns);
-  next_.resize(ns);
-  over_.resize(ns);
-  std::array<float, 512> gate{};
-  for (std::size_t s = 0; s < gate.size(); ++s) {
-    const bool closed = (s & CellCosts::kPending) != 0 || !(costs.table[s] < costs.lethal);
-    gate[s] = closed ? std::numeric_limits<float>::infinity() : kInvSqrt2 * costs.table[s];
+  if (block_cells_ != ns) {
+    // Not value-initialised: only the pages the blocks reach are ever touched.
+    blocks_.reset(new std::uint32_t[3 * ns]);
+    block_cells_ = ns;
   }
-  std::size_t current_end = seedDijkstra(costs, start_x, start_y, pot);
-  std::uint32_t* current = current_.data();
-  Band b{costs.state.data(),
-         costs.table.data(),
-         gate.data(),
-         pot,
-         static_cast<std::size_t>(costs.width),
-         costs.lethal,
-         next_.data(),
-         0,
-         over_.data(),
-         0};
-  const auto clear = [&](const std::uint32_t* block, std::size_t end) {
-    for (std::size_t i = 0; i < end; ++i) b.state[block[i]] &= kValueBits;
+  std::array<float, kCostTable + 512> lut{};
+  for (std::size_t s = 0; s < costs.table.size(); ++s) {
+    const bool closed = (s & CellCosts::kPending) != 0 || !(costs.table[s] < costs.lethal);
+    lut[s] = closed ? std::numeric_limits<float>::infinity() : kInvSqrt2 * costs.table[s];
+    lut[kCostTable + s] = costs.table[s];
+  }
+  std::uint32_t* current = blocks_.get();
+  std::uint32_t* next = current + ns;
+  std::uint32_t* over = next + ns;
+  const std::uint32_t* current_top = current + seedDijkstra(costs, start_x, start_y, pot);
+  Band b{};
+  b.state = costs.state.data();
+  b.lut = lut.data();
+  b.pot = pot;
+  b.nx = static_cast<std::size_t>(costs.width);
+  b.threshold = costs.lethal;
+  b.next_top = next;
+  b.over_top = over;
+  // Unrolled: the loop control cost as much as the clearing.
+  const auto clear = [&](const std::uint32_t* block, const std::uint32_t* top) {
+#pragma GCC unroll 4
+    for (const std::uint32_t* c = block; c != top; ++c) b.state[*c] &= kValueBits;
   };
   // Only the current and the over block hold cells between cycles.
   const auto finish = [&](bool reached) {
-    clear(current, current_end);
-    clear(b.over, b.over_end);
+    clear(current, current_top);
+    clear(over, b.over_top);
     return reached;
   };
   const float increment = 2.0f * costs.neutral;
   const std::size_t cycles = cycleLimit(costs);
   for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
-    if (current_end == 0 && b.next_end == 0) return false;
-    clear(current, current_end);
-    for (std::size_t i = 0; i < current_end; ++i) updateCell<kQuadratic>(b, current[i]);
-    std::swap(current, b.next);
-    current_end = std::exchange(b.next_end, 0);
-    if (current_end == 0) {
+    // The next block is empty here.
+    if (current_top == current) return false;
+    clear(current, current_top);
+    for (const std::uint32_t* c = current; c != current_top; ++c) updateCell<kQuadratic>(b, *c);
+    current_top = b.next_top;
+    std::swap(current, next);
+    b.next_top = next;
+    if (current_top == current) {
       b.threshold += increment;
-      std::swap(current, b.over);
-      current_end = std::exchange(b.over_end, 0);
+      current_top = b.over_top;
+      std::swap(current, over);
+      b.over_top = over;
     }
     if (pot[goal] < kPotentialUnreached) return finish(true);
   }

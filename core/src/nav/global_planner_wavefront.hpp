@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -60,17 +61,18 @@ class Wavefront {
   template <bool kQuadratic>
   bool dijkstra(CellCosts& costs, double start_x, double start_y, std::size_t goal,
                 float* potential);
-  // Seeds the potential around the start and queues the ring around the seeds in current_;
-  // returns how many cells it queued.
+  // Seeds the potential around the start and queues the ring around the seeds in the first
+  // block; returns how many cells it queued.
   std::size_t seedDijkstra(CellCosts& costs, double start_x, double start_y, float* potential);
   template <bool kQuadratic>
   bool astar(const CellCosts& costs, double start_x, double start_y, int goal_x, int goal_y,
              float* potential);
 
-  // Dijkstra's three priority blocks (cell indices). A cell's pending flag keeps it from being
-  // queued twice, so a block never holds more than every cell once. Lethal cells are never
-  // queued.
-  std::vector<std::uint32_t> current_, next_, over_;
+  // Dijkstra's three priority blocks (cell indices) of block_cells_ each, the first the one
+  // seedDijkstra fills. A cell's pending flag keeps it from being queued twice, so a block never
+  // holds more than every cell once. Lethal cells are never queued.
+  std::unique_ptr<std::uint32_t[]> blocks_;
+  std::size_t block_cells_ = 0;
   // A*'s open list: (f, cell) min-heap.
   std::vector<std::pair<float, std::uint32_t>> heap_;
 };
