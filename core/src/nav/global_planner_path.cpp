@@ -9,6 +9,10 @@ namespace {
 // The descent moves this far (cells) per step.
 constexpr double kStep = 0.5;
 
+// The gradient cache's window is 2^kCacheBits cells on a side.
+constexpr int kCacheBits = 6;
+constexpr int kCacheMask = (1 << kCacheBits) - 1;
+
 float potentialAt(const CellCosts& costs, const std::vector<float>& pot, Cell c) {
   return costs.inside(c.x, c.y) ? pot[costs.index(c.x, c.y)] : kPotentialUnreached;
 }
@@ -56,14 +60,10 @@ Cell lowestNeighbour(const CellCosts& costs, const std::vector<float>& pot, Cell
 
 }  // namespace
 
-void PathTracer::startCall(std::size_t cells) {
-  if (gradient_.size() != cells) {
-    gradient_.assign(cells, Vec2{});
-    stamp_.assign(cells, 0);
-    generation_ = 0;
-  }
+void PathTracer::startCall() {
+  if (cache_.empty()) cache_.resize(std::size_t{1} << (2 * kCacheBits));
   if (++generation_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (CachedGradient& e : cache_) e.stamp = 0;
     generation_ = 1;
   }
 }
@@ -72,7 +72,9 @@ void PathTracer::startCall(std::size_t cells) {
 // 4-neighbours (one-sided where a neighbour is unreached).
 Vec2 PathTracer::cellGradient(const CellCosts& costs, const std::vector<float>& pot, Cell c) {
   const std::size_t n = costs.index(c.x, c.y);
-  if (stamp_[n] == generation_) return gradient_[n];
+  CachedGradient& e =
+      cache_[static_cast<std::size_t>((c.x & kCacheMask) | (c.y & kCacheMask) << kCacheBits)];
+  if (e.stamp == generation_ && e.cell == n) return e.gradient;
   const float cv = pot[n];
   const auto side = [&](int i, int j) {
     const float p = potentialAt(costs, pot, {c.x + i, c.y + j});
@@ -81,9 +83,10 @@ Vec2 PathTracer::cellGradient(const CellCosts& costs, const std::vector<float>& 
   const float gx = side(-1, 0) - side(1, 0);
   const float gy = side(0, -1) - side(0, 1);
   const float norm = std::sqrt(gx * gx + gy * gy);
-  gradient_[n] = norm > 0.0f ? Vec2{gx / norm, gy / norm} : Vec2{};
-  stamp_[n] = generation_;
-  return gradient_[n];
+  e.gradient = norm > 0.0f ? Vec2{gx / norm, gy / norm} : Vec2{};
+  e.cell = static_cast<std::uint32_t>(n);
+  e.stamp = generation_;
+  return e.gradient;
 }
 
 // Bilinear interpolation of the cell gradients at the four cells whose centres surround the
@@ -102,7 +105,7 @@ Vec2 PathTracer::interpolatedGradient(const CellCosts& costs, const std::vector<
 
 bool PathTracer::gradientPath(const CellCosts& costs, const std::vector<float>& pot, Vec2 start,
                               Vec2 goal, std::vector<Vec2>& path, std::string& why) {
-  startCall(costs.size());
+  startCall();
   path.clear();
   Cell c{static_cast<int>(std::floor(goal.x)), static_cast<int>(std::floor(goal.y))};
   double dx = goal.x - c.x, dy = goal.y - c.y;

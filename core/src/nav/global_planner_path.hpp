@@ -29,15 +29,21 @@ class PathTracer {
                 std::vector<Vec2>& path, std::string& why);
 
  private:
-  void startCall(std::size_t cells);
+  void startCall();
   Vec2 cellGradient(const CellCosts& costs, const std::vector<float>& potential, Cell c);
   Vec2 interpolatedGradient(const CellCosts& costs, const std::vector<float>& potential, Cell c,
                             double dx, double dy);
 
-  // Normalised gradients, cached per cell for one call: stamp_[i] == generation_ marks a cell
-  // computed in this call, so nothing needs clearing between calls.
-  std::vector<Vec2> gradient_;
-  std::vector<std::uint32_t> stamp_;
+  // Normalised gradients of the cells around the descent, cached for one call in a table that
+  // maps each 64 x 64 window of cells onto itself. An entry holds a gradient of this call when
+  // its stamp is generation_, so nothing needs clearing between calls. A gradient depends on
+  // the potential alone, so evicting one costs time, never a result.
+  struct CachedGradient {
+    std::uint32_t cell = 0;
+    std::uint32_t stamp = 0;
+    Vec2 gradient;
+  };
+  std::vector<CachedGradient> cache_;
   std::uint32_t generation_ = 0;
 };
 
