@@ -12,7 +12,7 @@ namespace mrpb::nav {
 namespace {
 
 constexpr float kInvSqrt2 = 0.70710678f;
-constexpr std::uint16_t kValueBits = 0xFF;  // a cell state without its pending flag
+constexpr std::uint16_t kValueBits = 0x1FE;  // a cell state without its pending flag
 
 // Potential of a cell with cost c from its 4 neighbours' (west, east, south, north).
 // Quadratic: the two-neighbour Eikonal update, its square root replaced by global_planner's
@@ -61,20 +61,25 @@ struct Band {
   std::uint32_t* over_top;
 };
 
+// The cell updates below are branch-free: whether a cell is lowered, which of its neighbours
+// are queued and in which block are data-dependent coin flips that branch prediction misses.
+// Without the branches a plan takes half the time, for more instructions.
+
 // Queues at `top` (returned advanced) the neighbours of cell n, whose potentials are `around`,
-// that n's new potential p may lower.
+// that n's new potential p may lower, if n was `lowered`. Every neighbour is written at `top`
+// and kept only when queued: a block always has room for one more cell, as the outer ring is
+// never queued.
 inline std::uint32_t* queueAround(Band& b, std::size_t n, float p,
-                                  const std::array<float, 4>& around, std::uint32_t* top) {
+                                  const std::array<float, 4>& around, std::uint32_t* top,
+                                  bool lowered) {
   const std::array<std::size_t, 4> cells{n - 1, n + 1, n - b.nx, n + b.nx};
   for (std::size_t k = 0; k < 4; ++k) {
-    // The gate is >= 0, so a neighbour not above p fails without its state being loaded.
-    if (!(around[k] > p)) continue;
     const std::size_t m = cells[k];
     const std::uint16_t s = b.state[m];
-    if (around[k] > p + b.lut[s]) {
-      *top++ = static_cast<std::uint32_t>(m);
-      b.state[m] = s | CellCosts::kPending;
-    }
+    const std::uint16_t queued = lowered & (around[k] > p + b.lut[s]);
+    *top = static_cast<std::uint32_t>(m);
+    top += queued;
+    b.state[m] = s | queued;
   }
   return top;
 }
@@ -87,13 +92,13 @@ inline void updateCell(Band& b, std::size_t n) {
   const std::array<float, 4> around{q[-1], q[1], q[-static_cast<std::ptrdiff_t>(b.nx)], q[b.nx]};
   const float p = cellPotential<kQuadratic>(around[0], around[1], around[2], around[3],
                                             b.lut[kCostTable + b.state[n]]);
-  if (!(p < b.pot[n])) return;
-  b.pot[n] = p;
-  if (p < b.threshold) {
-    b.next_top = queueAround(b, n, p, around, b.next_top);
-  } else {
-    b.over_top = queueAround(b, n, p, around, b.over_top);
-  }
+  const float old = b.pot[n];
+  const bool lowered = p < old;
+  b.pot[n] = lowered ? p : old;
+  const bool now = p < b.threshold;
+  std::uint32_t* top = queueAround(b, n, p, around, now ? b.next_top : b.over_top, lowered);
+  b.next_top = now ? top : b.next_top;
+  b.over_top = now ? b.over_top : top;
 }
 
 }  // namespace
@@ -103,10 +108,10 @@ void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int ro
   const float lethal = static_cast<float>(def.lethal_cost);
   for (int c = 0; c < 256; ++c) {
     const bool mapped = c < def.lethal_cost - 1 || (def.allow_unknown && c == kCostUnknown);
-    out.table[c] =
+    out.table[2 * c] =
         mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost), lethal - 1.0f)
                : lethal;
-    out.table[c + CellCosts::kPending] = out.table[c];
+    out.table[2 * c + CellCosts::kPending] = out.table[2 * c];
   }
   const int w = costmap.info.width, h = costmap.info.height;
   out.width = w;
@@ -114,16 +119,18 @@ void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int ro
   out.lethal = lethal;
   out.neutral = static_cast<float>(def.neutral_cost);
   out.state.resize(costmap.data.size());
-  std::copy(costmap.data.begin(), costmap.data.end(), out.state.begin());
-  out.state[out.index(robot_x, robot_y)] = kCostFree;
+  std::transform(costmap.data.begin(), costmap.data.end(), out.state.begin(),
+                 [](std::uint8_t v) { return static_cast<std::uint16_t>(2 * v); });
+  out.state[out.index(robot_x, robot_y)] = 2 * kCostFree;
+  constexpr std::uint16_t kLethalState = 2 * kCostLethal;
   // kCostLethal maps to lethal for every lethal_cost (it is never below lethal_cost - 1).
   for (int x = 0; x < w; ++x) {
-    out.state[out.index(x, 0)] = kCostLethal;
-    out.state[out.index(x, h - 1)] = kCostLethal;
+    out.state[out.index(x, 0)] = kLethalState;
+    out.state[out.index(x, h - 1)] = kLethalState;
   }
   for (int y = 0; y < h; ++y) {
-    out.state[out.index(0, y)] = kCostLethal;
-    out.state[out.index(w - 1, y)] = kCostLethal;
+    out.state[out.index(0, y)] = kLethalState;
+    out.state[out.index(w - 1, y)] = kLethalState;
   }
 }
 

@@ -21,14 +21,15 @@ namespace mrpb::nav {
 // each cell's costmap value and a table from values to costs: a value per cell is copied per
 // plan instead of a float computed, and the wavefront's working set is smaller.
 struct CellCosts {
-  // A state's high byte is the wavefront's pending flag: one load gives the wavefront both.
-  static constexpr std::uint16_t kPending = 0x100;
+  // A cell's state is its costmap value times 2 plus the wavefront's pending flag: one load
+  // gives the wavefront both, and setting the flag is an or.
+  static constexpr std::uint16_t kPending = 1;
 
   int width = 0;
   int height = 0;
   float lethal = 253.0f;
   float neutral = 50.0f;
-  // The costmap's value (the robot's cell free, the outer ring lethal), or kPending with it.
+  // From the costmap's values, the robot's cell free, the outer ring lethal.
   std::vector<std::uint16_t> state;
   std::array<float, 512> table{};  // planner cost of each state, pending or not
 
