@@ -62,6 +62,7 @@ Cell lowestNeighbour(const CellCosts& costs, const std::vector<float>& pot, Cell
 
 void PathTracer::startCall() {
   if (cache_.empty()) cache_.resize(std::size_t{1} << (2 * kCacheBits));
+  has_block_ = false;
   if (++generation_ == 0) {
     for (CachedGradient& e : cache_) e.stamp = 0;
     generation_ = 1;
@@ -93,10 +94,14 @@ Vec2 PathTracer::cellGradient(const CellCosts& costs, const std::vector<float>& 
 // point c + (dx, dy), dx and dy in [0, 1).
 Vec2 PathTracer::interpolatedGradient(const CellCosts& costs, const std::vector<float>& pot, Cell c,
                                       double dx, double dy) {
-  const Vec2 g00 = cellGradient(costs, pot, c);
-  const Vec2 g10 = cellGradient(costs, pot, {c.x + 1, c.y});
-  const Vec2 g01 = cellGradient(costs, pot, {c.x, c.y + 1});
-  const Vec2 g11 = cellGradient(costs, pot, {c.x + 1, c.y + 1});
+  if (!has_block_ || block_ != c) {
+    block_gradients_ = {cellGradient(costs, pot, c), cellGradient(costs, pot, {c.x + 1, c.y}),
+                        cellGradient(costs, pot, {c.x, c.y + 1}),
+                        cellGradient(costs, pot, {c.x + 1, c.y + 1})};
+    block_ = c;
+    has_block_ = true;
+  }
+  const auto& [g00, g10, g01, g11] = block_gradients_;
   const auto lerp2 = [&](double a00, double a10, double a01, double a11) {
     return (1.0 - dy) * ((1.0 - dx) * a00 + dx * a10) + dy * ((1.0 - dx) * a01 + dx * a11);
   };

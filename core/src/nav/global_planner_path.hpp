@@ -3,6 +3,7 @@
 // Points are in offset map coordinates (cell centres at integers), from the goal to the start.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -45,6 +46,11 @@ class PathTracer {
   };
   std::vector<CachedGradient> cache_;
   std::uint32_t generation_ = 0;
+  // The cell gradients last interpolated, at block_ and its +x, +y and +xy neighbours: the
+  // descent takes about two steps per cell. Valid in this call when has_block_.
+  Cell block_;
+  std::array<Vec2, 4> block_gradients_;
+  bool has_block_ = false;
 };
 
 }  // namespace mrpb::nav
