@@ -5,20 +5,22 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <utility>
 
 namespace mrpb::nav {
 namespace {
 
 constexpr float kInvSqrt2 = 0.70710678f;
+constexpr std::uint16_t kValueBits = 0x1FE;  // a cell state without its pending flag
 
-// Potential of cell n (with cost c) from its 4 neighbours. Quadratic: the two-neighbour
-// Eikonal update, its square root replaced by global_planner's polynomial fit; otherwise the
-// cheapest neighbour plus c.
+// Potential of a cell with cost c from its 4 neighbours' (west, east, south, north).
+// Quadratic: the two-neighbour Eikonal update, its square root replaced by global_planner's
+// polynomial fit; otherwise the cheapest neighbour plus c.
 template <bool kQuadratic>
-inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t nx) {
-  const float tc = std::min(pot[n - 1], pot[n + 1]);
-  const float ta = std::min(pot[n - nx], pot[n + nx]);
+inline float cellPotential(float w, float e, float s, float n, float c) {
+  const float tc = std::min(w, e);
+  const float ta = std::min(s, n);
   if constexpr (!kQuadratic) {
     return std::min(ta, tc) + c;
   } else {
@@ -30,46 +32,73 @@ inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t
   }
 }
 
+template <bool kQuadratic>
+inline float cellPotential(const float* pot, float c, std::size_t n, std::size_t nx) {
+  return cellPotential<kQuadratic>(pot[n - 1], pot[n + 1], pot[n - nx], pot[n + nx], c);
+}
+
 // Both planner modes' cycle budget (global_planner passes 2 nx ny).
 std::size_t cycleLimit(const CellCosts& costs) {
   return 2 * static_cast<std::size_t>(costs.width) * static_cast<std::size_t>(costs.height);
 }
 
+// Offset of the cost table in Band::lut.
+constexpr std::size_t kCostTable = 512;
+
 // One cycle's view of the grid and of the two blocks it pushes to. Kept in locals (not members)
-// so that the compiler can hold the block ends in registers: the pending flags are bytes,
-// which may alias anything.
+// so that the compiler can hold the block tops in registers.
 struct Band {
-  const std::uint8_t* value;
-  const float* table;
-  float lethal;
+  std::uint16_t* state;
+  // Two tables over the cell states, in one array to keep a register free: first kInvSqrt2
+  // times the cost (infinite for the pending and the lethal states, which are never queued),
+  // then at kCostTable the cost.
+  const float* lut;
   float* pot;
-  std::uint8_t* pending;
   std::size_t nx;
   float threshold;
-  std::uint32_t* next;
-  std::size_t next_end;
-  std::uint32_t* over;
-  std::size_t over_end;
+  // Where the next cell queued in the next and in the over block goes.
+  std::uint32_t* next_top;
+  std::uint32_t* over_top;
 };
+
+// The cell updates below are branch-free: whether a cell is lowered, which of its neighbours
+// are queued and in which block are data-dependent coin flips that branch prediction misses.
+// Without the branches a plan takes half the time, for more instructions.
+
+// Queues at `top` (returned advanced) the neighbours of cell n, whose potentials are `around`,
+// that n's new potential p may lower, if n was `lowered`. Every neighbour is written at `top`
+// and kept only when queued: a block always has room for one more cell, as the outer ring is
+// never queued.
+inline std::uint32_t* queueAround(Band& b, std::size_t n, float p,
+                                  const std::array<float, 4>& around, std::uint32_t* top,
+                                  bool lowered) {
+  const std::array<std::size_t, 4> cells{n - 1, n + 1, n - b.nx, n + b.nx};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t m = cells[k];
+    const std::uint16_t s = b.state[m];
+    const std::uint16_t queued = lowered & (around[k] > p + b.lut[s]);
+    *top = static_cast<std::uint32_t>(m);
+    top += queued;
+    b.state[m] = s | queued;
+  }
+  return top;
+}
 
 // Lowers cell n's potential from its neighbours; neighbours that this may lower in turn are
 // queued in this band (below the threshold) or the next one.
 template <bool kQuadratic>
 inline void updateCell(Band& b, std::size_t n) {
-  const float p = cellPotential<kQuadratic>(b.pot, b.table[b.value[n]], n, b.nx);
-  if (!(p < b.pot[n])) return;
-  b.pot[n] = p;
+  const float* q = b.pot + n;
+  const std::array<float, 4> around{q[-1], q[1], q[-static_cast<std::ptrdiff_t>(b.nx)], q[b.nx]};
+  const float p = cellPotential<kQuadratic>(around[0], around[1], around[2], around[3],
+                                            b.lut[kCostTable + b.state[n]]);
+  const float old = b.pot[n];
+  const bool lowered = p < old;
+  b.pot[n] = lowered ? p : old;
   const bool now = p < b.threshold;
-  std::uint32_t* out = now ? b.next : b.over;
-  std::size_t end = now ? b.next_end : b.over_end;
-  for (const std::size_t m : {n - 1, n + 1, n - b.nx, n + b.nx}) {
-    const float c = b.table[b.value[m]];
-    if (!b.pending[m] && c < b.lethal && b.pot[m] > p + kInvSqrt2 * c) {
-      out[end++] = static_cast<std::uint32_t>(m);
-      b.pending[m] = 1;
-    }
-  }
-  (now ? b.next_end : b.over_end) = end;
+  std::uint32_t* top = queueAround(b, n, p, around, now ? b.next_top : b.over_top, lowered);
+  b.next_top = now ? top : b.next_top;
+  b.over_top = now ? b.over_top : top;
 }
 
 }  // namespace
@@ -77,33 +106,35 @@ inline void updateCell(Band& b, std::size_t n) {
 void buildCellCosts(const CostGrid& costmap, const GlobalPlannerDef& def, int robot_x, int robot_y,
                     CellCosts& out) {
   const float lethal = static_cast<float>(def.lethal_cost);
-  std::array<float, 256> lut{};
   for (int c = 0; c < 256; ++c) {
     const bool mapped = c < def.lethal_cost - 1 || (def.allow_unknown && c == kCostUnknown);
-    lut[c] =
+    out.table[2 * c] =
         mapped ? std::min(static_cast<float>(c * def.cost_factor + def.neutral_cost), lethal - 1.0f)
                : lethal;
+    out.table[2 * c + CellCosts::kPending] = out.table[2 * c];
   }
   const int w = costmap.info.width, h = costmap.info.height;
   out.width = w;
   out.height = h;
   out.lethal = lethal;
   out.neutral = static_cast<float>(def.neutral_cost);
-  out.table = lut;
-  out.value = costmap.data;
-  out.value[out.index(robot_x, robot_y)] = kCostFree;
+  out.state.resize(costmap.data.size());
+  std::transform(costmap.data.begin(), costmap.data.end(), out.state.begin(),
+                 [](std::uint8_t v) { return static_cast<std::uint16_t>(2 * v); });
+  out.state[out.index(robot_x, robot_y)] = 2 * kCostFree;
+  constexpr std::uint16_t kLethalState = 2 * kCostLethal;
   // kCostLethal maps to lethal for every lethal_cost (it is never below lethal_cost - 1).
   for (int x = 0; x < w; ++x) {
-    out.value[out.index(x, 0)] = kCostLethal;
-    out.value[out.index(x, h - 1)] = kCostLethal;
+    out.state[out.index(x, 0)] = kLethalState;
+    out.state[out.index(x, h - 1)] = kLethalState;
   }
   for (int y = 0; y < h; ++y) {
-    out.value[out.index(0, y)] = kCostLethal;
-    out.value[out.index(w - 1, y)] = kCostLethal;
+    out.state[out.index(0, y)] = kLethalState;
+    out.state[out.index(w - 1, y)] = kLethalState;
   }
 }
 
-bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, double start_x,
+bool Wavefront::propagate(CellCosts& costs, const GlobalPlannerDef& def, double start_x,
                           double start_y, int goal_x, int goal_y, std::vector<float>& potential) {
   potential.assign(costs.size(), kPotentialUnreached);
   float* pot = potential.data();
@@ -116,8 +147,7 @@ bool Wavefront::propagate(const CellCosts& costs, const GlobalPlannerDef& def, d
                            : astar<false>(costs, start_x, start_y, goal_x, goal_y, pot);
 }
 
-std::size_t Wavefront::seedDijkstra(const CellCosts& costs, double start_x, double start_y,
-                                    float* pot) {
+std::size_t Wavefront::seedDijkstra(CellCosts& costs, double start_x, double start_y, float* pot) {
   const int kx = static_cast<int>(start_x), ky = static_cast<int>(start_y);
   // Sub-cell offsets rounded to 1/100 cell, as global_planner does.
   const float dx = std::floor(static_cast<float>(start_x - kx) * 100.0f + 0.5f) / 100.0f;
@@ -142,50 +172,70 @@ std::size_t Wavefront::seedDijkstra(const CellCosts& costs, double start_x, doub
     const int x = kx + d[0], y = ky + d[1];
     if (!costs.inside(x, y)) continue;
     const std::size_t i = costs.index(x, y);
-    if (pending_[i] || !costs.passable(i)) continue;
-    current_[queued++] = static_cast<std::uint32_t>(i);
-    pending_[i] = 1;
+    if ((costs.state[i] & CellCosts::kPending) != 0 || !costs.passable(i)) continue;
+    blocks_[queued++] = static_cast<std::uint32_t>(i);
+    costs.state[i] |= CellCosts::kPending;
   }
   return queued;
 }
 
 template <bool kQuadratic>
-bool Wavefront::dijkstra(const CellCosts& costs, double start_x, double start_y, std::size_t goal,
+bool Wavefront::dijkstra(CellCosts& costs, double start_x, double start_y, std::size_t goal,
                          float* pot) {
   const std::size_t ns = costs.size();
-  current_.resize(ns);
-  next_.resize(ns);
-  over_.resize(ns);
-  pending_.assign(ns, 0);
-  std::size_t current_end = seedDijkstra(costs, start_x, start_y, pot);
-  std::uint32_t* current = current_.data();
-  Band b{costs.value.data(),
-         costs.table.data(),
-         costs.lethal,
-         pot,
-         pending_.data(),
-         static_cast<std::size_t>(costs.width),
-         costs.lethal,
-         next_.data(),
-         0,
-         over_.data(),
-         0};
+  if (block_cells_ != ns) {
+    // Not value-initialised: only the pages the blocks reach are ever touched.
+    blocks_.reset(new std::uint32_t[3 * ns]);
+    block_cells_ = ns;
+  }
+  std::array<float, kCostTable + 512> lut{};
+  for (std::size_t s = 0; s < costs.table.size(); ++s) {
+    const bool closed = (s & CellCosts::kPending) != 0 || !(costs.table[s] < costs.lethal);
+    lut[s] = closed ? std::numeric_limits<float>::infinity() : kInvSqrt2 * costs.table[s];
+    lut[kCostTable + s] = costs.table[s];
+  }
+  std::uint32_t* current = blocks_.get();
+  std::uint32_t* next = current + ns;
+  std::uint32_t* over = next + ns;
+  const std::uint32_t* current_top = current + seedDijkstra(costs, start_x, start_y, pot);
+  Band b{};
+  b.state = costs.state.data();
+  b.lut = lut.data();
+  b.pot = pot;
+  b.nx = static_cast<std::size_t>(costs.width);
+  b.threshold = costs.lethal;
+  b.next_top = next;
+  b.over_top = over;
+  // Unrolled: the loop control cost as much as the clearing.
+  const auto clear = [&](const std::uint32_t* block, const std::uint32_t* top) {
+#pragma GCC unroll 4
+    for (const std::uint32_t* c = block; c != top; ++c) b.state[*c] &= kValueBits;
+  };
+  // Only the current and the over block hold cells between cycles.
+  const auto finish = [&](bool reached) {
+    clear(current, current_top);
+    clear(over, b.over_top);
+    return reached;
+  };
   const float increment = 2.0f * costs.neutral;
   const std::size_t cycles = cycleLimit(costs);
   for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
-    if (current_end == 0 && b.next_end == 0) return false;
-    for (std::size_t i = 0; i < current_end; ++i) b.pending[current[i]] = 0;
-    for (std::size_t i = 0; i < current_end; ++i) updateCell<kQuadratic>(b, current[i]);
-    std::swap(current, b.next);
-    current_end = std::exchange(b.next_end, 0);
-    if (current_end == 0) {
+    // The next block is empty here.
+    if (current_top == current) return false;
+    clear(current, current_top);
+    for (const std::uint32_t* c = current; c != current_top; ++c) updateCell<kQuadratic>(b, *c);
+    current_top = b.next_top;
+    std::swap(current, next);
+    b.next_top = next;
+    if (current_top == current) {
       b.threshold += increment;
-      std::swap(current, b.over);
-      current_end = std::exchange(b.over_end, 0);
+      current_top = b.over_top;
+      std::swap(current, over);
+      b.over_top = over;
     }
-    if (pot[goal] < kPotentialUnreached) return true;
+    if (pot[goal] < kPotentialUnreached) return finish(true);
   }
-  return false;
+  return finish(false);
 }
 
 template <bool kQuadratic>
