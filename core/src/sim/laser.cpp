@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "mrpb/error.hpp"
@@ -27,26 +28,34 @@ void require(bool ok, const std::string& what) {
 
 // Side of the largest free square with corner cell (x, y) extending toward (sx, sy) (the
 // classic maximal-square recurrence); space beyond the grid is free. Saturates at kFar.
-// Rows are swept starting at the edge the squares face, each against the row done before it,
-// both held by "slot": slot + 1 is the neighbour toward sx, slot w lies beyond the grid.
-std::vector<std::uint8_t> freeSquares(const OccupancyGrid& grid, int sx, int sy) {
+// Rows are swept starting at the edge the squares face, each against the row done before it.
+// Rows are held padded by one kFar cell each side (the space beyond the grid), so that cell x
+// sits at x + 1 and its neighbour toward sx at x + 1 + sx. The bound from the row done before
+// and the cell's own occupancy takes a pass that vectorises; only the run along the row is
+// sequential.
+std::unique_ptr<std::uint8_t[]> freeSquares(const OccupancyGrid& grid, int sx, int sy) {
   const GridInfo& g = grid.info;
   const auto w = static_cast<std::size_t>(g.width);
-  std::vector<std::uint8_t> side(g.size());
-  std::vector<std::uint8_t> done(w + 1, kFar), row(w + 1, kFar);  // the first "done" is beyond
+  // Every cell is written below: no zero fill.
+  std::unique_ptr<std::uint8_t[]> side(new std::uint8_t[g.size()]);
+  std::vector<std::uint8_t> done(w + 2, kFar), row(w + 2, kFar), cap(w);
   for (int j = 0; j < g.height; ++j) {
     const int y = sy > 0 ? g.height - 1 - j : j;
     const std::int8_t* occupancy = &grid.data[g.index(0, y)];
-    std::uint8_t* out = &side[g.index(0, y)];
-    for (std::size_t slot = w; slot-- > 0;) {
-      const std::size_t x = sx > 0 ? slot : w - 1 - slot;
-      std::uint8_t k = 0;
-      if (!isObstacleCell(occupancy[x])) {
-        const int m = std::min({row[slot + 1], done[slot], done[slot + 1]});
-        k = static_cast<std::uint8_t>(std::min(m + 1, kFar));
-      }
-      row[slot] = out[x] = k;
+    const std::uint8_t* above = &done[1];
+    const std::uint8_t* above_next = &done[static_cast<std::size_t>(1 + sx)];
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::uint8_t m = std::min(std::min(above[x], above_next[x]), std::uint8_t{kFar - 1});
+      cap[x] = isObstacleCell(occupancy[x]) ? 0 : static_cast<std::uint8_t>(m + 1);
     }
+    if (sx > 0) {
+      for (std::size_t x = w; x-- > 0;)
+        row[x + 1] = static_cast<std::uint8_t>(std::min<int>(cap[x], row[x + 2] + 1));
+    } else {
+      for (std::size_t x = 0; x < w; ++x)
+        row[x + 1] = static_cast<std::uint8_t>(std::min<int>(cap[x], row[x] + 1));
+    }
+    std::copy_n(&row[1], w, side.get() + g.index(0, y));
     std::swap(done, row);
   }
   return side;
@@ -67,6 +76,45 @@ bool clipToBox(double ox, double oy, double dx, double dy, double w, double h, d
     return enter <= exit;
   };
   return slab(ox, dx, w) && slab(oy, dy, h);
+}
+
+// A ray o + t d in cell units, with the inverses of d's components and its last parameter.
+struct Ray {
+  double ox, oy, dx, dy;
+  double inv_x, inv_y;
+  double t_max;
+};
+
+// castGrid's walk from cell (cx, cy) at parameter t, for rays toward +x iff PosX and toward +y
+// iff PosY: fixing the quadrant leaves one face per axis to test and one grid edge per step.
+template <bool PosX, bool PosY>
+double walkSquares(const std::uint8_t* side, int w, int h, const Ray& r, double t, int cx, int cy) {
+  for (;;) {
+    const int k = side[static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) +
+                       static_cast<std::size_t>(cx)];
+    if (k == 0) return t;
+    // The square spans cells [cx, cx + k) toward +x, (cx - k, cx] toward -x; likewise in y.
+    const int lo_x = PosX ? cx : cx - k + 1;
+    const int lo_y = PosY ? cy : cy - k + 1;
+    const double tx = ((PosX ? cx + k : lo_x) - r.ox) * r.inv_x;
+    const double ty = ((PosY ? cy + k : lo_y) - r.oy) * r.inv_y;
+    // Up to t_max the ray is inside the grid's box, so coordinates are >= 0 (up to rounding)
+    // and truncation is the floor. The cell across the face only leaves the grid on the side
+    // the ray heads to.
+    if (tx < ty) {
+      t = tx;
+      if (t > r.t_max) return kInf;
+      cx = PosX ? cx + k : cx - k;
+      cy = std::clamp(static_cast<int>(r.oy + t * r.dy), lo_y, lo_y + k - 1);
+    } else {
+      t = ty;
+      if (t > r.t_max) return kInf;
+      cy = PosY ? cy + k : cy - k;
+      cx = std::clamp(static_cast<int>(r.ox + t * r.dx), lo_x, lo_x + k - 1);
+    }
+    if (PosX ? cx >= w : cx < 0) return kInf;
+    if (PosY ? cy >= h : cy < 0) return kInf;
+  }
 }
 
 }  // namespace
@@ -102,36 +150,21 @@ double Laser::castGrid(double ox, double oy, double dx, double dy) const {
   if (!clipToBox(ox, oy, dx, dy, w, h, t, t_leave)) return kInf;
   const double t_max = std::min(t_leave, def_.range_max / info_.resolution);
   if (t > t_max) return kInf;
-  int cx = std::clamp(static_cast<int>(std::floor(ox + t * dx)), 0, w - 1);
-  int cy = std::clamp(static_cast<int>(std::floor(oy + t * dy)), 0, h - 1);
+  // The entry point lies in the box up to rounding, so truncation clamps as the floor would
+  // (both give 0 on (-1, 0)).
+  const int cx = std::clamp(static_cast<int>(ox + t * dx), 0, w - 1);
+  const int cy = std::clamp(static_cast<int>(oy + t * dy), 0, h - 1);
   // A zero component never reaches a face: its inverse is +inf whatever the sign of zero.
   const bool pos_x = dx >= 0.0;
   const bool pos_y = dy >= 0.0;
-  const double inv_x = dx != 0.0 ? 1.0 / dx : kInf;
-  const double inv_y = dy != 0.0 ? 1.0 / dy : kInf;
-  const std::uint8_t* side = free_squares_[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].data();
-  for (;;) {
-    const int k = side[info_.index(cx, cy)];
-    if (k == 0) return t;
-    // The square spans cells [cx, cx + k) toward +x, (cx - k, cx] toward -x; likewise in y.
-    const int lo_x = pos_x ? cx : cx - k + 1;
-    const int lo_y = pos_y ? cy : cy - k + 1;
-    const double tx = ((pos_x ? cx + k : lo_x) - ox) * inv_x;
-    const double ty = ((pos_y ? cy + k : lo_y) - oy) * inv_y;
-    const bool exit_x = tx < ty;
-    t = exit_x ? tx : ty;
-    if (t > t_max) return kInf;
-    // Up to t_max the ray is inside the grid's box, so coordinates are >= 0 (up to rounding)
-    // and truncation is the floor.
-    if (exit_x) {
-      cx = pos_x ? cx + k : cx - k;
-      cy = std::clamp(static_cast<int>(oy + t * dy), lo_y, lo_y + k - 1);
-    } else {
-      cy = pos_y ? cy + k : cy - k;
-      cx = std::clamp(static_cast<int>(ox + t * dx), lo_x, lo_x + k - 1);
-    }
-    if (cx < 0 || cy < 0 || cx >= w || cy >= h) return kInf;
+  const Ray ray{ox, oy, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
+  const std::uint8_t* side = free_squares_[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].get();
+  if (pos_x) {
+    return pos_y ? walkSquares<true, true>(side, w, h, ray, t, cx, cy)
+                 : walkSquares<true, false>(side, w, h, ray, t, cx, cy);
   }
+  return pos_y ? walkSquares<false, true>(side, w, h, ray, t, cx, cy)
+               : walkSquares<false, false>(side, w, h, ray, t, cx, cy);
 }
 
 void Laser::castPedestrian(const Pose2& sensor, const PedestrianState& p,

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <span>
@@ -51,7 +52,7 @@ class Laser {
   // Per quadrant (bit 0: toward -x, bit 1: toward -y), per cell: the side (cells, saturated at
   // 255) of the largest obstacle-free square with that cell as its corner, so that a ray can
   // cross it in one step.
-  std::array<std::vector<std::uint8_t>, 4> free_squares_;
+  std::array<std::unique_ptr<std::uint8_t[]>, 4> free_squares_;
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   mutable std::mt19937_64 noise_rng_;
