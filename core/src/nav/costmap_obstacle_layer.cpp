@@ -45,7 +45,7 @@ ObstacleLayer::ObstacleLayer(const CostmapDef& def, const GridInfo& master_info,
 
 void ObstacleLayer::rememberHitsIn(std::vector<std::uint8_t> cells) {
   remembers_ = std::move(cells);
-  hits_.assign(remembers_.size(), Vec2{});
+  hits_.reset(new Hit[remembers_.size()]);
 }
 
 void ObstacleLayer::clearOutside(const Pose2& robot, double side) {
@@ -121,13 +121,17 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
   const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
   Vec2 end;
   // The walk depends only on the two cells, so a ray ending in the cell the previous one ended in
-  // clears nothing new: neighbouring beams share an end cell out to many metres. Not so where a
-  // remembered hit makes the clearing depend on the ray's exact end.
+  // clears nothing new: neighbouring beams share an end cell out to many metres. Where a
+  // remembered hit makes the clearing depend on the ray's exact end, that holds only if the
+  // previous walk cleared every cell it crossed.
   int last_x1 = -1, last_y1 = -1;
-  auto clear = [&](int index) {
-    if (remembers != nullptr && remembers[index] && cells[index] == kCostLethal &&
-        !seesThroughHit(index, origin, end))
+  bool kept = false;
+  auto clear = [&](int index) { cells[index] = kCostFree; };
+  auto clear_remembered = [&](int index) {
+    if (remembers[index] && cells[index] == kCostLethal && !seesThroughHit(index, origin, end)) {
+      kept = true;
       return;
+    }
     cells[index] = kCostFree;
   };
   for (const Vec2& p : points_) {
@@ -136,8 +140,14 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
     int y1 = 0;
     if (!worldToMap(info, w.x, w.y, x1, y1)) continue;
     end = w;
-    if (remembers != nullptr || x1 != last_x1 || y1 != last_y1)
-      raytraceLine(clear, x0, y0, x1, y1, info.width, max_cells);
+    if (kept || x1 != last_x1 || y1 != last_y1) {
+      kept = false;
+      if (remembers != nullptr) {
+        raytraceLine(clear_remembered, x0, y0, x1, y1, info.width, max_cells);
+      } else {
+        raytraceLine(clear, x0, y0, x1, y1, info.width, max_cells);
+      }
+    }
     last_x1 = x1;
     last_y1 = y1;
     // The bounds grow by the ray end, truncated to the raytrace range.
@@ -154,7 +164,7 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
 }
 
 bool ObstacleLayer::seesThroughHit(int index, const Vec2& origin, const Vec2& end) const {
-  const Vec2 hit = hits_[static_cast<std::size_t>(index)];
+  const Hit hit = hits_[static_cast<std::size_t>(index)];
   const double ux = end.x - origin.x;
   const double uy = end.y - origin.y;
   const double hx = hit.x - origin.x;
@@ -179,7 +189,8 @@ void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
     int my = 0;
     if (!worldToMap(grid_.info, p.x, p.y, mx, my)) continue;
     grid_.at(mx, my) = kCostLethal;
-    if (!hits_.empty()) hits_[grid_.info.index(mx, my)] = p;  // harmless where not remembered
+    if (hits_ != nullptr)
+      hits_[grid_.info.index(mx, my)] = {p.x, p.y};  // harmless where not remembered
     bounds.touch(p.x, p.y);
   }
 }

@@ -3,6 +3,7 @@
 // to rememberHitsIn keep the return that marked them and clear only through it (kThroughHit).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "costmap_footprint.hpp"
@@ -42,7 +43,12 @@ class ObstacleLayer {
   Polygon placed_footprint_;
   std::vector<Vec2> points_;
   std::vector<std::uint8_t> remembers_;  // cells cleared only through their hit
-  std::vector<Vec2> hits_;               // the return that last marked each such cell
+  // The return that last marked each such cell; read only where the layer holds a mark, so
+  // left uninitialised (Vec2 would zero-fill the whole map).
+  struct Hit {
+    double x, y;
+  };
+  std::unique_ptr<Hit[]> hits_;
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   double beam_angle_min_ = 0.0;
