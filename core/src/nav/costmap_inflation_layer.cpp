@@ -82,24 +82,41 @@ void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
     }
   }
 
+  // Locals throughout: the queue's stores could otherwise alias every member and size read.
   std::uint8_t* costs = master.data.data();
+  std::uint32_t* seen = seen_.data();
+  const std::uint32_t generation = generation_;
+  const std::uint8_t* cost_table = cost_table_.data();
+  const int* bin_table = bin_table_.data();
+  std::vector<Cell>* bins = bins_.data();
+  const int table_size = table_size_;
+  const int last_x = info.width - 1;
+  const int last_y = info.height - 1;
   const auto w = static_cast<std::size_t>(info.width);
-  for (std::vector<Cell>& bin : bins_) {
+  // Queues an unexpanded cell in its distance bin if it lies within the radius of the source.
+  const auto enqueue = [&](std::size_t index, int x, int y, int src_x, int src_y) {
+    if (seen[index] == generation) return;
+    const int bin = bin_table[std::abs(x - src_x) * table_size + std::abs(y - src_y)];
+    if (bin >= 0) bins[bin].push_back({x, y, src_x, src_y});
+  };
+  const bool inflate_unknown = def_.inflate_unknown;
+  for (std::size_t b = 0; b < bins_.size(); ++b) {
+    std::vector<Cell>& bin = bins[b];
     // The bin may grow while it is walked (a neighbour at the same distance).
     for (std::size_t i = 0; i < bin.size(); ++i) {
       const Cell c = bin[i];
-      const std::size_t index = info.index(c.x, c.y);
-      if (seen_[index] == generation_) continue;
-      seen_[index] = generation_;
+      const std::size_t index = static_cast<std::size_t>(c.y) * w + static_cast<std::size_t>(c.x);
+      if (seen[index] == generation) continue;
+      seen[index] = generation;
       const std::uint8_t cost =
-          cost_table_[tableIndex(std::abs(c.x - c.src_x), std::abs(c.y - c.src_y))];
+          cost_table[std::abs(c.x - c.src_x) * table_size + std::abs(c.y - c.src_y)];
       std::uint8_t& out = costs[index];
-      const bool takes_unknown = def_.inflate_unknown ? cost > kCostFree : cost >= kCostInscribed;
+      const bool takes_unknown = inflate_unknown ? cost > kCostFree : cost >= kCostInscribed;
       out = (out == kCostUnknown && takes_unknown) ? cost : std::max(out, cost);
       if (c.x > 0) enqueue(index - 1, c.x - 1, c.y, c.src_x, c.src_y);
       if (c.y > 0) enqueue(index - w, c.x, c.y - 1, c.src_x, c.src_y);
-      if (c.x < info.width - 1) enqueue(index + 1, c.x + 1, c.y, c.src_x, c.src_y);
-      if (c.y < info.height - 1) enqueue(index + w, c.x, c.y + 1, c.src_x, c.src_y);
+      if (c.x < last_x) enqueue(index + 1, c.x + 1, c.y, c.src_x, c.src_y);
+      if (c.y < last_y) enqueue(index + w, c.x, c.y + 1, c.src_x, c.src_y);
     }
   }
   // Cells queued into an already walked bin are dropped, as in costmap_2d.

@@ -35,13 +35,6 @@ class InflationLayer {
   };
 
   int tableIndex(int dx, int dy) const { return dx * table_size_ + dy; }
-  // Queues an unexpanded cell in its distance bin if it lies within the radius of the source.
-  void enqueue(std::size_t index, int x, int y, int src_x, int src_y) {
-    if (seen_[index] == generation_) return;
-    const int bin = bin_table_[tableIndex(std::abs(x - src_x), std::abs(y - src_y))];
-    if (bin >= 0) bins_[static_cast<std::size_t>(bin)].push_back({x, y, src_x, src_y});
-  }
-
   CostmapDef def_;
   int cell_radius_;
   int table_size_;
