@@ -142,22 +142,30 @@ Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
   }
 }
 
-double Laser::castGrid(double ox, double oy, double dx, double dy) const {
+double Laser::castGrid(const Origin& o, double dx, double dy) const {
   const int w = info_.width;
   const int h = info_.height;
   double t = 0.0;
-  double t_leave = 0.0;
-  if (!clipToBox(ox, oy, dx, dy, w, h, t, t_leave)) return kInf;
-  const double t_max = std::min(t_leave, def_.range_max / info_.resolution);
-  if (t > t_max) return kInf;
-  // The entry point lies in the box up to rounding, so truncation clamps as the floor would
-  // (both give 0 on (-1, 0)).
-  const int cx = std::clamp(static_cast<int>(ox + t * dx), 0, w - 1);
-  const int cy = std::clamp(static_cast<int>(oy + t * dy), 0, h - 1);
+  double t_leave = kInf;
+  int cx = o.cx;
+  int cy = o.cy;
   // A zero component never reaches a face: its inverse is +inf whatever the sign of zero.
   const bool pos_x = dx >= 0.0;
   const bool pos_y = dy >= 0.0;
-  const Ray ray{ox, oy, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
+  if (o.inside) {
+    // clipToBox's exit from inside the box: the faces the ray heads to.
+    if (dx != 0.0) t_leave = std::min(t_leave, ((pos_x ? w : 0) - o.x) / dx);
+    if (dy != 0.0) t_leave = std::min(t_leave, ((pos_y ? h : 0) - o.y) / dy);
+  } else {
+    if (!clipToBox(o.x, o.y, dx, dy, w, h, t, t_leave)) return kInf;
+    // The entry point lies in the box up to rounding, so truncation clamps as the floor would
+    // (both give 0 on (-1, 0)).
+    cx = std::clamp(static_cast<int>(o.x + t * dx), 0, w - 1);
+    cy = std::clamp(static_cast<int>(o.y + t * dy), 0, h - 1);
+  }
+  const double t_max = std::min(t_leave, o.range);
+  if (t > t_max) return kInf;
+  const Ray ray{o.x, o.y, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
   const std::uint8_t* side = free_squares_[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].get();
   if (pos_x) {
     return pos_y ? walkSquares<true, true>(side, w, h, ray, t, cx, cy)
@@ -214,14 +222,20 @@ void Laser::scan(const Pose2& sensor, std::span<const PedestrianState> pedestria
   out.range_min = def_.range_min;
   out.range_max = def_.range_max;
   out.ranges.resize(static_cast<std::size_t>(def_.beam_count));
-  const double ox = (sensor.x - info_.origin_x) / info_.resolution;
-  const double oy = (sensor.y - info_.origin_y) / info_.resolution;
+  Origin o;
+  o.x = (sensor.x - info_.origin_x) / info_.resolution;
+  o.y = (sensor.y - info_.origin_y) / info_.resolution;
+  o.range = def_.range_max / info_.resolution;
+  o.inside = o.x >= 0.0 && o.x <= info_.width && o.y >= 0.0 && o.y <= info_.height;
+  // From inside, every beam starts at t = 0 in the sensor's cell.
+  o.cx = o.inside ? std::min(static_cast<int>(o.x), info_.width - 1) : 0;
+  o.cy = o.inside ? std::min(static_cast<int>(o.y), info_.height - 1) : 0;
   const double c = std::cos(sensor.theta);
   const double s = std::sin(sensor.theta);
   for (std::size_t i = 0; i < out.ranges.size(); ++i) {
     const double dx = c * beam_cos_[i] - s * beam_sin_[i];
     const double dy = s * beam_cos_[i] + c * beam_sin_[i];
-    out.ranges[i] = static_cast<float>(castGrid(ox, oy, dx, dy) * info_.resolution);
+    out.ranges[i] = static_cast<float>(castGrid(o, dx, dy) * info_.resolution);
   }
   for (const PedestrianState& p : pedestrians) castPedestrian(sensor, p, out.ranges);
   const double sigma = def_.noise_stddev;
