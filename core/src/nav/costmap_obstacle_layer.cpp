@@ -98,25 +98,41 @@ void ObstacleLayer::projectScan(const LaserScan& scan) {
   }
   const double c = std::cos(scan.origin.theta);
   const double s = std::sin(scan.origin.theta);
-  points_.clear();
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    double r = scan.ranges[i];
-    if (std::isinf(r) && r > 0.0) r = scan.range_max - kInfEpsilon;
-    if (!(r >= scan.range_min && r < scan.range_max)) continue;  // also drops NaN
-    const double bx = r * beam_cos_[i];
-    const double by = r * beam_sin_[i];
-    points_.push_back({scan.origin.x + bx * c - by * s, scan.origin.y + bx * s + by * c});
+  // Written through a pointer into room for every beam, then cut to the points made: stores
+  // through push_back would reload the scan and the vector's ends for every beam.
+  const std::size_t n = scan.ranges.size();
+  points_.resize(n);
+  Vec2* out = points_.data();
+  std::size_t made = 0;
+  const double range_min = scan.range_min;
+  const double range_max = scan.range_max;
+  const Vec2 o{scan.origin.x, scan.origin.y};
+  const float* ranges = scan.ranges.data();
+  const double* beam_cos = beam_cos_.data();
+  const double* beam_sin = beam_sin_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    double r = ranges[i];
+    if (std::isinf(r) && r > 0.0) r = range_max - kInfEpsilon;
+    if (!(r >= range_min && r < range_max)) continue;  // also drops NaN
+    const double bx = r * beam_cos[i];
+    const double by = r * beam_sin[i];
+    out[made++] = {o.x + bx * c - by * s, o.y + bx * s + by * c};
   }
+  points_.resize(made);
 }
 
-void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
-  const GridInfo& info = grid_.info;
+void ObstacleLayer::raytraceFreespace(const Vec2 origin, WorldBounds& grown) {
+  // Copies: the cell stores could alias the grid geometry and the bounds, which would then be
+  // reloaded for every ray.
+  const GridInfo info = grid_.info;
+  WorldBounds bounds = grown;
   int x0 = 0;
   int y0 = 0;
   if (!worldToMap(info, origin.x, origin.y, x0, y0)) return;
   bounds.touch(origin.x, origin.y);
-  const int max_cells = cellDistance(def_.raytrace_range, info.resolution);
-  const double range_sq = def_.raytrace_range * def_.raytrace_range;
+  const double range = def_.raytrace_range;
+  const int max_cells = cellDistance(range, info.resolution);
+  const double range_sq = range * range;
   std::uint8_t* cells = grid_.data.data();
   const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
   Vec2 end;
@@ -157,10 +173,11 @@ void ObstacleLayer::raytraceFreespace(const Vec2& origin, WorldBounds& bounds) {
     if (len_sq <= range_sq) {
       bounds.touch(w.x, w.y);
     } else {
-      const double scale = def_.raytrace_range / std::sqrt(len_sq);
+      const double scale = range / std::sqrt(len_sq);
       bounds.touch(origin.x + dx * scale, origin.y + dy * scale);
     }
   }
+  grown = bounds;
 }
 
 bool ObstacleLayer::seesThroughHit(int index, const Vec2& origin, const Vec2& end) const {
@@ -179,7 +196,12 @@ bool ObstacleLayer::seesThroughHit(int index, const Vec2& origin, const Vec2& en
   return across * across <= tolerance * tolerance;
 }
 
-void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
+void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
+  // Copies, as in raytraceFreespace.
+  const GridInfo info = grid_.info;
+  WorldBounds bounds = grown;
+  std::uint8_t* cells = grid_.data.data();
+  Hit* hits = hits_.get();
   const double range_sq = def_.obstacle_range * def_.obstacle_range;
   for (const Vec2& p : points_) {
     const double dx = p.x - origin.x;
@@ -187,12 +209,12 @@ void ObstacleLayer::markReturns(const Vec2& origin, WorldBounds& bounds) {
     if (dx * dx + dy * dy >= range_sq) continue;
     int mx = 0;
     int my = 0;
-    if (!worldToMap(grid_.info, p.x, p.y, mx, my)) continue;
-    grid_.at(mx, my) = kCostLethal;
-    if (hits_ != nullptr)
-      hits_[grid_.info.index(mx, my)] = {p.x, p.y};  // harmless where not remembered
+    if (!worldToMap(info, p.x, p.y, mx, my)) continue;
+    cells[info.index(mx, my)] = kCostLethal;
+    if (hits != nullptr) hits[info.index(mx, my)] = {p.x, p.y};  // harmless where not remembered
     bounds.touch(p.x, p.y);
   }
+  grown = bounds;
 }
 
 void ObstacleLayer::updateCosts(CostGrid& master, const CellBox& box) {

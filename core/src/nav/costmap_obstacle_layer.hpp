@@ -31,10 +31,10 @@ class ObstacleLayer {
   // The scan's returns in the world frame, as laser_geometry projects them; inf (no return)
   // becomes a point just inside range_max so that it only clears (inf_is_valid).
   void projectScan(const LaserScan& scan);
-  void raytraceFreespace(const Vec2& origin, WorldBounds& bounds);
+  void raytraceFreespace(Vec2 origin, WorldBounds& grown);
   // Whether the ray origin -> end shows the marked cell's return point to be free.
   bool seesThroughHit(int index, const Vec2& origin, const Vec2& end) const;
-  void markReturns(const Vec2& origin, WorldBounds& bounds);
+  void markReturns(Vec2 origin, WorldBounds& grown);
 
   CostmapDef def_;
   CostGrid grid_;
