@@ -63,13 +63,20 @@ void StaticLayer::updateCosts(CostGrid& master, const CellBox& box) const {
   const auto first = std::find_if(sx.begin(), sx.end(), [](int c) { return c >= 0; });
   const auto ia = static_cast<std::size_t>(first - sx.begin());
   const auto ib = static_cast<std::size_t>(std::find(first, sx.end(), -1) - sx.begin());
+  // Increasing columns that span no more than their count are consecutive (the map and the
+  // master share the resolution): rows copy as blocks.
+  const bool consecutive = ia < ib && static_cast<std::size_t>(sx[ib - 1] - sx[ia]) == ib - 1 - ia;
   for (int y = box.y0; y < box.y1; ++y) {
     const int my = sy[static_cast<std::size_t>(y - box.y0)];
     if (my < 0) continue;
     const std::uint8_t* row = &costs_.data[s.index(0, my)];
     std::uint8_t* out = &master.data[m.index(box.x0, y)];
     const int* cols = sx.data();  // a local: byte stores may alias the vector's pointer
-    for (std::size_t i = ia; i < ib; ++i) out[i] = row[cols[i]];
+    if (consecutive) {
+      std::copy_n(row + cols[ia], ib - ia, out + ia);
+    } else {
+      for (std::size_t i = ia; i < ib; ++i) out[i] = row[cols[i]];
+    }
   }
 }
 
