@@ -65,11 +65,14 @@ void InflationLayer::updateBounds(WorldBounds& bounds) {
 void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
   if (cell_radius_ == 0 || box.empty()) return;
   const GridInfo& info = master.info;
-  if (seen_.size() != info.size()) seen_.assign(info.size(), 0);
-  if (++generation_ == 0) {  // wrapped: stale stamps could alias the new generation
-    std::fill(seen_.begin(), seen_.end(), 0);
-    generation_ = 1;
+  if (state_.size() != info.size()) state_.assign(info.size(), 0);
+  const auto span = static_cast<std::uint32_t>(bins_.size() + 1);
+  if (base_ > std::numeric_limits<std::uint32_t>::max() - 2 * span) {
+    // Wrapping would let stale states alias this update's.
+    std::fill(state_.begin(), state_.end(), 0);
+    base_ = 0;
   }
+  base_ += span;
   // Obstacles up to one radius outside the box reach into it.
   const int x0 = std::max(0, box.x0 - cell_radius_);
   const int y0 = std::max(0, box.y0 - cell_radius_);
@@ -84,8 +87,8 @@ void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
 
   // Locals throughout: the queue's stores could otherwise alias every member and size read.
   std::uint8_t* costs = master.data.data();
-  std::uint32_t* seen = seen_.data();
-  const std::uint32_t generation = generation_;
+  std::uint32_t* state = state_.data();
+  const std::uint32_t base = base_;
   const std::uint8_t* cost_table = cost_table_.data();
   const int* bin_table = bin_table_.data();
   std::vector<Cell>* bins = bins_.data();
@@ -94,20 +97,30 @@ void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
   const int last_y = info.height - 1;
   const auto w = static_cast<std::size_t>(info.width);
   // Queues an unexpanded cell in its distance bin if it lies within the radius of the source.
+  // An entry in a bin already walked, or behind the cell's earliest entry (in a later bin, or
+  // later in the same one), would find the cell expanded: such entries are not made. The
+  // earliest entry of an unexpanded cell is never in a bin already walked.
+  int walking = 0;
   const auto enqueue = [&](std::size_t index, int x, int y, int src_x, int src_y) {
-    if (seen[index] == generation) return;
+    std::uint32_t& s = state[index];
+    if (s == base) return;
     const int bin = bin_table[std::abs(x - src_x) * table_size + std::abs(y - src_y)];
-    if (bin >= 0) bins[bin].push_back({x, y, src_x, src_y});
+    if (bin < walking) return;  // also beyond the radius (-1)
+    const std::uint32_t queued = base + 1 + static_cast<std::uint32_t>(bin);
+    if (s - base <= queued - base) return;
+    s = queued;
+    bins[bin].push_back({x, y, src_x, src_y});
   };
   const bool inflate_unknown = def_.inflate_unknown;
   for (std::size_t b = 0; b < bins_.size(); ++b) {
     std::vector<Cell>& bin = bins[b];
+    walking = static_cast<int>(b);
     // The bin may grow while it is walked (a neighbour at the same distance).
     for (std::size_t i = 0; i < bin.size(); ++i) {
       const Cell c = bin[i];
       const std::size_t index = static_cast<std::size_t>(c.y) * w + static_cast<std::size_t>(c.x);
-      if (seen[index] == generation) continue;
-      seen[index] = generation;
+      if (state[index] == base) continue;
+      state[index] = base;
       const std::uint8_t cost =
           cost_table[std::abs(c.x - c.src_x) * table_size + std::abs(c.y - c.src_y)];
       std::uint8_t& out = costs[index];
@@ -119,7 +132,6 @@ void InflationLayer::updateCosts(CostGrid& master, const CellBox& box) {
       if (c.y < last_y) enqueue(index + w, c.x, c.y + 1, c.src_x, c.src_y);
     }
   }
-  // Cells queued into an already walked bin are dropped, as in costmap_2d.
   for (std::vector<Cell>& bin : bins_) bin.clear();
 }
 

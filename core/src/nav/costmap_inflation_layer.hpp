@@ -41,8 +41,10 @@ class InflationLayer {
   std::vector<std::uint8_t> cost_table_;  // by |dx|, |dy| from the source
   std::vector<int> bin_table_;            // distance bin by |dx|, |dy|; -1 beyond the radius
   std::vector<std::vector<Cell>> bins_;   // one per distinct distance, increasing
-  std::vector<std::uint32_t> seen_;       // == generation_ once a cell is expanded
-  std::uint32_t generation_ = 0;
+  // Per cell, relative to this update's base_: base_ once expanded, base_ + 1 + b while its
+  // earliest entry is in bin b; anything below base_ is from earlier updates.
+  std::vector<std::uint32_t> state_;
+  std::uint32_t base_ = 0;
   bool first_update_ = true;
   WorldBounds last_bounds_;
 };
