@@ -117,6 +117,49 @@ double walkSquares(const std::uint8_t* side, int w, int h, const Ray& r, double 
   }
 }
 
+using FreeSquares = std::array<std::unique_ptr<std::uint8_t[]>, 4>;  // Laser::free_squares_
+
+// A scan's sensor position in cell units, with what all its beams share.
+struct Origin {
+  double x, y;
+  double range;  // range_max in cells
+  bool inside;   // within the grid's box [0, w] x [0, h], so that beams start in (cx, cy)
+  int cx, cy;
+};
+
+// One beam's hit parameter from o toward (dx, dy), or +inf.
+double castGrid(const FreeSquares& free_squares, int w, int h, const Origin& o, double dx,
+                double dy) {
+  double t = 0.0;
+  double t_leave = kInf;
+  int cx = o.cx;
+  int cy = o.cy;
+  // A zero component never reaches a face: its inverse is +inf whatever the sign of zero.
+  const bool pos_x = dx >= 0.0;
+  const bool pos_y = dy >= 0.0;
+  if (o.inside) {
+    // clipToBox's exit from inside the box: the faces the ray heads to.
+    if (dx != 0.0) t_leave = std::min(t_leave, ((pos_x ? w : 0) - o.x) / dx);
+    if (dy != 0.0) t_leave = std::min(t_leave, ((pos_y ? h : 0) - o.y) / dy);
+  } else {
+    if (!clipToBox(o.x, o.y, dx, dy, w, h, t, t_leave)) return kInf;
+    // The entry point lies in the box up to rounding, so truncation clamps as the floor would
+    // (both give 0 on (-1, 0)).
+    cx = std::clamp(static_cast<int>(o.x + t * dx), 0, w - 1);
+    cy = std::clamp(static_cast<int>(o.y + t * dy), 0, h - 1);
+  }
+  const double t_max = std::min(t_leave, o.range);
+  if (t > t_max) return kInf;
+  const Ray ray{o.x, o.y, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
+  const std::uint8_t* side = free_squares[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].get();
+  if (pos_x) {
+    return pos_y ? walkSquares<true, true>(side, w, h, ray, t, cx, cy)
+                 : walkSquares<true, false>(side, w, h, ray, t, cx, cy);
+  }
+  return pos_y ? walkSquares<false, true>(side, w, h, ray, t, cx, cy)
+               : walkSquares<false, false>(side, w, h, ray, t, cx, cy);
+}
+
 }  // namespace
 
 Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
@@ -140,39 +183,6 @@ Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
     beam_cos_[i] = std::cos(a);
     beam_sin_[i] = std::sin(a);
   }
-}
-
-double Laser::castGrid(const Origin& o, double dx, double dy) const {
-  const int w = info_.width;
-  const int h = info_.height;
-  double t = 0.0;
-  double t_leave = kInf;
-  int cx = o.cx;
-  int cy = o.cy;
-  // A zero component never reaches a face: its inverse is +inf whatever the sign of zero.
-  const bool pos_x = dx >= 0.0;
-  const bool pos_y = dy >= 0.0;
-  if (o.inside) {
-    // clipToBox's exit from inside the box: the faces the ray heads to.
-    if (dx != 0.0) t_leave = std::min(t_leave, ((pos_x ? w : 0) - o.x) / dx);
-    if (dy != 0.0) t_leave = std::min(t_leave, ((pos_y ? h : 0) - o.y) / dy);
-  } else {
-    if (!clipToBox(o.x, o.y, dx, dy, w, h, t, t_leave)) return kInf;
-    // The entry point lies in the box up to rounding, so truncation clamps as the floor would
-    // (both give 0 on (-1, 0)).
-    cx = std::clamp(static_cast<int>(o.x + t * dx), 0, w - 1);
-    cy = std::clamp(static_cast<int>(o.y + t * dy), 0, h - 1);
-  }
-  const double t_max = std::min(t_leave, o.range);
-  if (t > t_max) return kInf;
-  const Ray ray{o.x, o.y, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
-  const std::uint8_t* side = free_squares_[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].get();
-  if (pos_x) {
-    return pos_y ? walkSquares<true, true>(side, w, h, ray, t, cx, cy)
-                 : walkSquares<true, false>(side, w, h, ray, t, cx, cy);
-  }
-  return pos_y ? walkSquares<false, true>(side, w, h, ray, t, cx, cy)
-               : walkSquares<false, false>(side, w, h, ray, t, cx, cy);
 }
 
 void Laser::castPedestrian(const Pose2& sensor, const PedestrianState& p,
@@ -235,7 +245,8 @@ void Laser::scan(const Pose2& sensor, std::span<const PedestrianState> pedestria
   for (std::size_t i = 0; i < out.ranges.size(); ++i) {
     const double dx = c * beam_cos_[i] - s * beam_sin_[i];
     const double dy = s * beam_cos_[i] + c * beam_sin_[i];
-    out.ranges[i] = static_cast<float>(castGrid(o, dx, dy) * info_.resolution);
+    out.ranges[i] = static_cast<float>(
+        castGrid(free_squares_, info_.width, info_.height, o, dx, dy) * info_.resolution);
   }
   for (const PedestrianState& p : pedestrians) castPedestrian(sensor, p, out.ranges);
   const double sigma = def_.noise_stddev;

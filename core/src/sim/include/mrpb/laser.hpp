@@ -42,14 +42,6 @@ class Laser {
   const LaserDef& def() const { return def_; }
 
  private:
-  // A scan's sensor position in cell units, with what all its beams share.
-  struct Origin {
-    double x, y;
-    double range;  // range_max in cells
-    bool inside;   // within the grid's box [0, w] x [0, h], so that beams start in (cx, cy)
-    int cx, cy;
-  };
-  double castGrid(const Origin& o, double dx, double dy) const;
   void castPedestrian(const Pose2& sensor, const PedestrianState& p,
                       std::vector<float>& ranges) const;
 
