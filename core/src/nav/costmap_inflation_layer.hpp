@@ -35,21 +35,16 @@ class InflationLayer {
   };
 
   int tableIndex(int dx, int dy) const { return dx * table_size_ + dy; }
-  // Queues an unexpanded cell in its distance bin if it lies within the radius of the source.
-  void enqueue(std::size_t index, int x, int y, int src_x, int src_y) {
-    if (seen_[index] == generation_) return;
-    const int bin = bin_table_[tableIndex(std::abs(x - src_x), std::abs(y - src_y))];
-    if (bin >= 0) bins_[static_cast<std::size_t>(bin)].push_back({x, y, src_x, src_y});
-  }
-
   CostmapDef def_;
   int cell_radius_;
   int table_size_;
   std::vector<std::uint8_t> cost_table_;  // by |dx|, |dy| from the source
   std::vector<int> bin_table_;            // distance bin by |dx|, |dy|; -1 beyond the radius
   std::vector<std::vector<Cell>> bins_;   // one per distinct distance, increasing
-  std::vector<std::uint32_t> seen_;       // == generation_ once a cell is expanded
-  std::uint32_t generation_ = 0;
+  // Per cell, relative to this update's base_: base_ once expanded, base_ + 1 + b while its
+  // earliest entry is in bin b; anything below base_ is from earlier updates.
+  std::vector<std::uint32_t> state_;
+  std::uint32_t base_ = 0;
   bool first_update_ = true;
   WorldBounds last_bounds_;
 };

@@ -3,6 +3,7 @@
 // to rememberHitsIn keep the return that marked them and clear only through it (kThroughHit).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "costmap_footprint.hpp"
@@ -30,10 +31,10 @@ class ObstacleLayer {
   // The scan's returns in the world frame, as laser_geometry projects them; inf (no return)
   // becomes a point just inside range_max so that it only clears (inf_is_valid).
   void projectScan(const LaserScan& scan);
-  void raytraceFreespace(const Vec2& origin, WorldBounds& bounds);
+  void raytraceFreespace(Vec2 origin, WorldBounds& grown);
   // Whether the ray origin -> end shows the marked cell's return point to be free.
   bool seesThroughHit(int index, const Vec2& origin, const Vec2& end) const;
-  void markReturns(const Vec2& origin, WorldBounds& bounds);
+  void markReturns(Vec2 origin, WorldBounds& grown);
 
   CostmapDef def_;
   CostGrid grid_;
@@ -42,7 +43,12 @@ class ObstacleLayer {
   Polygon placed_footprint_;
   std::vector<Vec2> points_;
   std::vector<std::uint8_t> remembers_;  // cells cleared only through their hit
-  std::vector<Vec2> hits_;               // the return that last marked each such cell
+  // The return that last marked each such cell; read only where the layer holds a mark, so
+  // left uninitialised (Vec2 would zero-fill the whole map).
+  struct Hit {
+    double x, y;
+  };
+  std::unique_ptr<Hit[]> hits_;
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   double beam_angle_min_ = 0.0;
