@@ -76,8 +76,8 @@ class EpisodeRunner {
         planner_(planner),
         hooks_(hooks),
         world_(worldDef(def)),
-        laser_(def.laser, def.truth),
         scene_(sceneOf(def)),
+        laser_(def.laser, scene_->laserGrid()),
         truth_field_(scene_->field()),
         surface_(scene_->surface()),
         local_(def.local_costmap, &def.prior),
@@ -500,8 +500,8 @@ class EpisodeRunner {
   // Before the members below: the episode's wall time includes building its world and costmaps.
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
   World world_;
-  Laser laser_;
   std::shared_ptr<const EpisodeScene> scene_;
+  Laser laser_;
   const DistanceField& truth_field_;  // MRPB's clearance, d_mrpb
   const SurfaceDistance& surface_;    // the exact clearance d and the reference path
   LayeredCostmap local_;

@@ -3,7 +3,10 @@
 namespace mrpb {
 
 EpisodeScene::EpisodeScene(const OccupancyGrid& truth)
-    : truth_(truth), field_(truth_), surface_(truth_) {}
+    : truth_(truth),
+      field_(truth_),
+      surface_(truth_),
+      laser_grid_(std::make_shared<const LaserGrid>(truth_)) {}
 
 bool EpisodeScene::builtFrom(const OccupancyGrid& truth) const {
   const GridInfo& a = truth_.info;

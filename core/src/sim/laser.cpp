@@ -33,7 +33,7 @@ void require(bool ok, const std::string& what) {
 // sits at x + 1 and its neighbour toward sx at x + 1 + sx. The bound from the row done before
 // and the cell's own occupancy takes a pass that vectorises; only the run along the row is
 // sequential.
-std::unique_ptr<std::uint8_t[]> freeSquares(const OccupancyGrid& grid, int sx, int sy) {
+std::unique_ptr<std::uint8_t[]> freeSquareTable(const OccupancyGrid& grid, int sx, int sy) {
   const GridInfo& g = grid.info;
   const auto w = static_cast<std::size_t>(g.width);
   // Every cell is written below: no zero fill.
@@ -117,8 +117,6 @@ double walkSquares(const std::uint8_t* side, int w, int h, const Ray& r, double 
   }
 }
 
-using FreeSquares = std::array<std::unique_ptr<std::uint8_t[]>, 4>;  // Laser::free_squares_
-
 // A scan's sensor position in cell units, with what all its beams share.
 struct Origin {
   double x, y;
@@ -128,8 +126,9 @@ struct Origin {
 };
 
 // One beam's hit parameter from o toward (dx, dy), or +inf.
-double castGrid(const FreeSquares& free_squares, int w, int h, const Origin& o, double dx,
-                double dy) {
+double castGrid(const LaserGrid& grid, const Origin& o, double dx, double dy) {
+  const int w = grid.info().width;
+  const int h = grid.info().height;
   double t = 0.0;
   double t_leave = kInf;
   int cx = o.cx;
@@ -151,7 +150,7 @@ double castGrid(const FreeSquares& free_squares, int w, int h, const Origin& o, 
   const double t_max = std::min(t_leave, o.range);
   if (t > t_max) return kInf;
   const Ray ray{o.x, o.y, dx, dy, dx != 0.0 ? 1.0 / dx : kInf, dy != 0.0 ? 1.0 / dy : kInf, t_max};
-  const std::uint8_t* side = free_squares[(pos_x ? 0 : 1) | (pos_y ? 0 : 2)].get();
+  const std::uint8_t* side = grid.freeSquares((pos_x ? 0 : 1) | (pos_y ? 0 : 2));
   if (pos_x) {
     return pos_y ? walkSquares<true, true>(side, w, h, ray, t, cx, cy)
                  : walkSquares<true, false>(side, w, h, ray, t, cx, cy);
@@ -162,8 +161,18 @@ double castGrid(const FreeSquares& free_squares, int w, int h, const Origin& o, 
 
 }  // namespace
 
+LaserGrid::LaserGrid(const OccupancyGrid& truth) : info_(truth.info) {
+  require(truth.info.resolution > 0.0, "grid resolution must be > 0");
+  require(truth.data.size() == truth.info.size(), "grid data size must be width * height");
+  for (int q = 0; q < 4; ++q)
+    free_squares_[q] = freeSquareTable(truth, q & 1 ? -1 : 1, q & 2 ? -1 : 1);
+}
+
 Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
-    : def_(def), info_(truth.info), noise_rng_(def.noise_seed) {
+    : Laser(def, std::make_shared<const LaserGrid>(truth)) {}
+
+Laser::Laser(const LaserDef& def, std::shared_ptr<const LaserGrid> grid)
+    : def_(def), grid_(std::move(grid)), noise_rng_(def.noise_seed) {
   require(def.beam_count >= 1, "beam_count must be >= 1");
   require(std::isfinite(def.angle_min) && std::isfinite(def.angle_max) &&
               def.angle_max >= def.angle_min && def.angle_max - def.angle_min <= kTwoPi,
@@ -171,11 +180,9 @@ Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)
   require(def.range_min >= 0.0 && def.range_max > def.range_min && std::isfinite(def.range_max),
           "needs 0 <= range_min < range_max < inf");
   require(def.noise_stddev >= 0.0, "noise_stddev must be >= 0");
-  require(truth.info.resolution > 0.0, "grid resolution must be > 0");
-  require(truth.data.size() == truth.info.size(), "grid data size must be width * height");
+  require(grid_ != nullptr, "needs a grid");
   angle_increment_ =
       def.beam_count > 1 ? (def.angle_max - def.angle_min) / (def.beam_count - 1) : 0.0;
-  for (int q = 0; q < 4; ++q) free_squares_[q] = freeSquares(truth, q & 1 ? -1 : 1, q & 2 ? -1 : 1);
   beam_cos_.resize(static_cast<std::size_t>(def.beam_count));
   beam_sin_.resize(beam_cos_.size());
   for (std::size_t i = 0; i < beam_cos_.size(); ++i) {
@@ -232,21 +239,21 @@ void Laser::scan(const Pose2& sensor, std::span<const PedestrianState> pedestria
   out.range_min = def_.range_min;
   out.range_max = def_.range_max;
   out.ranges.resize(static_cast<std::size_t>(def_.beam_count));
+  const GridInfo& info = grid_->info();
   Origin o;
-  o.x = (sensor.x - info_.origin_x) / info_.resolution;
-  o.y = (sensor.y - info_.origin_y) / info_.resolution;
-  o.range = def_.range_max / info_.resolution;
-  o.inside = o.x >= 0.0 && o.x <= info_.width && o.y >= 0.0 && o.y <= info_.height;
+  o.x = (sensor.x - info.origin_x) / info.resolution;
+  o.y = (sensor.y - info.origin_y) / info.resolution;
+  o.range = def_.range_max / info.resolution;
+  o.inside = o.x >= 0.0 && o.x <= info.width && o.y >= 0.0 && o.y <= info.height;
   // From inside, every beam starts at t = 0 in the sensor's cell.
-  o.cx = o.inside ? std::min(static_cast<int>(o.x), info_.width - 1) : 0;
-  o.cy = o.inside ? std::min(static_cast<int>(o.y), info_.height - 1) : 0;
+  o.cx = o.inside ? std::min(static_cast<int>(o.x), info.width - 1) : 0;
+  o.cy = o.inside ? std::min(static_cast<int>(o.y), info.height - 1) : 0;
   const double c = std::cos(sensor.theta);
   const double s = std::sin(sensor.theta);
   for (std::size_t i = 0; i < out.ranges.size(); ++i) {
     const double dx = c * beam_cos_[i] - s * beam_sin_[i];
     const double dy = s * beam_cos_[i] + c * beam_sin_[i];
-    out.ranges[i] = static_cast<float>(
-        castGrid(free_squares_, info_.width, info_.height, o, dx, dy) * info_.resolution);
+    out.ranges[i] = static_cast<float>(castGrid(*grid_, o, dx, dy) * info.resolution);
   }
   for (const PedestrianState& p : pedestrians) castPedestrian(sensor, p, out.ranges);
   const double sigma = def_.noise_stddev;

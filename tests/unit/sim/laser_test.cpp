@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "mrpb/error.hpp"
@@ -272,6 +273,17 @@ TEST(Laser, NoiseIsSeededAndZeroMean) {
   const double n = static_cast<double>(a.ranges.size());
   EXPECT_NEAR(sum / n, 0.0, 0.0015);
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.01, 0.0015);
+}
+
+TEST(Laser, LasersSharingOneGridScanAsOnesBuildingTheirOwn) {
+  const auto grid = std::make_shared<const LaserGrid>(room());
+  LaserDef narrow;
+  narrow.beam_count = 9;
+  for (const Pose2 pose : {Pose2{3.0, 4.0, 0.3}, Pose2{1.2, 0.7, -2.0}, Pose2{-1.0, 2.0, 0.0}}) {
+    EXPECT_EQ(scanOf(Laser({}, grid), pose).ranges, scanOf(Laser({}, room()), pose).ranges);
+    EXPECT_EQ(scanOf(Laser(narrow, grid), pose).ranges, scanOf(Laser(narrow, room()), pose).ranges);
+  }
+  EXPECT_THROW(Laser({}, std::shared_ptr<const LaserGrid>()), Error);
 }
 
 TEST(Laser, RejectsBadDefinitions) {

@@ -5,14 +5,15 @@
 
 #include "mrpb/distance_field.hpp"
 #include "mrpb/grid.hpp"
+#include "mrpb/laser.hpp"
 #include "mrpb/surface_distance.hpp"
 
 namespace mrpb {
 
-// MRPB's distance field (d_mrpb) and the exact obstacle surface (d, the reference path) of one
-// truth map. Immutable once built, so any number of episodes may read one at once; a suite
-// builds it once per scenario in its parent, and the workers it forks find it computed and
-// paged in instead of each building its own.
+// MRPB's distance field (d_mrpb), the exact obstacle surface (d, the reference path) and the
+// laser's free-square tables of one truth map. Immutable once built, so any number of episodes may
+// read one at once; a suite builds it once per scenario in its parent, and the workers it forks
+// find it computed and paged in instead of each building its own.
 class EpisodeScene {
  public:
   // Throws mrpb::Error as DistanceField and SurfaceDistance do on a malformed grid.
@@ -23,11 +24,13 @@ class EpisodeScene {
 
   const DistanceField& field() const { return field_; }
   const SurfaceDistance& surface() const { return surface_; }
+  const std::shared_ptr<const LaserGrid>& laserGrid() const { return laser_grid_; }
 
  private:
   OccupancyGrid truth_;
   DistanceField field_;
   SurfaceDistance surface_;
+  std::shared_ptr<const LaserGrid> laser_grid_;
 };
 
 }  // namespace mrpb

@@ -28,10 +28,29 @@ struct LaserDef {
   std::uint64_t noise_seed = 0;
 };
 
+// What a laser needs of a truth grid, whatever its beams: the grid's geometry and, per quadrant
+// (bit 0: toward -x, bit 1: toward -y), per cell, the side (cells, saturated at 255) of the
+// largest obstacle-free square with that cell as its corner, so that a ray can cross it in one
+// step. Immutable, so the lasers of every episode on one map may share one.
+class LaserGrid {
+ public:
+  // Throws mrpb::Error on a grid whose resolution is not > 0 or whose data is not width x height.
+  explicit LaserGrid(const OccupancyGrid& truth);
+
+  const GridInfo& info() const { return info_; }
+  const std::uint8_t* freeSquares(int quadrant) const { return free_squares_[quadrant].get(); }
+
+ private:
+  GridInfo info_;
+  std::array<std::unique_ptr<std::uint8_t[]>, 4> free_squares_;
+};
+
 class Laser {
  public:
   // Throws mrpb::Error on an invalid definition or grid.
   Laser(const LaserDef& def, const OccupancyGrid& truth);
+  // Casts against `grid`, shared (not null). Throws mrpb::Error on an invalid definition.
+  Laser(const LaserDef& def, std::shared_ptr<const LaserGrid> grid);
 
   // One scan from `sensor` (map frame). A range is the distance to the entry point of the first
   // obstacle cell or pedestrian disc along the beam. With noise on, each call draws fresh noise
@@ -47,11 +66,7 @@ class Laser {
 
   LaserDef def_;
   double angle_increment_ = 0.0;
-  GridInfo info_;
-  // Per quadrant (bit 0: toward -x, bit 1: toward -y), per cell: the side (cells, saturated at
-  // 255) of the largest obstacle-free square with that cell as its corner, so that a ray can
-  // cross it in one step.
-  std::array<std::unique_ptr<std::uint8_t[]>, 4> free_squares_;
+  std::shared_ptr<const LaserGrid> grid_;
   std::vector<double> beam_cos_;
   std::vector<double> beam_sin_;
   mutable std::mt19937_64 noise_rng_;
