@@ -168,7 +168,8 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
 // loses nothing.
 // The scenarios of the latest jobs, loaded and with their scenes built, in the parent: the
 // workers it forks find them in memory, so an episode neither reloads its maps nor rebuilds what
-// every episode on its truth map shares. A few are kept, as jobs come grouped by scenario.
+// every episode on its truth map shares. 16 are kept: jobs come grouped by scenario within each
+// planner configuration, and the 12 MRPB scenarios then stay for the next configuration too.
 class SceneCache {
  public:
   struct Entry {
@@ -196,7 +197,7 @@ class SceneCache {
   }
 
  private:
-  static constexpr std::size_t kKept = 8;
+  static constexpr std::size_t kKept = 16;
   std::list<std::pair<std::filesystem::path, Entry>> kept_;  // most recent first
 };
 
