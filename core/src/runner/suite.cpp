@@ -163,9 +163,6 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   return r;
 }
 
-// Runs in the worker: the episode, with the planner's library loaded only here (and its frames
-// when kept). The report leaves before the planner's destroy() runs, so that a crash there
-// loses nothing.
 // The scenarios of the latest jobs, loaded and with their scenes built, in the parent: the
 // workers it forks find them in memory, so an episode neither reloads its maps nor rebuilds what
 // every episode on its truth map shares. 16 are kept: jobs come grouped by scenario within each
@@ -201,6 +198,9 @@ class SceneCache {
   std::list<std::pair<std::filesystem::path, Entry>> kept_;  // most recent first
 };
 
+// Runs in the worker: the episode, with the planner's library loaded only here (and its frames
+// when kept). The report leaves before the planner's destroy() runs, so that a crash there
+// loses nothing.
 std::string runJob(const ResolvedConfig& config, const Job& job, const SceneCache::Entry& scene,
                    bool keep_frames, std::size_t max_report, SandboxChannel& channel) {
   const std::shared_ptr<const Scenario> loaded =
