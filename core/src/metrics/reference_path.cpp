@@ -1,6 +1,7 @@
 #include "mrpb/reference_path.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <numbers>
 #include <queue>
 #include <utility>
+#include <vector>
 
 namespace mrpb {
 
@@ -90,6 +92,60 @@ struct Cell {
   int x, y;
 };
 
+// The A*'s open list: a 4-ary min-heap on (f, cell index), the order std::priority_queue of the
+// pairs pops in. A key is one 128-bit integer, f's bits above the index (f >= 0, so its bits
+// order like it), so a comparison is a carry, not two data-dependent branches, and the smallest
+// child is chosen with selects; a wider node halves the levels a pop walks.
+class OpenList {
+ public:
+  OpenList() { keys_.reserve(1024); }
+  bool empty() const { return keys_.empty(); }
+  void push(double f, int i) {
+    const Key key =
+        (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) | static_cast<std::uint32_t>(i);
+    std::size_t hole = keys_.size();
+    keys_.push_back(key);
+    while (hole > 0 && key < keys_[(hole - 1) / 4]) {
+      keys_[hole] = keys_[(hole - 1) / 4];
+      hole = (hole - 1) / 4;
+    }
+    keys_[hole] = key;
+  }
+  std::pair<double, int> pop() {
+    const Key top = keys_.front(), last = keys_.back();
+    keys_.pop_back();
+    const std::size_t n = keys_.size();
+    std::size_t hole = 0;
+    while (n > 0) {
+      const std::size_t c = 4 * hole + 1;
+      if (c >= n) break;
+      const std::size_t m = c + 3 < n ? smallestOfFour(c) : smallestOf(c, n);
+      if (!(keys_[m] < last)) break;
+      keys_[hole] = keys_[m];
+      hole = m;
+    }
+    if (n > 0) keys_[hole] = last;
+    return {std::bit_cast<double>(static_cast<std::uint64_t>(top >> 64)),
+            static_cast<int>(static_cast<std::uint32_t>(top))};
+  }
+
+ private:
+  __extension__ using Key = unsigned __int128;
+
+  std::size_t smallestOfFour(std::size_t c) const {
+    const std::size_t a = c + (keys_[c + 1] < keys_[c] ? 1 : 0);
+    const std::size_t b = c + 2 + (keys_[c + 3] < keys_[c + 2] ? 1 : 0);
+    return keys_[b] < keys_[a] ? b : a;
+  }
+  std::size_t smallestOf(std::size_t c, std::size_t n) const {
+    std::size_t m = c;
+    for (std::size_t k = c + 1; k < n; ++k) m = keys_[k] < keys_[m] ? k : m;
+    return m;
+  }
+
+  std::vector<Key> keys_;
+};
+
 // A* (octile, no corner cutting) from the start's cell to the goal's; empty when none.
 std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   const int w = space.index(0, 1);
@@ -106,18 +162,13 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
     return reached[static_cast<std::size_t>(i)] ? g_of[static_cast<std::size_t>(i)]
                                                 : std::numeric_limits<double>::infinity();
   };
-  using Entry = std::pair<double, int>;
-  std::vector<Entry> heap;
-  heap.reserve(1024);
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open(std::greater<>{},
-                                                                      std::move(heap));
+  OpenList open;
   const int start = space.index(from.x, from.y), goal = space.index(to.x, to.y);
   g_of[static_cast<std::size_t>(start)] = 0.0;
   reached[static_cast<std::size_t>(start)] = 1;
-  open.push({octile(from), start});
+  open.push(octile(from), start);
   while (!open.empty()) {
-    const auto [f, i] = open.top();
-    open.pop();
+    const auto [f, i] = open.pop();
     const Cell c{i % w, i / w};
     if (f - octile(c) > g(i) + 1e-9) continue;  // stale entry
     if (i == goal) break;
@@ -132,7 +183,7 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
           g_of[static_cast<std::size_t>(n)] = cost;
           reached[static_cast<std::size_t>(n)] = 1;
           parent[static_cast<std::size_t>(n)] = i;
-          open.push({cost + octile({c.x + dx, c.y + dy}), n});
+          open.push(cost + octile({c.x + dx, c.y + dy}), n);
         }
       }
     }
