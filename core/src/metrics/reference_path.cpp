@@ -92,58 +92,88 @@ struct Cell {
   int x, y;
 };
 
-// The A*'s open list: a 4-ary min-heap on (f, cell index), the order std::priority_queue of the
-// pairs pops in. A key is one 128-bit integer, f's bits above the index (f >= 0, so its bits
-// order like it), so a comparison is a carry, not two data-dependent branches, and the smallest
-// child is chosen with selects; a wider node halves the levels a pop walks.
+// The A*'s open list, popping by (f, cell index) as std::priority_queue of the pairs does. The
+// octile heuristic is consistent, so pops come in rising f (up to rounding): an entry waits
+// unsorted in its bucket of f until the search gets there, and only the current bucket's are in
+// a heap, so a pop walks a small heap. Buckets are a monotone function of f, so a later
+// bucket's entries are all larger, and an entry for the current bucket or an earlier one (a
+// rounding error below) joins the heap. The heap is 4-ary on keys that are one 128-bit integer,
+// f's bits above the index (f >= 0, so its bits order like it): a comparison is a carry, not two
+// data-dependent branches, and the smallest child is chosen with selects.
 class OpenList {
  public:
-  OpenList() { keys_.reserve(1024); }
-  bool empty() const { return keys_.empty(); }
+  explicit OpenList(double f0) : f0_(f0) { heap_.reserve(1024); }
+  bool empty() const { return heap_.empty() && waiting_ == 0; }
   void push(double f, int i) {
     const Key key =
         (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) | static_cast<std::uint32_t>(i);
-    std::size_t hole = keys_.size();
-    keys_.push_back(key);
-    while (hole > 0 && key < keys_[(hole - 1) / 4]) {
-      keys_[hole] = keys_[(hole - 1) / 4];
-      hole = (hole - 1) / 4;
-    }
-    keys_[hole] = key;
+    const std::size_t b = bucketOf(f);
+    if (b <= current_) return heapPush(key);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].push_back(key);
+    ++waiting_;
   }
   std::pair<double, int> pop() {
-    const Key top = keys_.front(), last = keys_.back();
-    keys_.pop_back();
-    const std::size_t n = keys_.size();
-    std::size_t hole = 0;
-    while (n > 0) {
-      const std::size_t c = 4 * hole + 1;
-      if (c >= n) break;
-      const std::size_t m = c + 3 < n ? smallestOfFour(c) : smallestOf(c, n);
-      if (!(keys_[m] < last)) break;
-      keys_[hole] = keys_[m];
-      hole = m;
-    }
-    if (n > 0) keys_[hole] = last;
+    if (heap_.empty()) nextBucket();
+    const Key top = heap_.front(), last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) siftDown(0, last);
     return {std::bit_cast<double>(static_cast<std::uint64_t>(top >> 64)),
             static_cast<int>(static_cast<std::uint32_t>(top))};
   }
 
  private:
   __extension__ using Key = unsigned __int128;
+  static constexpr double kBucketsPerUnit = 32.0;  // of f, which counts in cell sides
 
+  std::size_t bucketOf(double f) const {
+    const double b = (f - f0_) * kBucketsPerUnit;
+    return b > 0.0 ? static_cast<std::size_t>(b) : 0;
+  }
+  void nextBucket() {
+    do ++current_;
+    while (buckets_[current_].empty());
+    heap_.swap(buckets_[current_]);
+    waiting_ -= heap_.size();
+    for (std::size_t k = (heap_.size() + 2) / 4; k-- > 0;) siftDown(k, heap_[k]);
+  }
+  void heapPush(Key key) {
+    std::size_t hole = heap_.size();
+    heap_.push_back(key);
+    while (hole > 0 && key < heap_[(hole - 1) / 4]) {
+      heap_[hole] = heap_[(hole - 1) / 4];
+      hole = (hole - 1) / 4;
+    }
+    heap_[hole] = key;
+  }
+  // Places `key` at `hole` or below it, moving smaller children up.
+  void siftDown(std::size_t hole, Key key) {
+    const std::size_t n = heap_.size();
+    while (true) {
+      const std::size_t c = 4 * hole + 1;
+      if (c >= n) break;
+      const std::size_t m = c + 3 < n ? smallestOfFour(c) : smallestOf(c, n);
+      if (!(heap_[m] < key)) break;
+      heap_[hole] = heap_[m];
+      hole = m;
+    }
+    heap_[hole] = key;
+  }
   std::size_t smallestOfFour(std::size_t c) const {
-    const std::size_t a = c + (keys_[c + 1] < keys_[c] ? 1 : 0);
-    const std::size_t b = c + 2 + (keys_[c + 3] < keys_[c + 2] ? 1 : 0);
-    return keys_[b] < keys_[a] ? b : a;
+    const std::size_t a = c + (heap_[c + 1] < heap_[c] ? 1 : 0);
+    const std::size_t b = c + 2 + (heap_[c + 3] < heap_[c + 2] ? 1 : 0);
+    return heap_[b] < heap_[a] ? b : a;
   }
   std::size_t smallestOf(std::size_t c, std::size_t n) const {
     std::size_t m = c;
-    for (std::size_t k = c + 1; k < n; ++k) m = keys_[k] < keys_[m] ? k : m;
+    for (std::size_t k = c + 1; k < n; ++k) m = heap_[k] < heap_[m] ? k : m;
     return m;
   }
 
-  std::vector<Key> keys_;
+  double f0_;
+  std::vector<Key> heap_;                  // the current bucket's entries and earlier ones'
+  std::vector<std::vector<Key>> buckets_;  // the later ones', unsorted
+  std::size_t current_ = 0, waiting_ = 0;  // waiting_: entries in buckets_
 };
 
 // A* (octile, no corner cutting) from the start's cell to the goal's; empty when none.
@@ -162,7 +192,7 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
     return reached[static_cast<std::size_t>(i)] ? g_of[static_cast<std::size_t>(i)]
                                                 : std::numeric_limits<double>::infinity();
   };
-  OpenList open;
+  OpenList open(octile(from));
   const int start = space.index(from.x, from.y), goal = space.index(to.x, to.y);
   g_of[static_cast<std::size_t>(start)] = 0.0;
   reached[static_cast<std::size_t>(start)] = 1;
