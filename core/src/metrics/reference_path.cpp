@@ -30,23 +30,41 @@ double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 
 // ---- step 1: the route over cells ---------------------------------------------------------
 
+struct Cell {
+  int x, y;
+};
+
+// The cells of the map and a ring of blocked ones around it, so a neighbour's index needs no
+// bounds check; indices keep the map's row-major order.
 class CellSpace {
  public:
   CellSpace(const SurfaceDistance& s, const DistanceField* centres, double clearance)
       : s_(s),
         centres_(centres),
         clearance_(clearance),
-        state_(static_cast<std::size_t>(s.width()) * s.height(), -1) {}
+        stride_(s.width() + 2),
+        state_(static_cast<std::size_t>(stride_) * (s.height() + 2), -1) {
+    const std::size_t last_row = state_.size() - static_cast<std::size_t>(stride_);
+    for (std::size_t x = 0; x < static_cast<std::size_t>(stride_); ++x)
+      state_[x] = state_[last_row + x] = 0;
+    for (std::size_t row = 0; row < state_.size(); row += static_cast<std::size_t>(stride_))
+      state_[row] = state_[row + static_cast<std::size_t>(stride_) - 1] = 0;
+  }
 
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < s_.width() && y < s_.height(); }
-  int index(int x, int y) const { return y * s_.width() + x; }
+  int stride() const { return stride_; }
+  int index(int x, int y) const { return (y + 1) * stride_ + x + 1; }
+  Cell cellAt(int i) const { return {i % stride_ - 1, i / stride_ - 1}; }
   std::size_t cells() const { return state_.size(); }
-  bool free(int x, int y) {
-    if (!inside(x, y)) return false;
-    std::int8_t& st = state_[static_cast<std::size_t>(index(x, y))];
-    if (st < 0) st = clearOf(x, y) ? 1 : 0;
+  bool freeAt(int i) {
+    std::int8_t& st = state_[static_cast<std::size_t>(i)];
+    if (st < 0) {
+      const Cell c = cellAt(i);
+      st = clearOf(c.x, c.y) ? 1 : 0;
+    }
     return st == 1;
   }
+  bool free(int x, int y) { return inside(x, y) && freeAt(index(x, y)); }
   void force(int x, int y) { state_[static_cast<std::size_t>(index(x, y))] = 1; }
   // Every cell the segment between two cell centres touches is free (Amanatides-Woo).
   bool lineFree(int x0, int y0, int x1, int y1) {
@@ -85,11 +103,8 @@ class CellSpace {
   const SurfaceDistance& s_;
   const DistanceField* centres_;
   double clearance_;
+  int stride_;
   std::vector<std::int8_t> state_;  // -1 not looked at, 0 blocked, 1 free
-};
-
-struct Cell {
-  int x, y;
 };
 
 // The A*'s open list, popping by (f, cell index) as std::priority_queue of the pairs does. The
@@ -178,7 +193,7 @@ class OpenList {
 
 // A* (octile, no corner cutting) from the start's cell to the goal's; empty when none.
 std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
-  const int w = space.index(0, 1);
+  const int w = space.stride();
   const auto octile = [&](Cell a) {
     const double dx = std::abs(a.x - to.x), dy = std::abs(a.y - to.y);
     return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
@@ -199,15 +214,14 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   open.push(octile(from), start);
   while (!open.empty()) {
     const auto [f, i] = open.pop();
-    const Cell c{i % w, i / w};
+    const Cell c = space.cellAt(i);
     if (f - octile(c) > g(i) + 1e-9) continue;  // stale entry
     if (i == goal) break;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !space.free(c.x + dx, c.y + dy)) continue;
-        if (dx != 0 && dy != 0 && (!space.free(c.x + dx, c.y) || !space.free(c.x, c.y + dy)))
-          continue;
-        const int n = space.index(c.x + dx, c.y + dy);
+        const int n = i + dy * w + dx;
+        if ((dx == 0 && dy == 0) || !space.freeAt(n)) continue;
+        if (dx != 0 && dy != 0 && (!space.freeAt(i + dx) || !space.freeAt(i + dy * w))) continue;
         const double cost = g(i) + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
         if (cost < g(n)) {
           g_of[static_cast<std::size_t>(n)] = cost;
@@ -221,7 +235,7 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   if (!reached[static_cast<std::size_t>(goal)]) return {};
   std::vector<Cell> route;
   for (int i = goal; i >= 0; i = i == start ? -1 : parent[static_cast<std::size_t>(i)])
-    route.push_back({i % w, i / w});
+    route.push_back(space.cellAt(i));
   std::reverse(route.begin(), route.end());
   return route;
 }
