@@ -16,6 +16,7 @@ namespace mrpb {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kPi = std::numbers::pi;
 // Tangent segments touch their circles at exactly r; rounding must not count as a cut.
 constexpr double kSlack = 1e-7;             // m
@@ -56,6 +57,7 @@ class CellSpace {
   int index(int x, int y) const { return (y + 1) * stride_ + x + 1; }
   Cell cellAt(int i) const { return {i % stride_ - 1, i / stride_ - 1}; }
   std::size_t cells() const { return state_.size(); }
+  bool lookedAt(int i) const { return state_[static_cast<std::size_t>(i)] >= 0; }
   bool freeAt(int i) {
     std::int8_t& st = state_[static_cast<std::size_t>(i)];
     if (st < 0) {
@@ -198,41 +200,41 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
     const double dx = std::abs(a.x - to.x), dy = std::abs(a.y - to.y);
     return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
   };
-  // g and parent are read only where `reached` is set, so they need no filling: on a large map
-  // most of their pages are never touched.
-  std::vector<std::uint8_t> reached(space.cells(), 0);
-  const std::unique_ptr<double[]> g_of(new double[space.cells()]);
+  // A cell's g is set to infinity when its state is first looked at (the start's and the goal's,
+  // which are forced free, here), and only free cells' are read: g and parent need no filling,
+  // and on a large map most of their pages are never touched.
+  const std::unique_ptr<double[]> g(new double[space.cells()]);
   const std::unique_ptr<int[]> parent(new int[space.cells()]);
-  const auto g = [&](int i) {
-    return reached[static_cast<std::size_t>(i)] ? g_of[static_cast<std::size_t>(i)]
-                                                : std::numeric_limits<double>::infinity();
+  const auto free = [&](int n) {
+    if (!space.lookedAt(n)) g[static_cast<std::size_t>(n)] = kInfinity;
+    return space.freeAt(n);
   };
   OpenList open(octile(from));
   const int start = space.index(from.x, from.y), goal = space.index(to.x, to.y);
-  g_of[static_cast<std::size_t>(start)] = 0.0;
-  reached[static_cast<std::size_t>(start)] = 1;
+  g[static_cast<std::size_t>(goal)] = kInfinity;
+  g[static_cast<std::size_t>(start)] = 0.0;
   open.push(octile(from), start);
   while (!open.empty()) {
     const auto [f, i] = open.pop();
     const Cell c = space.cellAt(i);
-    if (f - octile(c) > g(i) + 1e-9) continue;  // stale entry
+    const double gi = g[static_cast<std::size_t>(i)];
+    if (f - octile(c) > gi + 1e-9) continue;  // stale entry
     if (i == goal) break;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int n = i + dy * w + dx;
-        if ((dx == 0 && dy == 0) || !space.freeAt(n)) continue;
-        if (dx != 0 && dy != 0 && (!space.freeAt(i + dx) || !space.freeAt(i + dy * w))) continue;
-        const double cost = g(i) + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
-        if (cost < g(n)) {
-          g_of[static_cast<std::size_t>(n)] = cost;
-          reached[static_cast<std::size_t>(n)] = 1;
+        if ((dx == 0 && dy == 0) || !free(n)) continue;
+        if (dx != 0 && dy != 0 && (!free(i + dx) || !free(i + dy * w))) continue;
+        const double cost = gi + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
+        if (cost < g[static_cast<std::size_t>(n)]) {
+          g[static_cast<std::size_t>(n)] = cost;
           parent[static_cast<std::size_t>(n)] = i;
           open.push(cost + octile({c.x + dx, c.y + dy}), n);
         }
       }
     }
   }
-  if (!reached[static_cast<std::size_t>(goal)]) return {};
+  if (g[static_cast<std::size_t>(goal)] == kInfinity) return {};
   std::vector<Cell> route;
   for (int i = goal; i >= 0; i = i == start ? -1 : parent[static_cast<std::size_t>(i)])
     route.push_back(space.cellAt(i));
