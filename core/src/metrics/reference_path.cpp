@@ -120,7 +120,7 @@ class CellSpace {
 class OpenList {
  public:
   explicit OpenList(double f0) : f0_(f0) { heap_.reserve(1024); }
-  bool empty() const { return heap_.empty() && waiting_ == 0; }
+  bool empty() const { return heap_.empty(); }
   void push(double f, int i) {
     const Key key =
         (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) | static_cast<std::uint32_t>(i);
@@ -128,30 +128,34 @@ class OpenList {
     if (b <= current_) return heapPush(key);
     if (b >= buckets_.size()) buckets_.resize(b + 1);
     buckets_[b].push_back(key);
-    ++waiting_;
   }
-  std::pair<double, int> pop() {
-    if (heap_.empty()) nextBucket();
+  // `stale(f, i)` says whether the search would skip the entry when popped; a bucket's entries
+  // it says so of as the bucket comes up (g only falls, so they stay stale) never enter the heap.
+  template <class Stale>
+  std::pair<double, int> pop(const Stale& stale) {
     const Key top = heap_.front(), last = heap_.back();
     heap_.pop_back();
     if (!heap_.empty()) siftDown(0, last);
-    return {std::bit_cast<double>(static_cast<std::uint64_t>(top >> 64)),
-            static_cast<int>(static_cast<std::uint32_t>(top))};
+    while (heap_.empty() && current_ + 1 < buckets_.size()) nextBucket(stale);
+    return {fOf(top), cellOf(top)};
   }
 
  private:
   __extension__ using Key = unsigned __int128;
   static constexpr double kBucketsPerUnit = 32.0;  // of f, which counts in cell sides
 
+  static double fOf(Key key) {
+    return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
+  }
+  static int cellOf(Key key) { return static_cast<int>(static_cast<std::uint32_t>(key)); }
   std::size_t bucketOf(double f) const {
     const double b = (f - f0_) * kBucketsPerUnit;
     return b > 0.0 ? static_cast<std::size_t>(b) : 0;
   }
-  void nextBucket() {
-    do ++current_;
-    while (buckets_[current_].empty());
-    heap_.swap(buckets_[current_]);
-    waiting_ -= heap_.size();
+  template <class Stale>
+  void nextBucket(const Stale& stale) {
+    heap_.swap(buckets_[++current_]);
+    std::erase_if(heap_, [&](Key key) { return stale(fOf(key), cellOf(key)); });
     for (std::size_t k = (heap_.size() + 2) / 4; k-- > 0;) siftDown(k, heap_[k]);
   }
   void heapPush(Key key) {
@@ -190,7 +194,7 @@ class OpenList {
   double f0_;
   std::vector<Key> heap_;                  // the current bucket's entries and earlier ones'
   std::vector<std::vector<Key>> buckets_;  // the later ones', unsorted
-  std::size_t current_ = 0, waiting_ = 0;  // waiting_: entries in buckets_
+  std::size_t current_ = 0;
 };
 
 // A* (octile, no corner cutting) from the start's cell to the goal's; empty when none.
@@ -214,11 +218,14 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   g[static_cast<std::size_t>(goal)] = kInfinity;
   g[static_cast<std::size_t>(start)] = 0.0;
   open.push(octile(from), start);
+  const auto stale = [&](double f, int i) {
+    return f - octile(space.cellAt(i)) > g[static_cast<std::size_t>(i)] + 1e-9;
+  };
   while (!open.empty()) {
-    const auto [f, i] = open.pop();
+    const auto [f, i] = open.pop(stale);
+    if (stale(f, i)) continue;
     const Cell c = space.cellAt(i);
     const double gi = g[static_cast<std::size_t>(i)];
-    if (f - octile(c) > gi + 1e-9) continue;  // stale entry
     if (i == goal) break;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
