@@ -127,6 +127,8 @@ class OpenList {
     const std::size_t b = bucketOf(f);
     if (b <= current_) return heapPush(key);
     if (b >= buckets_.size()) buckets_.resize(b + 1);
+    // Buckets hold tens of entries: one allocation, not one per doubling.
+    if (buckets_[b].empty()) buckets_[b].reserve(64);
     buckets_[b].push_back(key);
   }
   // `stale(f, i)` says whether the search would skip the entry when popped; a bucket's entries
