@@ -109,21 +109,23 @@ class CellSpace {
   std::vector<std::int8_t> state_;  // -1 not looked at, 0 blocked, 1 free
 };
 
-// The A*'s open list, popping by (f, cell index) as std::priority_queue of the pairs does. The
+// The A*'s open list, popping by (f, cell index) as std::priority_queue of the pairs does (as
+// (f, y, x): the index is row-major, and a cell comes back without a division). The
 // octile heuristic is consistent, so pops come in rising f (up to rounding): an entry waits
 // unsorted in its bucket of f until the search gets there, and only the current bucket's are in
 // a heap, so a pop walks a small heap. Buckets are a monotone function of f, so a later
 // bucket's entries are all larger, and an entry for the current bucket or an earlier one (a
 // rounding error below) joins the heap. The heap is 4-ary on keys that are one 128-bit integer,
-// f's bits above the index (f >= 0, so its bits order like it): a comparison is a carry, not two
+// f's bits above y's and x's (f >= 0, so its bits order like it): a comparison is a carry, not two
 // data-dependent branches, and the smallest child is chosen with selects.
 class OpenList {
  public:
   explicit OpenList(double f0) : f0_(f0) { heap_.reserve(1024); }
   bool empty() const { return heap_.empty(); }
-  void push(double f, int i) {
-    const Key key =
-        (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) | static_cast<std::uint32_t>(i);
+  void push(double f, Cell c) {
+    const Key key = (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) |
+                    (static_cast<Key>(static_cast<std::uint32_t>(c.y)) << 32) |
+                    static_cast<std::uint32_t>(c.x);
     const std::size_t b = bucketOf(f);
     if (b <= current_) return heapPush(key);
     if (b >= buckets_.size()) buckets_.resize(b + 1);
@@ -131,10 +133,10 @@ class OpenList {
     if (buckets_[b].empty()) buckets_[b].reserve(64);
     buckets_[b].push_back(key);
   }
-  // `stale(f, i)` says whether the search would skip the entry when popped; a bucket's entries
+  // `stale(f, c)` says whether the search would skip the entry when popped; a bucket's entries
   // it says so of as the bucket comes up (g only falls, so they stay stale) never enter the heap.
   template <class Stale>
-  std::pair<double, int> pop(const Stale& stale) {
+  std::pair<double, Cell> pop(const Stale& stale) {
     const Key top = heap_.front(), last = heap_.back();
     heap_.pop_back();
     if (!heap_.empty()) siftDown(0, last);
@@ -149,7 +151,10 @@ class OpenList {
   static double fOf(Key key) {
     return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
   }
-  static int cellOf(Key key) { return static_cast<int>(static_cast<std::uint32_t>(key)); }
+  static Cell cellOf(Key key) {
+    return {static_cast<int>(static_cast<std::uint32_t>(key)),
+            static_cast<int>(static_cast<std::uint32_t>(key >> 32))};
+  }
   std::size_t bucketOf(double f) const {
     const double b = (f - f0_) * kBucketsPerUnit;
     return b > 0.0 ? static_cast<std::size_t>(b) : 0;
@@ -219,14 +224,14 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   const int start = space.index(from.x, from.y), goal = space.index(to.x, to.y);
   g[static_cast<std::size_t>(goal)] = kInfinity;
   g[static_cast<std::size_t>(start)] = 0.0;
-  open.push(octile(from), start);
-  const auto stale = [&](double f, int i) {
-    return f - octile(space.cellAt(i)) > g[static_cast<std::size_t>(i)] + 1e-9;
+  open.push(octile(from), from);
+  const auto stale = [&](double f, Cell c) {
+    return f - octile(c) > g[static_cast<std::size_t>(space.index(c.x, c.y))] + 1e-9;
   };
   while (!open.empty()) {
-    const auto [f, i] = open.pop(stale);
-    if (stale(f, i)) continue;
-    const Cell c = space.cellAt(i);
+    const auto [f, c] = open.pop(stale);
+    if (stale(f, c)) continue;
+    const int i = space.index(c.x, c.y);
     const double gi = g[static_cast<std::size_t>(i)];
     if (i == goal) break;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -238,7 +243,7 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
         if (cost < g[static_cast<std::size_t>(n)]) {
           g[static_cast<std::size_t>(n)] = cost;
           parent[static_cast<std::size_t>(n)] = i;
-          open.push(cost + octile({c.x + dx, c.y + dy}), n);
+          open.push(cost + octile({c.x + dx, c.y + dy}), {c.x + dx, c.y + dy});
         }
       }
     }
