@@ -147,6 +147,9 @@ class OpenList {
  private:
   __extension__ using Key = unsigned __int128;
   static constexpr double kBucketsPerUnit = 32.0;  // of f, which counts in cell sides
+  // Larger f shares the last bucket (still monotone in f): however long the route, there are at
+  // most 64k buckets.
+  static constexpr double kLastBucket = 65536;
 
   static double fOf(Key key) {
     return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
@@ -156,8 +159,8 @@ class OpenList {
             static_cast<int>(static_cast<std::uint32_t>(key >> 32))};
   }
   std::size_t bucketOf(double f) const {
-    const double b = (f - f0_) * kBucketsPerUnit;
-    return b > 0.0 ? static_cast<std::size_t>(b) : 0;
+    const double b = std::clamp((f - f0_) * kBucketsPerUnit, 0.0, kLastBucket);
+    return static_cast<std::size_t>(b);
   }
   template <class Stale>
   void nextBucket(const Stale& stale) {
