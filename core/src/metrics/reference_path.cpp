@@ -1,6 +1,7 @@
 #include "mrpb/reference_path.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -8,12 +9,14 @@
 #include <numbers>
 #include <queue>
 #include <utility>
+#include <vector>
 
 namespace mrpb {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kPi = std::numbers::pi;
 // Tangent segments touch their circles at exactly r; rounding must not count as a cut.
 constexpr double kSlack = 1e-7;             // m
@@ -28,23 +31,42 @@ double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 
 // ---- step 1: the route over cells ---------------------------------------------------------
 
+struct Cell {
+  int x, y;
+};
+
+// The cells of the map and a ring of blocked ones around it, so a neighbour's index needs no
+// bounds check; indices keep the map's row-major order.
 class CellSpace {
  public:
   CellSpace(const SurfaceDistance& s, const DistanceField* centres, double clearance)
       : s_(s),
         centres_(centres),
         clearance_(clearance),
-        state_(static_cast<std::size_t>(s.width()) * s.height(), -1) {}
+        stride_(s.width() + 2),
+        state_(static_cast<std::size_t>(stride_) * (s.height() + 2), -1) {
+    const std::size_t last_row = state_.size() - static_cast<std::size_t>(stride_);
+    for (std::size_t x = 0; x < static_cast<std::size_t>(stride_); ++x)
+      state_[x] = state_[last_row + x] = 0;
+    for (std::size_t row = 0; row < state_.size(); row += static_cast<std::size_t>(stride_))
+      state_[row] = state_[row + static_cast<std::size_t>(stride_) - 1] = 0;
+  }
 
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < s_.width() && y < s_.height(); }
-  int index(int x, int y) const { return y * s_.width() + x; }
+  int stride() const { return stride_; }
+  int index(int x, int y) const { return (y + 1) * stride_ + x + 1; }
+  Cell cellAt(int i) const { return {i % stride_ - 1, i / stride_ - 1}; }
   std::size_t cells() const { return state_.size(); }
-  bool free(int x, int y) {
-    if (!inside(x, y)) return false;
-    std::int8_t& st = state_[static_cast<std::size_t>(index(x, y))];
-    if (st < 0) st = clearOf(x, y) ? 1 : 0;
+  bool lookedAt(int i) const { return state_[static_cast<std::size_t>(i)] >= 0; }
+  bool freeAt(int i) {
+    std::int8_t& st = state_[static_cast<std::size_t>(i)];
+    if (st < 0) {
+      const Cell c = cellAt(i);
+      st = clearOf(c.x, c.y) ? 1 : 0;
+    }
     return st == 1;
   }
+  bool free(int x, int y) { return inside(x, y) && freeAt(index(x, y)); }
   void force(int x, int y) { state_[static_cast<std::size_t>(index(x, y))] = 1; }
   // Every cell the segment between two cell centres touches is free (Amanatides-Woo).
   bool lineFree(int x0, int y0, int x1, int y1) {
@@ -83,64 +105,156 @@ class CellSpace {
   const SurfaceDistance& s_;
   const DistanceField* centres_;
   double clearance_;
+  int stride_;
   std::vector<std::int8_t> state_;  // -1 not looked at, 0 blocked, 1 free
 };
 
-struct Cell {
-  int x, y;
+// The A*'s open list, popping by (f, cell index) as std::priority_queue of the pairs does (as
+// (f, y, x): the index is row-major, and a cell comes back without a division). The
+// octile heuristic is consistent, so pops come in rising f (up to rounding): an entry waits
+// unsorted in its bucket of f until the search gets there, and only the current bucket's are in
+// a heap, so a pop walks a small heap. Buckets are a monotone function of f, so a later
+// bucket's entries are all larger, and an entry for the current bucket or an earlier one (a
+// rounding error below) joins the heap. The heap is 4-ary on keys that are one 128-bit integer,
+// f's bits above y's and x's (f >= 0, so its bits order like it): a comparison is a carry, not two
+// data-dependent branches, and the smallest child is chosen with selects.
+class OpenList {
+ public:
+  explicit OpenList(double f0) : f0_(f0) { heap_.reserve(1024); }
+  bool empty() const { return heap_.empty(); }
+  void push(double f, Cell c) {
+    const Key key = (static_cast<Key>(std::bit_cast<std::uint64_t>(f)) << 64) |
+                    (static_cast<Key>(static_cast<std::uint32_t>(c.y)) << 32) |
+                    static_cast<std::uint32_t>(c.x);
+    const std::size_t b = bucketOf(f);
+    if (b <= current_) return heapPush(key);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    // Buckets hold tens of entries: one allocation, not one per doubling.
+    if (buckets_[b].empty()) buckets_[b].reserve(64);
+    buckets_[b].push_back(key);
+  }
+  // `stale(f, c)` says whether the search would skip the entry when popped; a bucket's entries
+  // it says so of as the bucket comes up (g only falls, so they stay stale) never enter the heap.
+  template <class Stale>
+  std::pair<double, Cell> pop(const Stale& stale) {
+    const Key top = heap_.front(), last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) siftDown(0, last);
+    while (heap_.empty() && current_ + 1 < buckets_.size()) nextBucket(stale);
+    return {fOf(top), cellOf(top)};
+  }
+
+ private:
+  __extension__ using Key = unsigned __int128;
+  static constexpr double kBucketsPerUnit = 32.0;  // of f, which counts in cell sides
+  // Larger f shares the last bucket (still monotone in f): however long the route, there are at
+  // most 64k buckets.
+  static constexpr double kLastBucket = 65536;
+
+  static double fOf(Key key) {
+    return std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64));
+  }
+  static Cell cellOf(Key key) {
+    return {static_cast<int>(static_cast<std::uint32_t>(key)),
+            static_cast<int>(static_cast<std::uint32_t>(key >> 32))};
+  }
+  std::size_t bucketOf(double f) const {
+    const double b = std::clamp((f - f0_) * kBucketsPerUnit, 0.0, kLastBucket);
+    return static_cast<std::size_t>(b);
+  }
+  template <class Stale>
+  void nextBucket(const Stale& stale) {
+    heap_.swap(buckets_[++current_]);
+    std::erase_if(heap_, [&](Key key) { return stale(fOf(key), cellOf(key)); });
+    for (std::size_t k = (heap_.size() + 2) / 4; k-- > 0;) siftDown(k, heap_[k]);
+  }
+  void heapPush(Key key) {
+    std::size_t hole = heap_.size();
+    heap_.push_back(key);
+    while (hole > 0 && key < heap_[(hole - 1) / 4]) {
+      heap_[hole] = heap_[(hole - 1) / 4];
+      hole = (hole - 1) / 4;
+    }
+    heap_[hole] = key;
+  }
+  // Places `key` at `hole` or below it, moving smaller children up.
+  void siftDown(std::size_t hole, Key key) {
+    const std::size_t n = heap_.size();
+    while (true) {
+      const std::size_t c = 4 * hole + 1;
+      if (c >= n) break;
+      const std::size_t m = c + 3 < n ? smallestOfFour(c) : smallestOf(c, n);
+      if (!(heap_[m] < key)) break;
+      heap_[hole] = heap_[m];
+      hole = m;
+    }
+    heap_[hole] = key;
+  }
+  std::size_t smallestOfFour(std::size_t c) const {
+    const std::size_t a = c + (heap_[c + 1] < heap_[c] ? 1 : 0);
+    const std::size_t b = c + 2 + (heap_[c + 3] < heap_[c + 2] ? 1 : 0);
+    return heap_[b] < heap_[a] ? b : a;
+  }
+  std::size_t smallestOf(std::size_t c, std::size_t n) const {
+    std::size_t m = c;
+    for (std::size_t k = c + 1; k < n; ++k) m = heap_[k] < heap_[m] ? k : m;
+    return m;
+  }
+
+  double f0_;
+  std::vector<Key> heap_;                  // the current bucket's entries and earlier ones'
+  std::vector<std::vector<Key>> buckets_;  // the later ones', unsorted
+  std::size_t current_ = 0;
 };
 
 // A* (octile, no corner cutting) from the start's cell to the goal's; empty when none.
 std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
-  const int w = space.index(0, 1);
+  const int w = space.stride();
   const auto octile = [&](Cell a) {
     const double dx = std::abs(a.x - to.x), dy = std::abs(a.y - to.y);
     return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
   };
-  // g and parent are read only where `reached` is set, so they need no filling: on a large map
-  // most of their pages are never touched.
-  std::vector<std::uint8_t> reached(space.cells(), 0);
-  const std::unique_ptr<double[]> g_of(new double[space.cells()]);
+  // A cell's g is set to infinity when its state is first looked at (the start's and the goal's,
+  // which are forced free, here), and only free cells' are read: g and parent need no filling,
+  // and on a large map most of their pages are never touched.
+  const std::unique_ptr<double[]> g(new double[space.cells()]);
   const std::unique_ptr<int[]> parent(new int[space.cells()]);
-  const auto g = [&](int i) {
-    return reached[static_cast<std::size_t>(i)] ? g_of[static_cast<std::size_t>(i)]
-                                                : std::numeric_limits<double>::infinity();
+  const auto free = [&](int n) {
+    if (!space.lookedAt(n)) g[static_cast<std::size_t>(n)] = kInfinity;
+    return space.freeAt(n);
   };
-  using Entry = std::pair<double, int>;
-  std::vector<Entry> heap;
-  heap.reserve(1024);
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open(std::greater<>{},
-                                                                      std::move(heap));
+  OpenList open(octile(from));
   const int start = space.index(from.x, from.y), goal = space.index(to.x, to.y);
-  g_of[static_cast<std::size_t>(start)] = 0.0;
-  reached[static_cast<std::size_t>(start)] = 1;
-  open.push({octile(from), start});
+  g[static_cast<std::size_t>(goal)] = kInfinity;
+  g[static_cast<std::size_t>(start)] = 0.0;
+  open.push(octile(from), from);
+  const auto stale = [&](double f, Cell c) {
+    return f - octile(c) > g[static_cast<std::size_t>(space.index(c.x, c.y))] + 1e-9;
+  };
   while (!open.empty()) {
-    const auto [f, i] = open.top();
-    open.pop();
-    const Cell c{i % w, i / w};
-    if (f - octile(c) > g(i) + 1e-9) continue;  // stale entry
+    const auto [f, c] = open.pop(stale);
+    if (stale(f, c)) continue;
+    const int i = space.index(c.x, c.y);
+    const double gi = g[static_cast<std::size_t>(i)];
     if (i == goal) break;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !space.free(c.x + dx, c.y + dy)) continue;
-        if (dx != 0 && dy != 0 && (!space.free(c.x + dx, c.y) || !space.free(c.x, c.y + dy)))
-          continue;
-        const int n = space.index(c.x + dx, c.y + dy);
-        const double cost = g(i) + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
-        if (cost < g(n)) {
-          g_of[static_cast<std::size_t>(n)] = cost;
-          reached[static_cast<std::size_t>(n)] = 1;
+        const int n = i + dy * w + dx;
+        if ((dx == 0 && dy == 0) || !free(n)) continue;
+        if (dx != 0 && dy != 0 && (!free(i + dx) || !free(i + dy * w))) continue;
+        const double cost = gi + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
+        if (cost < g[static_cast<std::size_t>(n)]) {
+          g[static_cast<std::size_t>(n)] = cost;
           parent[static_cast<std::size_t>(n)] = i;
-          open.push({cost + octile({c.x + dx, c.y + dy}), n});
+          open.push(cost + octile({c.x + dx, c.y + dy}), {c.x + dx, c.y + dy});
         }
       }
     }
   }
-  if (!reached[static_cast<std::size_t>(goal)]) return {};
+  if (g[static_cast<std::size_t>(goal)] == kInfinity) return {};
   std::vector<Cell> route;
   for (int i = goal; i >= 0; i = i == start ? -1 : parent[static_cast<std::size_t>(i)])
-    route.push_back({i % w, i / w});
+    route.push_back(space.cellAt(i));
   std::reverse(route.begin(), route.end());
   return route;
 }
