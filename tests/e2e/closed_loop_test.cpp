@@ -85,11 +85,10 @@ INSTANTIATE_TEST_SUITE_P(
                       MrpbTest{"narrow_graph", {3.902, -5.128, 1.571}, {4.564, -0.358, -1.571}}),
     [](const auto& p) { return std::string(p.param.map); });
 
-TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
-  MRPB_REQUIRE_DATA(data);
-  const MrpbTest t{"room02", {3.395, 6.140, 0.0}, {-4.187, -3.091, -3.140}};
-  const mrpb::EpisodeResult a = run(mrpbEpisode(data, t), "dwa");
-  const mrpb::EpisodeResult b = run(mrpbEpisode(data, t), "dwa");
+const MrpbTest kRoom02Test{"room02", {3.395, 6.140, 0.0}, {-4.187, -3.091, -3.140}};
+
+// Every logged row of two episodes, bit for bit.
+void expectSameLog(const mrpb::EpisodeResult& a, const mrpb::EpisodeResult& b) {
   ASSERT_EQ(a.log.size(), b.log.size());
   for (std::size_t i = 0; i < a.log.size(); ++i) {
     EXPECT_EQ(a.log[i].x, b.log[i].x);
@@ -97,26 +96,26 @@ TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
     EXPECT_EQ(a.log[i].theta, b.log[i].theta);
     EXPECT_EQ(a.log[i].v, b.log[i].v);
     EXPECT_EQ(a.log[i].d, b.log[i].d);
+    EXPECT_EQ(a.log[i].d_mrpb, b.log[i].d_mrpb);
   }
+}
+
+TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
+  MRPB_REQUIRE_DATA(data);
+  expectSameLog(run(mrpbEpisode(data, kRoom02Test), "dwa"),
+                run(mrpbEpisode(data, kRoom02Test), "dwa"));
 }
 
 // What a suite does: one scene built from the truth, shared by the episodes on it.
 TEST_F(ClosedLoop, AGivenSceneGivesTheTrajectoryTheEpisodeBuildsItself) {
   MRPB_REQUIRE_DATA(data);
-  const MrpbTest t{"room02", {3.395, 6.140, 0.0}, {-4.187, -3.091, -3.140}};
-  mrpb::EpisodeDef shared = mrpbEpisode(data, t);
+  mrpb::EpisodeDef shared = mrpbEpisode(data, kRoom02Test);
   shared.scene = std::make_shared<const mrpb::EpisodeScene>(shared.truth);
-  const mrpb::EpisodeResult a = run(mrpbEpisode(data, t), "dwa");
+  const mrpb::EpisodeResult a = run(mrpbEpisode(data, kRoom02Test), "dwa");
   const mrpb::EpisodeResult b = run(shared, "dwa");
   ASSERT_EQ(a.outcome, mrpb::Outcome::kSuccess) << a.detail;
   EXPECT_EQ(a.shortest_path_length, b.shortest_path_length);
-  ASSERT_EQ(a.log.size(), b.log.size());
-  for (std::size_t i = 0; i < a.log.size(); ++i) {
-    EXPECT_EQ(a.log[i].x, b.log[i].x);
-    EXPECT_EQ(a.log[i].y, b.log[i].y);
-    EXPECT_EQ(a.log[i].d, b.log[i].d);
-    EXPECT_EQ(a.log[i].d_mrpb, b.log[i].d_mrpb);
-  }
+  expectSameLog(a, b);
 }
 
 TEST_F(ClosedLoop, ASceneBuiltFromAnotherMapIsRefused) {
