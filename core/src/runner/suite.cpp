@@ -113,26 +113,6 @@ void probeConfigs(const SuiteDef& def, std::vector<ResolvedConfig>& configs) {
   }
 }
 
-std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedConfig>& configs) {
-  std::vector<Job> jobs;
-  for (const auto& file : def.scenarios) {
-    const Scenario s = loadScenario(file);
-    for (std::size_t c = 0; c < configs.size(); ++c)
-      for (std::size_t t = 0; t < s.tests.size(); ++t)
-        for (std::uint64_t seed : def.seeds)
-          jobs.push_back({c,
-                          file,
-                          std::string(toString(s.family)),
-                          t,
-                          {configs[c].info.id, configId(configs[c].full), configs[c].setup.id(),
-                           s.name, s.tests[t].name, seed},
-                          s.tests[t].difficulty});
-  }
-  std::sort(jobs.begin(), jobs.end(),
-            [](const Job& a, const Job& b) { return a.key.text() < b.key.text(); });
-  return jobs;
-}
-
 // Episode i of the sorted list belongs to shard i mod N (0-based), so every shard gets every
 // N-th episode of every planner and scenario.
 int shardOf(std::size_t i, int shard_count) {
@@ -174,6 +154,12 @@ class SceneCache {
     std::shared_ptr<const EpisodeScene> scene;
   };
 
+  // A scenario the suite loaded already (to enumerate its jobs), used instead of loading it
+  // again; at most as many are held as the cache keeps.
+  void adopt(const std::filesystem::path& file, std::shared_ptr<const Scenario> scenario) {
+    if (adopted_.size() < kKept) adopted_.emplace(file, std::move(scenario));
+  }
+
   Entry get(const std::filesystem::path& file) {
     const auto it = std::find_if(kept_.begin(), kept_.end(),
                                  [&file](const auto& k) { return k.first == file; });
@@ -183,7 +169,13 @@ class SceneCache {
     }
     Entry e;
     try {
-      e.scenario = std::make_shared<const Scenario>(loadScenario(file));
+      const auto adopted = adopted_.find(file);
+      if (adopted != adopted_.end()) {
+        e.scenario = std::move(adopted->second);
+        adopted_.erase(adopted);
+      } else {
+        e.scenario = std::make_shared<const Scenario>(loadScenario(file));
+      }
       e.scene = std::make_shared<const EpisodeScene>(e.scenario->truth);
     } catch (const Error&) {
       return {};  // the worker loads it again and reports the error as its episode's
@@ -196,7 +188,33 @@ class SceneCache {
  private:
   static constexpr std::size_t kKept = 16;
   std::list<std::pair<std::filesystem::path, Entry>> kept_;  // most recent first
+  std::map<std::filesystem::path, std::shared_ptr<const Scenario>> adopted_;
 };
+
+// Loads every scenario, so that a bad one stops the suite before anything runs; `scenes`, when
+// given, adopts them.
+std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedConfig>& configs,
+                               SceneCache* scenes = nullptr) {
+  std::vector<Job> jobs;
+  for (const auto& file : def.scenarios) {
+    const auto loaded = std::make_shared<const Scenario>(loadScenario(file));
+    const Scenario& s = *loaded;
+    if (scenes != nullptr) scenes->adopt(file, loaded);
+    for (std::size_t c = 0; c < configs.size(); ++c)
+      for (std::size_t t = 0; t < s.tests.size(); ++t)
+        for (std::uint64_t seed : def.seeds)
+          jobs.push_back({c,
+                          file,
+                          std::string(toString(s.family)),
+                          t,
+                          {configs[c].info.id, configId(configs[c].full), configs[c].setup.id(),
+                           s.name, s.tests[t].name, seed},
+                          s.tests[t].difficulty});
+  }
+  std::sort(jobs.begin(), jobs.end(),
+            [](const Job& a, const Job& b) { return a.key.text() < b.key.text(); });
+  return jobs;
+}
 
 // Runs in the worker: the episode, with the planner's library loaded only here (and its frames
 // when kept). The report leaves before the planner's destroy() runs, so that a crash there
@@ -224,7 +242,7 @@ std::string runJob(const ResolvedConfig& config, const Job& job, const SceneCach
 class Pool {
  public:
   Pool(const SuiteDef& def, const std::vector<ResolvedConfig>& configs,
-       const std::vector<Job>& jobs, ResultsDb& db, SuiteSummary& summary)
+       const std::vector<Job>& jobs, SceneCache& scenes, ResultsDb& db, SuiteSummary& summary)
       : def_(def),
         configs_(configs),
         jobs_(jobs),
@@ -233,7 +251,8 @@ class Pool {
         limits_(def.limits),
         metrics_(metricsOf(def.setup)),
         machine_(currentMachine()),
-        progress_(jobs.size(), def.progress) {}
+        progress_(jobs.size(), def.progress),
+        scenes_(scenes) {}
 
   void run() {
     std::size_t next = 0;
@@ -336,7 +355,7 @@ class Pool {
   MachineInfo machine_;
   Progress progress_;
   SandboxSet set_;
-  SceneCache scenes_;
+  SceneCache& scenes_;
   std::map<int, std::size_t> job_of_;
 };
 
@@ -349,7 +368,8 @@ SuiteSummary runSuite(const SuiteDef& def) {
   const PluginCatalog catalog =
       PluginCatalog::discover(def.plugin_files, PluginRegistry::defaultSearchPath());
   std::vector<ResolvedConfig> configs = resolvePlanners(def, catalog);
-  const std::vector<Job> all = enumerateJobs(def, configs);
+  SceneCache scenes;
+  const std::vector<Job> all = enumerateJobs(def, configs, &scenes);
 
   ResultsDb db(def.db);
   const std::map<std::string, std::string> done = db.doneKeys();
@@ -370,7 +390,7 @@ SuiteSummary runSuite(const SuiteDef& def) {
     todo.push_back(all[i]);
   }
   if (!todo.empty()) probeConfigs(def, configs);
-  Pool(def, configs, todo, db, summary).run();
+  Pool(def, configs, todo, scenes, db, summary).run();
   return summary;
 }
 

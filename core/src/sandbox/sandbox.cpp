@@ -23,7 +23,11 @@
 #include <cstring>
 #include <iterator>
 #include <new>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "mrpb/child_processes.hpp"
 #include "mrpb/error.hpp"
 
 namespace mrpb {
@@ -425,7 +429,7 @@ std::vector<std::pair<int, SandboxOutcome>> SandboxSet::wait(int timeout_ms) {
     munmap(c.peak, sizeof(SharedPeak));
     children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
   }
-  // Not at every wake-up: the sweep reads every process's stat file. A stray escaped a sandbox
+  // Not at every wake-up: the sweep reads /proc. A stray escaped a sandbox
   // that still runs or just ended, and each one ends at its limits at the latest.
   if (!ended.empty()) sweepStrays();
   return ended;
@@ -433,35 +437,13 @@ std::vector<std::pair<int, SandboxOutcome>> SandboxSet::wait(int timeout_ms) {
 
 // Orphans of a sandbox's descendants are re-parented to this subreaper; none of them is ours.
 void SandboxSet::sweepStrays() {
-  DIR* proc = opendir("/proc");
-  if (proc == nullptr) return;
-  const pid_t self = getpid();
-  while (const dirent* e = readdir(proc)) {
-    pid_t pid = 0;
-    const char* name = e->d_name;
-    const auto [end, ec] = std::from_chars(name, name + std::strlen(name), pid);
-    if (ec != std::errc() || *end != '\0') continue;
+  for (const pid_t pid : childProcesses()) {
     if (std::any_of(children_.begin(), children_.end(),
                     [&](const auto& c) { return c->pid == pid; }))
       continue;
-    char path[64], buf[512];
-    std::snprintf(path, sizeof(path), "/proc/%d/stat", pid);
-    const int fd = open(path, O_RDONLY | O_CLOEXEC);
-    if (fd < 0) continue;
-    const ssize_t n = read(fd, buf, sizeof(buf) - 1);
-    close(fd);
-    if (n <= 0) continue;
-    buf[n] = '\0';
-    const char* after_name = std::strrchr(buf, ')');  // the name itself may hold ") "
-    int ppid = 0;
-    char state = 0;
-    if (after_name == nullptr || std::sscanf(after_name + 1, " %c %d", &state, &ppid) != 2)
-      continue;
-    if (ppid != self) continue;
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
-  closedir(proc);
 }
 
 SandboxOutcome runSandboxed(const SandboxDef& def, const SandboxBody& body) {

@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "mrpb/child_processes.hpp"
 #include "mrpb/error.hpp"
 
 namespace mrpb {
@@ -98,6 +101,29 @@ TEST(Sandbox, AForkedDescendantNeitherBlocksNorOutlivesIt) {
     ASSERT_EQ(out.frames.size(), 1u);
     EXPECT_FALSE(stillRunning(std::stoi(out.frames[0]))) << "own session: " << own_session;
   }
+}
+
+// Both ways of listing this process's children find a child while it lives, and not after it is
+// reaped (the task lists are where the kernel keeps them, as Debian's does).
+TEST(ChildProcesses, BothListsFindALiveChildAndForgetAReapedOne) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    pause();
+    _exit(0);
+  }
+  ASSERT_GT(pid, 0);
+  const auto has = [pid](const std::vector<pid_t>& pids) {
+    return std::find(pids.begin(), pids.end(), pid) != pids.end();
+  };
+  const auto listed = childProcessesFromTaskLists();
+  ASSERT_TRUE(listed.has_value()) << "this kernel keeps no /proc/self/task/*/children lists";
+  EXPECT_TRUE(has(*listed));
+  EXPECT_TRUE(has(childProcessesFromStatFiles()));
+  EXPECT_TRUE(has(childProcesses()));
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  EXPECT_FALSE(has(*childProcessesFromTaskLists()));
+  EXPECT_FALSE(has(childProcessesFromStatFiles()));
 }
 
 TEST(Sandbox, TheChildInheritsNoDescriptorOfTheParent) {
