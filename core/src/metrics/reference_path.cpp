@@ -117,7 +117,9 @@ class CellSpace {
 // bucket's entries are all larger, and an entry for the current bucket or an earlier one (a
 // rounding error below) joins the heap. The heap is 4-ary on keys that are one 128-bit integer,
 // f's bits above y's and x's (f >= 0, so its bits order like it): a comparison is a carry, not two
-// data-dependent branches, and the smallest child is chosen with selects.
+// data-dependent branches, and the smallest child is chosen with selects. No two entries share a
+// key (a cell is pushed again only with a smaller g, so with another f), so the pops do not
+// depend on the order in which entries reach the heap.
 class OpenList {
  public:
   explicit OpenList(double f0) : f0_(f0) { heap_.reserve(1024); }
@@ -128,10 +130,18 @@ class OpenList {
                     static_cast<std::uint32_t>(c.x);
     const std::size_t b = bucketOf(f);
     if (b <= current_) return heapPush(key);
-    if (b >= buckets_.size()) buckets_.resize(b + 1);
-    // Buckets hold tens of entries: one allocation, not one per doubling.
-    if (buckets_[b].empty()) buckets_[b].reserve(64);
-    buckets_[b].push_back(key);
+    if (b >= heads_.size()) heads_.resize(b + 1, kNone);
+    std::uint32_t slot = free_;
+    if (slot != kNone) {
+      free_ = next_[slot];
+    } else {
+      slot = static_cast<std::uint32_t>(keys_.size());
+      keys_.emplace_back();
+      next_.emplace_back();
+    }
+    keys_[slot] = key;
+    next_[slot] = heads_[b];
+    heads_[b] = slot;
   }
   // `stale(f, c)` says whether the search would skip the entry when popped; a bucket's entries
   // it says so of as the bucket comes up (g only falls, so they stay stale) never enter the heap.
@@ -140,7 +150,7 @@ class OpenList {
     const Key top = heap_.front(), last = heap_.back();
     heap_.pop_back();
     if (!heap_.empty()) siftDown(0, last);
-    while (heap_.empty() && current_ + 1 < buckets_.size()) nextBucket(stale);
+    while (heap_.empty() && current_ + 1 < heads_.size()) nextBucket(stale);
     return {fOf(top), cellOf(top)};
   }
 
@@ -162,10 +172,17 @@ class OpenList {
     const double b = std::clamp((f - f0_) * kBucketsPerUnit, 0.0, kLastBucket);
     return static_cast<std::size_t>(b);
   }
+  // Moves the next bucket's live entries into the (empty) heap; their slots are reused.
   template <class Stale>
   void nextBucket(const Stale& stale) {
-    heap_.swap(buckets_[++current_]);
-    std::erase_if(heap_, [&](Key key) { return stale(fOf(key), cellOf(key)); });
+    for (std::uint32_t slot = heads_[++current_]; slot != kNone;) {
+      const Key key = keys_[slot];
+      if (!stale(fOf(key), cellOf(key))) heap_.push_back(key);
+      const std::uint32_t next = next_[slot];
+      next_[slot] = free_;
+      free_ = slot;
+      slot = next;
+    }
     for (std::size_t k = (heap_.size() + 2) / 4; k-- > 0;) siftDown(k, heap_[k]);
   }
   void heapPush(Key key) {
@@ -201,9 +218,16 @@ class OpenList {
     return m;
   }
 
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+
   double f0_;
-  std::vector<Key> heap_;                  // the current bucket's entries and earlier ones'
-  std::vector<std::vector<Key>> buckets_;  // the later ones', unsorted
+  std::vector<Key> heap_;  // the current bucket's entries and earlier ones'
+  // The later ones', unsorted: each bucket a list through slots of keys_ and next_, in one pool
+  // (a pushed entry costs no allocation), with the slots of the buckets passed free for reuse.
+  std::vector<std::uint32_t> heads_;
+  std::vector<Key> keys_;
+  std::vector<std::uint32_t> next_;
+  std::uint32_t free_ = kNone;
   std::size_t current_ = 0;
 };
 
