@@ -1,6 +1,5 @@
 #include "mrpb/sandbox.hpp"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <malloc.h>
 #include <poll.h>
@@ -23,9 +22,6 @@
 #include <cstring>
 #include <iterator>
 #include <new>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "mrpb/child_processes.hpp"
 #include "mrpb/error.hpp"
@@ -429,8 +425,8 @@ std::vector<std::pair<int, SandboxOutcome>> SandboxSet::wait(int timeout_ms) {
     munmap(c.peak, sizeof(SharedPeak));
     children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
   }
-  // Not at every wake-up: the sweep reads /proc. A stray escaped a sandbox
-  // that still runs or just ended, and each one ends at its limits at the latest.
+  // Not at every wake-up: the sweep reads /proc. A stray escaped a sandbox that still runs or
+  // just ended, and each one ends at its limits at the latest.
   if (!ended.empty()) sweepStrays();
   return ended;
 }
