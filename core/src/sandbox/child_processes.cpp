@@ -8,26 +8,28 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <string_view>
 
 namespace mrpb {
 namespace {
 
 // Appends the pids in `text` (a space-separated list) to `out`.
-void appendPids(const char* text, std::vector<pid_t>& out) {
-  const char* end = text + std::strlen(text);
-  while (text < end) {
+void appendPids(std::string_view text, std::vector<pid_t>& out) {
+  const char* at = text.data();
+  const char* end = at + text.size();
+  while (at < end) {
     pid_t pid = 0;
-    const auto [next, ec] = std::from_chars(text, end, pid);
+    const auto [next, ec] = std::from_chars(at, end, pid);
     if (ec == std::errc()) out.push_back(pid);
-    text = next + 1;
+    at = next + 1;
   }
 }
 
-// Reads a small /proc file whole; empty when it cannot be read.
-std::string readProcFile(const char* path) {
-  std::string text;
+// A small /proc file whole; nullopt when it cannot be opened.
+std::optional<std::string> readProcFile(const char* path) {
   const int fd = open(path, O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return text;
+  if (fd < 0) return std::nullopt;
+  std::string text;
   char buf[4096];
   for (ssize_t n; (n = read(fd, buf, sizeof(buf))) > 0;)
     text.append(buf, static_cast<std::size_t>(n));
@@ -45,9 +47,10 @@ std::optional<std::vector<pid_t>> childProcessesFromTaskLists() {
   while (const dirent* e = readdir(tasks)) {
     if (e->d_name[0] == '.') continue;
     const std::string path = std::string("/proc/self/task/") + e->d_name + "/children";
-    if (access(path.c_str(), R_OK) != 0) continue;
+    const auto children = readProcFile(path.c_str());
+    if (!children) continue;
     listed = true;
-    appendPids(readProcFile(path.c_str()).c_str(), pids);
+    appendPids(*children, pids);
   }
   closedir(tasks);
   if (!listed) return std::nullopt;
@@ -66,7 +69,7 @@ std::vector<pid_t> childProcessesFromStatFiles() {
     if (ec != std::errc() || *end != '\0') continue;
     char path[64];
     std::snprintf(path, sizeof(path), "/proc/%d/stat", pid);
-    const std::string stat = readProcFile(path);
+    const std::string stat = readProcFile(path).value_or("");
     const std::size_t after_name = stat.rfind(')');  // the name itself may hold ") "
     int ppid = 0;
     char state = 0;
