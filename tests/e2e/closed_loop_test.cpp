@@ -106,16 +106,21 @@ TEST_F(ClosedLoop, SameSeedGivesTheSameTrajectoryBitForBit) {
                 run(mrpbEpisode(data, kRoom02Test), "dwa"));
 }
 
-// What a suite does: one scene built from the truth, shared by the episodes on it.
+// What a suite does: one scene built from the truth, shared by the episodes on it, which leave
+// the truth's cells to the scene.
 TEST_F(ClosedLoop, AGivenSceneGivesTheTrajectoryTheEpisodeBuildsItself) {
   MRPB_REQUIRE_DATA(data);
   mrpb::EpisodeDef shared = mrpbEpisode(data, kRoom02Test);
   shared.scene = std::make_shared<const mrpb::EpisodeScene>(shared.truth);
+  mrpb::EpisodeDef cellless = shared;
+  cellless.truth = {};
   const mrpb::EpisodeResult a = run(mrpbEpisode(data, kRoom02Test), "dwa");
-  const mrpb::EpisodeResult b = run(shared, "dwa");
   ASSERT_EQ(a.outcome, mrpb::Outcome::kSuccess) << a.detail;
-  EXPECT_EQ(a.shortest_path_length, b.shortest_path_length);
-  expectSameLog(a, b);
+  for (const mrpb::EpisodeDef* def : {&shared, &cellless}) {
+    const mrpb::EpisodeResult b = run(*def, "dwa");
+    EXPECT_EQ(a.shortest_path_length, b.shortest_path_length);
+    expectSameLog(a, b);
+  }
 }
 
 TEST_F(ClosedLoop, ASceneBuiltFromAnotherMapIsRefused) {

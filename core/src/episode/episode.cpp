@@ -122,14 +122,20 @@ class EpisodeRunner {
 
   static std::shared_ptr<const EpisodeScene> sceneOf(const EpisodeDef& def) {
     if (!def.scene) return std::make_shared<const EpisodeScene>(def.truth);
-    if (!def.scene->builtFrom(def.truth))
+    if (!def.truth.data.empty() && !def.scene->builtFrom(def.truth))
       throw Error("episode: the scene it was given was built from another truth map");
     return def.scene;
   }
 
   static WorldDef worldDef(const EpisodeDef& def) {
     WorldDef w;
-    w.truth = def.truth;
+    // With a scene the world needs only the map's geometry: the scene has the obstacles merged.
+    if (def.scene) {
+      w.truth.info = def.groundTruth().info;
+      w.obstacles = def.scene->obstacles();
+    } else {
+      w.truth = def.truth;
+    }
     w.pedestrians = def.pedestrians;
     w.robot = def.robot;
     w.start = def.start;
@@ -139,7 +145,7 @@ class EpisodeRunner {
   }
 
   void requireOnMap(const Pose2& p, const char* what) const {
-    const GridInfo& g = def_.truth.info;
+    const GridInfo& g = def_.groundTruth().info;
     if (!g.contains(g.worldToMapX(p.x), g.worldToMapY(p.y)))
       throw Error(std::string("episode: ") + what + " (" + std::to_string(p.x) + ", " +
                   std::to_string(p.y) + ") is outside the map");

@@ -1,11 +1,23 @@
 #include "mrpb/episode_scene.hpp"
 
+#include "mrpb/error.hpp"
+
 namespace mrpb {
+namespace {
+
+std::shared_ptr<const std::vector<CellRect>> mergedObstacles(const OccupancyGrid& truth) {
+  if (truth.data.size() != truth.info.size())
+    throw Error("episode scene: grid data size is not width * height");
+  return std::make_shared<const std::vector<CellRect>>(mergeObstacleCells(truth));
+}
+
+}  // namespace
 
 EpisodeScene::EpisodeScene(const OccupancyGrid& truth)
     : truth_(truth),
+      obstacles_(mergedObstacles(truth_)),
       field_(truth_),
-      surface_(truth_),
+      surface_(truth_, *obstacles_),
       laser_grid_(std::make_shared<const LaserGrid>(truth_)) {}
 
 bool EpisodeScene::builtFrom(const OccupancyGrid& truth) const {

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "mrpb/error.hpp"
 
@@ -78,13 +79,18 @@ std::string EpisodeSetup::id() const {
 
 void applySetup(const EpisodeSetup& setup, EpisodeDef& def) { applyAll(setup, {}, def); }
 
-EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test, const EpisodeSetup& setup) {
+EpisodeDef episodeFromScenario(const Scenario& s, std::size_t test, const EpisodeSetup& setup,
+                               std::shared_ptr<const EpisodeScene> scene) {
   if (test >= s.tests.size())
     throw Error(s.file.string() + ": scenario '" + s.name + "' has no test " +
                 std::to_string(test + 1));
   const ScenarioTest& t = s.tests[test];
   EpisodeDef def;
-  def.truth = s.truth;
+  if (scene) {
+    def.scene = std::move(scene);
+  } else {
+    def.truth = s.truth;
+  }
   def.prior = s.prior;
   def.pedestrians = s.pedestrians;
   def.start = t.start;

@@ -225,8 +225,7 @@ std::string runJob(const ResolvedConfig& config, const Job& job, const SceneCach
       scene.scenario ? scene.scenario
                      : std::make_shared<const Scenario>(loadScenario(job.scenario_file));
   const Scenario& s = *loaded;
-  EpisodeDef ed = episodeFromScenario(s, job.test, config.setup);
-  ed.scene = scene.scene;
+  EpisodeDef ed = episodeFromScenario(s, job.test, config.setup, scene.scene);
   ed.seed = job.key.seed;
   auto planner = createPlanner(config.info, config.params, toPluginRobot(ed),
                                {jobLabel(job), job.key.scenario, job.key.test});

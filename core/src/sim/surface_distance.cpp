@@ -69,6 +69,9 @@ double segmentBoxDistance(Vec2 a, Vec2 b, const Box& box) {
 }  // namespace
 
 SurfaceDistance::SurfaceDistance(const OccupancyGrid& truth)
+    : SurfaceDistance(truth, mergeObstacleCells(truth)) {}
+
+SurfaceDistance::SurfaceDistance(const OccupancyGrid& truth, const std::vector<CellRect>& obstacles)
     : resolution_(truth.info.resolution),
       origin_x_(truth.info.origin_x),
       origin_y_(truth.info.origin_y),
@@ -79,7 +82,7 @@ SurfaceDistance::SurfaceDistance(const OccupancyGrid& truth)
   occupied_.resize(truth.data.size());
   std::transform(truth.data.begin(), truth.data.end(), occupied_.begin(),
                  [](std::int8_t v) { return isObstacleCell(v) ? 1 : 0; });
-  for (const CellRect& r : mergeObstacleCells(truth)) {
+  for (const CellRect& r : obstacles) {
     boxes_.push_back({origin_x_ + r.x * resolution_, origin_y_ + r.y * resolution_,
                       origin_x_ + (r.x + r.width) * resolution_,
                       origin_y_ + (r.y + r.height) * resolution_});

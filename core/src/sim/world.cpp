@@ -24,35 +24,6 @@ namespace mrpb {
 static_assert(static_cast<float>(kContactSlop) == b2_linearSlop,
               "world.hpp's kContactSlop must be Box2D's b2_linearSlop");
 
-std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid) {
-  const GridInfo& g = grid.info;
-  std::vector<std::uint8_t> covered(g.size(), 0);
-  const auto free = [&](int x, int y) {
-    const std::size_t i = g.index(x, y);
-    return !isObstacleCell(grid.data[i]) || covered[i] != 0;
-  };
-  std::vector<CellRect> rects;
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      if (free(x, y)) continue;
-      CellRect r{x, y, 1, 1};
-      while (r.x + r.width < g.width && !free(r.x + r.width, y)) ++r.width;
-      const auto rowFits = [&](int row) {
-        for (int cx = r.x; cx < r.x + r.width; ++cx) {
-          if (free(cx, row)) return false;
-        }
-        return true;
-      };
-      while (r.y + r.height < g.height && rowFits(r.y + r.height)) ++r.height;
-      for (int cy = r.y; cy < r.y + r.height; ++cy) {
-        std::fill_n(covered.begin() + static_cast<std::ptrdiff_t>(g.index(r.x, cy)), r.width, 1);
-      }
-      rects.push_back(r);
-    }
-  }
-  return rects;
-}
-
 namespace {
 
 // Fixture tags in b2FixtureUserData::pointer: which body a contact involves.
@@ -72,7 +43,8 @@ void validate(const WorldDef& d) {
   require(r.omega_max >= 0.0, "robot.omega_max must be >= 0");
   require(r.acc_linear > 0.0 && r.acc_angular > 0.0, "robot accelerations must be > 0");
   require(d.truth.info.resolution > 0.0, "truth.resolution must be > 0 m");
-  require(d.truth.data.size() == d.truth.info.size(), "truth data size must be width * height");
+  require(d.obstacles || d.truth.data.size() == d.truth.info.size(),
+          "truth data size must be width * height");
   for (const Pedestrian& p : d.pedestrians) {
     const std::string who = "pedestrian '" + p.name + "': ";
     require(p.radius > 0.0, who + "radius must be > 0 m");
@@ -127,7 +99,9 @@ struct World::Impl : b2ContactListener {
 
   void addStaticGeometry() {
     const GridInfo& g = def.truth.info;
-    const std::vector<CellRect> rects = mergeObstacleCells(def.truth);
+    const std::vector<CellRect> merged =
+        def.obstacles ? std::vector<CellRect>{} : mergeObstacleCells(def.truth);
+    const std::vector<CellRect>& rects = def.obstacles ? *def.obstacles : merged;
     rect_count = rects.size();
     b2BodyDef body_def;  // static at the origin
     b2Body* body = world.CreateBody(&body_def);

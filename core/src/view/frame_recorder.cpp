@@ -16,7 +16,7 @@ FrameRecorder::FrameRecorder(const EpisodeDef& def, PlannerInstance& planner) : 
   frames_.footprint_radius = def.footprint_radius > 0.0 ? def.footprint_radius : def.robot.radius;
   frames_.start = {def.start.x, def.start.y, def.start.theta};
   frames_.goal = {def.goal.x, def.goal.y, def.goal.theta};
-  frames_.truth = frameMapOf(def.truth);
+  frames_.truth = frameMapOf(def.groundTruth());
   frames_.prior = frameMapOf(def.prior);
   frames_.geometry_offered = planner_.enableGeometry();
 }

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrpb/map_io.hpp"
-#include "mrpb/world.hpp"
+#include "mrpb/obstacle_cells.hpp"
 #include "mrpb_test_data.hpp"
 #include "test_grids.hpp"
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "mrpb/error.hpp"
 #include "test_grids.hpp"
@@ -86,6 +88,30 @@ TEST(World, DrivingIntoAWallIsAStaticCollision) {
   EXPECT_NEAR(e.time, (0.83 + 0.0475) / 0.5, 0.021);
   // The wall stops the robot.
   EXPECT_NEAR(w.robotPose().x, 0.83, 0.01);
+}
+
+// What an episode on a shared scene hands the World: the obstacles merged, the map's geometry
+// without its cells.
+TEST(World, GivenMergedObstaclesItNeedsOnlyTheMapsGeometry) {
+  WorldDef walled = openFloor();
+  for (int y = 0; y < 200; ++y) walled.truth.at(120, y) = kOccupancyOccupied;
+  WorldDef given;
+  given.truth.info = walled.truth.info;
+  given.obstacles = std::make_shared<const std::vector<CellRect>>(mergeObstacleCells(walled.truth));
+  World a(std::move(walled));
+  World b(std::move(given));
+  EXPECT_EQ(b.staticRectangleCount(), a.staticRectangleCount());
+  for (World* w : {&a, &b}) {
+    w->setCommand({0.5, 0.0});
+    w->advance(4.0);
+  }
+  ASSERT_EQ(b.collisions().size(), a.collisions().size());
+  ASSERT_FALSE(a.collisions().empty());
+  EXPECT_EQ(b.collisions().front().time, a.collisions().front().time);
+  EXPECT_EQ(b.robotPose().x, a.robotPose().x);
+  WorldDef cellless;
+  cellless.truth.info = openFloor().truth.info;
+  EXPECT_THROW(World{std::move(cellless)}, Error);  // no cells and no obstacles
 }
 
 TEST(World, PedestrianWalkingIntoAStandingRobotIsAPedestrianCollision) {

@@ -78,10 +78,13 @@ struct LatencyDef {
 };
 
 struct EpisodeDef {
-  OccupancyGrid truth;  // ground-truth geometry (obstacle: occupancy >= 100)
+  // Ground-truth geometry (obstacle: occupancy >= 100). May be left without cells when `scene`
+  // is given: the scene's map is then the truth.
+  OccupancyGrid truth;
   OccupancyGrid prior;  // the map the planner stack is given (may have unknown areas)
-  // What the episode derives from `truth`, built by whoever runs many episodes on it; null:
-  // the episode builds its own. Must be built from `truth` (runEpisode checks).
+  // What the episode derives from the truth, built by whoever runs many episodes on it; null:
+  // the episode builds its own. Where `truth` has cells, they must be the scene's
+  // (runEpisode checks).
   std::shared_ptr<const EpisodeScene> scene;
   std::vector<Pedestrian> pedestrians;
   Pose2 start;
@@ -112,6 +115,11 @@ struct EpisodeDef {
   NoiseDef noise;
   LatencyDef latency;
   std::uint64_t seed = 1;
+
+  // `truth`, or the scene's map where `truth` was left without cells.
+  const OccupancyGrid& groundTruth() const {
+    return truth.data.empty() && scene ? scene->truth() : truth;
+  }
 };
 
 // What the planner was shown and answered at one call; for recorders and debuggers.

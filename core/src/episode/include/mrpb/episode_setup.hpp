@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 
 #include <optional>
 #include <string>
@@ -29,10 +30,12 @@ struct EpisodeSetup {
 };
 
 // Test `test` of the scenario under the setup: mrpb's defaults, then the preset, then the
-// scenario's own robot, laser and time-limit overrides. Throws mrpb::Error naming the scenario
-// when the index is out of range.
+// scenario's own robot, laser and time-limit overrides. With a scene (which must be built from
+// the scenario's truth), the truth is the scene's and is not copied. Throws mrpb::Error naming
+// the scenario when the index is out of range.
 EpisodeDef episodeFromScenario(const Scenario& scenario, std::size_t test,
-                               const EpisodeSetup& setup = {});
+                               const EpisodeSetup& setup = {},
+                               std::shared_ptr<const EpisodeScene> scene = nullptr);
 
 // The setup on a definition that has no scenario (a map and two poses): the same steps.
 void applySetup(const EpisodeSetup& setup, EpisodeDef& def);

@@ -9,6 +9,7 @@
 
 #include "mrpb/geometry.hpp"
 #include "mrpb/grid.hpp"
+#include "mrpb/obstacle_cells.hpp"
 
 namespace mrpb {
 
@@ -17,6 +18,8 @@ class SurfaceDistance {
   // Copies what it needs of `truth` (obstacle: isObstacleCell). Throws mrpb::Error on a grid
   // whose data size is not width * height.
   explicit SurfaceDistance(const OccupancyGrid& truth);
+  // The same, given the truth's obstacle cells as mergeObstacleCells(truth) gives them.
+  SurfaceDistance(const OccupancyGrid& truth, const std::vector<CellRect>& obstacles);
 
   // Distance from p to the nearest obstacle square; 0 inside one, +infinity without obstacles.
   double distance(Vec2 p) const;

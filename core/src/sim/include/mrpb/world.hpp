@@ -10,6 +10,7 @@
 
 #include "mrpb/geometry.hpp"
 #include "mrpb/grid.hpp"
+#include "mrpb/obstacle_cells.hpp"
 #include "mrpb/pedestrian.hpp"
 #include "mrpb/planner.h"
 
@@ -20,22 +21,6 @@ namespace mrpb {
 // touches the obstacle squares (their corners are rounded by less: the boxes are shrunk by
 // Box2D's polygon skin, 2 slops, which rounds them by 2 slops x (sqrt 2 - 1)).
 inline constexpr double kContactSlop = 0.005;
-
-// A cell of the ground truth is an obstacle when its occupancy is >= 100; unknown (-1) is free.
-inline bool isObstacleCell(std::int8_t occupancy) { return occupancy >= kOccupancyOccupied; }
-
-// A block of cells [x, x + width) x [y, y + height) in map (cell) coordinates.
-struct CellRect {
-  int x = 0;
-  int y = 0;
-  int width = 0;
-  int height = 0;
-};
-
-// Partitions the obstacle cells into disjoint axis-aligned rectangles, greedily: in row-major
-// order each obstacle cell not yet covered starts a rectangle grown first along x, then along y
-// while every cell of the next row is an uncovered obstacle.
-std::vector<CellRect> mergeObstacleCells(const OccupancyGrid& grid);
 
 // Differential-drive robot with a circular footprint (paper, Table I).
 struct RobotDef {
@@ -48,7 +33,12 @@ struct RobotDef {
 };
 
 struct WorldDef {
-  OccupancyGrid truth;                  // ground truth; obstacle cells as isObstacleCell()
+  // Ground truth; obstacle cells as isObstacleCell(). Only its geometry (info) is read when
+  // `obstacles` is given.
+  OccupancyGrid truth;
+  // The truth's obstacle cells as mergeObstacleCells() gives them, from whoever builds many
+  // worlds on one map (an EpisodeScene); null: the World merges them itself.
+  std::shared_ptr<const std::vector<CellRect>> obstacles;
   std::vector<Pedestrian> pedestrians;  // scripts in the map frame, time 0 = episode start
   RobotDef robot;
   Pose2 start;              // robot pose at time 0, at rest
