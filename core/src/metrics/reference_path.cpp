@@ -392,13 +392,11 @@ class TangentGraph {
         goal_edge_ = e;
         return true;
       }
-      const Pivot p = pivot(in.to_node);
       for (const std::size_t next : out_[in.to_node]) {
         double sweep = 0.0;
         if (!arcClear(in.to_node, in.to, edges_[next].from, sweep)) continue;
         relax(next, g + r_ * sweep + edges_[next].length, e, open);
       }
-      (void)p;
     }
     return false;
   }
