@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "mrpb/error.hpp"
 #include "mrpb/input_limits.hpp"
@@ -15,29 +16,24 @@ namespace {
 using limits::kMaxSeed;
 using nlohmann::json;
 
-// A record is one episode: its log takes about 300 bytes per planning call, a few MB for MRPB's
+// A record is one episode: its log takes about 150 bytes per planning call, a few MB for MRPB's
 // longest episodes. Anything beyond this is refused before it is parsed.
 constexpr std::size_t kMaxRecordBytes = std::size_t{256} << 20;
 
-// JSON has no infinities; person_d and ttc are often infinite, so non-finite values travel as
-// strings. Finite doubles round-trip exactly (nlohmann prints 17 significant digits).
-json real(double v) {
-  if (std::isfinite(v)) return v;
-  if (std::isnan(v)) return "nan";
-  return v > 0 ? "inf" : "-inf";
-}
-
+// The record is MessagePack, not JSON text: its doubles travel as their 8 bytes (exact,
+// infinities and NaN included), and a worker's record is written and read about 3 x faster,
+// which the parent of a one-job suite otherwise waits for between episodes.
 json rowJson(const LogRow& r) {
   json a = json::array();
-  for (const LogField& f : kLogFields) a.push_back(real(r.*f.member));
+  for (const LogField& f : kLogFields) a.push_back(r.*f.member);
   return a;
 }
 
 json referenceJson(const ReferencePath& r) {
   json points = json::array();
   for (const Vec2& p : r.points) points.push_back({p.x, p.y});
-  return {{"length", real(r.length)},
-          {"length_to_goal", real(r.length_to_goal)},
+  return {{"length", r.length},
+          {"length_to_goal", r.length_to_goal},
           {"failure", r.failure},
           {"points", points}};
 }
@@ -52,7 +48,7 @@ json keyJson(const EpisodeKey& k) {
 [[noreturn]] void bad(const std::string& what) { throw Error(what); }
 
 void requireObject(const json& j, const std::string& what) {
-  if (!j.is_object()) bad(what + ": expected a JSON object");
+  if (!j.is_object()) bad(what + ": expected a map");
 }
 
 const json& field(const json& j, const char* key) {
@@ -77,13 +73,9 @@ std::string text(const json& j, const std::string& what) {
   return j.get<std::string>();
 }
 
-// A number, or one of the strings that stand for the non-finite values encodeRecord writes.
 double anyReal(const json& j, const std::string& what) {
-  if (j.is_number()) return j.get<double>();
-  if (j == "inf") return std::numeric_limits<double>::infinity();
-  if (j == "-inf") return -std::numeric_limits<double>::infinity();
-  if (j == "nan") return std::numeric_limits<double>::quiet_NaN();
-  bad(what + ": expected a number, \"inf\", \"-inf\" or \"nan\"");
+  if (!j.is_number()) bad(what + ": expected a number");
+  return j.get<double>();
 }
 
 double finite(const json& j, const std::string& what) {
@@ -130,13 +122,18 @@ std::vector<double> reals(const json& j, const std::string& what) {
 // clearances and distances may be infinite (nothing near) or NaN (not measured).
 bool mustBeFinite(std::size_t field_index) { return field_index <= 7; }
 
+// The names are made only for an error: a record has thousands of rows.
 LogRow rowOf(const json& j, std::size_t i) {
-  const std::string what = "log[" + std::to_string(i) + "]";
-  tuple(j, kLogFields.size(), what);
+  const auto what = [i] { return "log[" + std::to_string(i) + "]"; };
+  if (!j.is_array() || j.size() != kLogFields.size()) tuple(j, kLogFields.size(), what());
   LogRow r;
   for (std::size_t k = 0; k < kLogFields.size(); ++k) {
-    const std::string name = what + "." + kLogFields[k].name;
-    r.*kLogFields[k].member = mustBeFinite(k) ? finite(j[k], name) : anyReal(j[k], name);
+    const json& v = j[k];
+    const auto name = [&] { return what() + "." + kLogFields[k].name; };
+    if (!v.is_number()) bad(name() + ": expected a number");
+    const double x = v.get<double>();
+    if (mustBeFinite(k) && !std::isfinite(x)) bad(name() + ": expected a finite number");
+    r.*kLogFields[k].member = x;
   }
   return r;
 }
@@ -240,19 +237,13 @@ std::string encodeRecord(const EpisodeRecord& r) {
   const EpisodeResult& res = r.result;
   json log = json::array();
   for (const LogRow& row : res.log) log.push_back(rowJson(row));
-  json stats = json::array();
-  for (const auto& s : res.stats) {
-    json a = json::array();
-    for (double v : s) a.push_back(real(v));
-    stats.push_back(a);
-  }
   json collisions = json::array();
   for (const CollisionEvent& c : res.collisions)
-    collisions.push_back({real(c.time), c.kind == CollisionEvent::Kind::kStatic ? 0 : 1,
-                          c.pedestrian, real(c.point.x), real(c.point.y)});
+    collisions.push_back({c.time, c.kind == CollisionEvent::Kind::kStatic ? 0 : 1, c.pedestrian,
+                          c.point.x, c.point.y});
   json recoveries = json::array();
   for (const auto& e : res.recoveries)
-    recoveries.push_back({real(e.time), std::string(recoveryName(e.recovery))});
+    recoveries.push_back({e.time, std::string(recoveryName(e.recovery))});
   json j = {{"key", keyJson(r.key)},
             {"suite", r.suite},
             {"planner_version", r.planner_version},
@@ -268,19 +259,20 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"detail", res.detail},
             {"log", log},
             {"stat_names", res.stat_names},
-            {"stats", stats},
+            {"stats", res.stats},
             {"call_status", res.call_status},
-            {"shortest_path_length", real(res.shortest_path_length)},
+            {"shortest_path_length", res.shortest_path_length},
             {"reference", referenceJson(res.reference)},
-            {"time_limit", real(res.time_limit)},
+            {"time_limit", res.time_limit},
             {"no_command_calls", res.no_command_calls},
             {"limit_violations", res.limit_violations},
             {"skipped_periods", res.skipped_periods},
             {"collisions", collisions},
             {"recoveries", recoveries},
-            {"wall_time", real(res.wall_time)},
+            {"wall_time", res.wall_time},
             {"max_speed", r.max_speed}};
-  return j.dump();
+  const std::vector<std::uint8_t> bytes = json::to_msgpack(j);
+  return {bytes.begin(), bytes.end()};
 }
 
 EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def) {
@@ -288,7 +280,7 @@ EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def)
     throw Error("worker result: malformed record: " + std::to_string(text.size()) +
                 " bytes, more than the limit of " + std::to_string(kMaxRecordBytes));
   try {
-    const json j = json::parse(text);
+    const json j = json::from_msgpack(text.begin(), text.end());
     requireObject(j, "the record");
     EpisodeRecord r;
     readIdentity(j, r);

@@ -53,8 +53,8 @@ TEST_P(HostileSuite, FailsOnlyItsOwnEpisodes) {
   const auto dir = freshDir("isolation");
   const auto pid_file = dir / "pids.txt";
   setenv("MRPB_TEST_PID_FILE", pid_file.c_str(), 1);
-  setenv("MRPB_TEST_FORGED_RECORD", (dir / "forged.json").c_str(), 1);
-  writeForgedRecord(dir / "forged.json");
+  setenv("MRPB_TEST_FORGED_RECORD", (dir / "forged.record").c_str(), 1);
+  writeForgedRecord(dir / "forged.record");
 
   SuiteDef def =
       corridorSuite(dir, {{"dwa", {}}, {id, {}}}, {kHostilePlugins / ("lib" + id + ".so")});

@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "as_other_user.hpp"
 #include "mrpb/analysis.hpp"
@@ -30,6 +33,8 @@ namespace {
 using nlohmann::json;
 using ::testing::HasSubstr;
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 // A valid record of 3 calls with one statistic, as a worker would send it.
 json validRecord() {
   mrpb::EpisodeRecord r;
@@ -39,7 +44,12 @@ json validRecord() {
   r.result.call_status.assign(3, 0);
   r.result.stat_names = {"samples"};
   r.result.stats.assign(3, {10.0});
-  return json::parse(mrpb::encodeRecord(r));
+  return json::from_msgpack(mrpb::encodeRecord(r));
+}
+
+std::string msgpackOf(const json& j) {
+  const std::vector<std::uint8_t> b = json::to_msgpack(j);
+  return {b.begin(), b.end()};
 }
 
 // The decoder's answer to `text`: "" when it decoded, else the mrpb::Error's message. Any other
@@ -59,7 +69,7 @@ std::string decodeError(const std::string& text) {
 std::string decodeError(const std::function<void(json&)>& edit) {
   json j = validRecord();
   edit(j);
-  return decodeError(j.dump());
+  return decodeError(msgpackOf(j));
 }
 
 TEST(HostileRecord, TheValidRecordDecodes) {
@@ -67,16 +77,16 @@ TEST(HostileRecord, TheValidRecordDecodes) {
 }
 
 TEST(HostileRecord, NumbersMustBeFiniteWhereTheyMustBe) {
-  EXPECT_THAT(decodeError([](json& j) { j["log"][1][0] = "inf"; }),
+  EXPECT_THAT(decodeError([](json& j) { j["log"][1][0] = kInf; }),
               HasSubstr("log[1].t: expected a finite number"));
   EXPECT_THAT(decodeError([](json& j) { j["log"][0][1] = "hello"; }),
               HasSubstr("log[0].x: expected a number"));
-  EXPECT_THAT(decodeError([](json& j) { j["max_speed"] = "nan"; }), HasSubstr("max_speed"));
+  EXPECT_THAT(decodeError([](json& j) { j["max_speed"] = std::nan(""); }), HasSubstr("max_speed"));
   EXPECT_THAT(decodeError([](json& j) {
-                j["reference"]["points"] = {{1, "inf"}};
+                j["reference"]["points"] = {{1, kInf}};
               }),
               HasSubstr("reference.points"));
-  EXPECT_EQ(decodeError([](json& j) { j["log"][0][9] = "inf"; }), "");  // ttc: nothing near
+  EXPECT_EQ(decodeError([](json& j) { j["log"][0][9] = kInf; }), "");  // ttc: nothing near
 }
 
 TEST(HostileRecord, WholeNumbersAreCheckedBeforeConversion) {

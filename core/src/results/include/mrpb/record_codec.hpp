@@ -1,4 +1,4 @@
-// Episode records as text, for the pipe from a suite's worker process to its parent.
+// Episode records as bytes, for the pipe from a suite's worker process to its parent.
 #pragma once
 
 #include <string>
@@ -8,7 +8,7 @@
 
 namespace mrpb {
 
-// JSON; doubles round-trip exactly, infinities included.
+// MessagePack of a JSON-like map; doubles round-trip exactly, infinities and NaN included.
 std::string encodeRecord(const EpisodeRecord& record);
 // The inverse; the metrics are recomputed from the log with `metrics_def`. Throws mrpb::Error.
 EpisodeRecord decodeRecord(std::string_view text, const MetricsDef& metrics_def);
