@@ -1,9 +1,12 @@
 #include "mrpb/record_codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <utility>
 #include <vector>
 
 #include "mrpb/error.hpp"
@@ -21,21 +24,32 @@ using nlohmann::json;
 constexpr std::size_t kMaxRecordBytes = std::size_t{256} << 20;
 
 // The record is MessagePack, not JSON text: its doubles travel as their 8 bytes (exact,
-// infinities and NaN included), and a worker's record is written and read about 3 x faster,
-// which the parent of a one-job suite otherwise waits for between episodes.
-json rowJson(const LogRow& r) {
-  json a = json::array();
-  for (const LogField& f : kLogFields) a.push_back(r.*f.member);
-  return a;
+// infinities and NaN included). The bulk arrays (the log, the per-call statistics and statuses,
+// the reference's points) are binaries of host-order values, one per array, instead of a node per
+// number: a record never leaves the machine its worker ran on, and the parent of a one-job suite
+// waits for the decoding between episodes.
+template <class T>
+json binaryOf(const std::vector<T>& values) {
+  std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  return json::binary(std::move(bytes));
+}
+
+json logBinary(const std::vector<LogRow>& log) {
+  std::vector<double> values;
+  values.reserve(log.size() * kLogFields.size());
+  for (const LogRow& r : log)
+    for (const LogField& f : kLogFields) values.push_back(r.*f.member);
+  return binaryOf(values);
 }
 
 json referenceJson(const ReferencePath& r) {
-  json points = json::array();
-  for (const Vec2& p : r.points) points.push_back({p.x, p.y});
+  std::vector<double> points;
+  for (const Vec2& p : r.points) points.insert(points.end(), {p.x, p.y});
   return {{"length", r.length},
           {"length_to_goal", r.length_to_goal},
           {"failure", r.failure},
-          {"points", points}};
+          {"points", binaryOf(points)}};
 }
 
 json keyJson(const EpisodeKey& k) {
@@ -112,30 +126,36 @@ int count(const json& j, const std::string& what) {
   return static_cast<int>(integer(j, 0, std::numeric_limits<int>::max(), what));
 }
 
-std::vector<double> reals(const json& j, const std::string& what) {
-  std::vector<double> v;
-  for (const json& x : array(j, what)) v.push_back(anyReal(x, what));
-  return v;
-}
-
 // Which log fields must be finite: time, pose, velocity and compute time always are; the
 // clearances and distances may be infinite (nothing near) or NaN (not measured).
 bool mustBeFinite(std::size_t field_index) { return field_index <= 7; }
 
+// The values of a binary made by binaryOf, a whole number of groups of `group` each.
+template <class T>
+std::vector<T> valuesOf(const json& j, std::size_t group, const std::string& what) {
+  if (!j.is_binary()) bad(what + ": expected binary values");
+  const std::vector<std::uint8_t>& bytes = j.get_binary();
+  if (bytes.size() % (group * sizeof(T)) != 0)
+    bad(what + ": expected a whole number of groups of " + std::to_string(group) + " " +
+        std::to_string(sizeof(T)) + "-byte values, got " + std::to_string(bytes.size()) + " bytes");
+  std::vector<T> values(bytes.size() / sizeof(T));
+  if (!values.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
+  return values;
+}
+
 // The names are made only for an error: a record has thousands of rows.
-LogRow rowOf(const json& j, std::size_t i) {
-  const auto what = [i] { return "log[" + std::to_string(i) + "]"; };
-  if (!j.is_array() || j.size() != kLogFields.size()) tuple(j, kLogFields.size(), what());
-  LogRow r;
-  for (std::size_t k = 0; k < kLogFields.size(); ++k) {
-    const json& v = j[k];
-    const auto name = [&] { return what() + "." + kLogFields[k].name; };
-    if (!v.is_number()) bad(name() + ": expected a number");
-    const double x = v.get<double>();
-    if (mustBeFinite(k) && !std::isfinite(x)) bad(name() + ": expected a finite number");
-    r.*kLogFields[k].member = x;
+std::vector<LogRow> logOf(const json& j) {
+  const std::vector<double> values = valuesOf<double>(j, kLogFields.size(), "log");
+  std::vector<LogRow> log(values.size() / kLogFields.size());
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    for (std::size_t k = 0; k < kLogFields.size(); ++k) {
+      const double v = values[i * kLogFields.size() + k];
+      if (mustBeFinite(k) && !std::isfinite(v))
+        bad("log[" + std::to_string(i) + "]." + kLogFields[k].name + ": expected a finite number");
+      log[i].*kLogFields[k].member = v;
+    }
   }
-  return r;
+  return log;
 }
 
 ReferencePath referenceOf(const json& j) {
@@ -144,10 +164,10 @@ ReferencePath referenceOf(const json& j) {
   r.length = anyReal(field(j, "length"), "reference.length");
   r.length_to_goal = anyReal(field(j, "length_to_goal"), "reference.length_to_goal");
   r.failure = text(field(j, "failure"), "reference.failure");
-  for (const json& p : array(field(j, "points"), "reference.points")) {
-    tuple(p, 2, "reference.points[]");
-    r.points.push_back({finite(p[0], "reference.points[]"), finite(p[1], "reference.points[]")});
-  }
+  const std::vector<double> xy = valuesOf<double>(field(j, "points"), 2, "reference.points");
+  if (!std::all_of(xy.begin(), xy.end(), [](double v) { return std::isfinite(v); }))
+    bad("reference.points[]: expected finite numbers");
+  for (std::size_t i = 0; i < xy.size(); i += 2) r.points.push_back({xy[i], xy[i + 1]});
   return r;
 }
 
@@ -184,18 +204,24 @@ void readIdentity(const json& j, EpisodeRecord& r) {
 void readStats(const json& j, EpisodeResult& res) {
   for (const json& n : array(field(j, "stat_names"), "stat_names"))
     res.stat_names.push_back(text(n, "stat_names[]"));
-  const json& stats = array(field(j, "stats"), "stats");
+  const std::size_t width = std::max<std::size_t>(res.stat_names.size(), 1);
+  const std::vector<double> stats = valuesOf<double>(field(j, "stats"), width, "stats");
   const std::size_t rows = res.stat_names.empty() ? 0 : res.log.size();
-  if (stats.size() != rows)
+  if (stats.size() != rows * res.stat_names.size())
     bad("stats: expected " + std::to_string(rows) + " rows (one per call), found " +
-        std::to_string(stats.size()));
-  for (const json& row : stats) {
-    res.stats.push_back(reals(tuple(row, res.stat_names.size(), "stats[]"), "stats[]"));
+        std::to_string(stats.size() / width));
+  for (std::size_t i = 0; i < rows; ++i) {
+    const auto row = stats.begin() + static_cast<std::ptrdiff_t>(i * width);
+    res.stats.emplace_back(row, row + static_cast<std::ptrdiff_t>(width));
   }
-  for (const json& s : array(field(j, "call_status"), "call_status"))
-    res.call_status.push_back(static_cast<int>(integer(s, -1000, 1000, "call_status[]")));
-  if (res.call_status.size() != res.log.size())
+  const std::vector<std::int32_t> status =
+      valuesOf<std::int32_t>(field(j, "call_status"), 1, "call_status");
+  if (status.size() != res.log.size())
     bad("call_status: expected one status per call (" + std::to_string(res.log.size()) + ")");
+  for (const std::int32_t s : status) {
+    if (s < -1000 || s > 1000) bad("call_status[]: expected a whole number from -1000 to 1000");
+    res.call_status.push_back(s);
+  }
 }
 
 void readEvents(const json& j, EpisodeResult& res) {
@@ -218,8 +244,7 @@ void readEvents(const json& j, EpisodeResult& res) {
 void readResult(const json& j, EpisodeResult& res) {
   res.outcome = outcomeFromName(text(field(j, "outcome"), "outcome"));
   res.detail = text(field(j, "detail"), "detail");
-  const json& log = array(field(j, "log"), "log");
-  for (std::size_t i = 0; i < log.size(); ++i) res.log.push_back(rowOf(log[i], i));
+  res.log = logOf(field(j, "log"));
   readStats(j, res);
   res.shortest_path_length = anyReal(field(j, "shortest_path_length"), "shortest_path_length");
   res.reference = referenceOf(field(j, "reference"));
@@ -235,8 +260,9 @@ void readResult(const json& j, EpisodeResult& res) {
 
 std::string encodeRecord(const EpisodeRecord& r) {
   const EpisodeResult& res = r.result;
-  json log = json::array();
-  for (const LogRow& row : res.log) log.push_back(rowJson(row));
+  std::vector<double> stats;
+  for (const auto& s : res.stats) stats.insert(stats.end(), s.begin(), s.end());
+  const std::vector<std::int32_t> status(res.call_status.begin(), res.call_status.end());
   json collisions = json::array();
   for (const CollisionEvent& c : res.collisions)
     collisions.push_back({c.time, c.kind == CollisionEvent::Kind::kStatic ? 0 : 1, c.pedestrian,
@@ -257,10 +283,10 @@ std::string encodeRecord(const EpisodeRecord& r) {
             {"finished", r.finished},
             {"outcome", std::string(outcomeName(res.outcome))},
             {"detail", res.detail},
-            {"log", log},
+            {"log", logBinary(res.log)},
             {"stat_names", res.stat_names},
-            {"stats", res.stats},
-            {"call_status", res.call_status},
+            {"stats", binaryOf(stats)},
+            {"call_status", binaryOf(status)},
             {"shortest_path_length", res.shortest_path_length},
             {"reference", referenceJson(res.reference)},
             {"time_limit", res.time_limit},

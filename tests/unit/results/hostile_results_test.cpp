@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -52,6 +53,31 @@ std::string msgpackOf(const json& j) {
   return {b.begin(), b.end()};
 }
 
+// The record's bulk arrays are binaries of host-order values: these read and write them.
+template <class T>
+std::vector<T> valuesIn(const json& binary) {
+  std::vector<T> v(binary.get_binary().size() / sizeof(T));
+  std::memcpy(v.data(), binary.get_binary().data(), v.size() * sizeof(T));
+  return v;
+}
+
+template <class T>
+void setValues(json& binary, const std::vector<T>& v) {
+  std::vector<std::uint8_t> bytes(v.size() * sizeof(T));
+  std::memcpy(bytes.data(), v.data(), bytes.size());
+  binary = json::binary(std::move(bytes));
+}
+
+// Edits value k of a binary array of doubles (or of int32s).
+template <class T = double>
+void setValue(json& binary, std::size_t k, T value) {
+  std::vector<T> v = valuesIn<T>(binary);
+  v.at(k) = value;
+  setValues(binary, v);
+}
+
+constexpr std::size_t kFields = mrpb::kLogFields.size();
+
 // The decoder's answer to `text`: "" when it decoded, else the mrpb::Error's message. Any other
 // exception fails the test.
 std::string decodeError(const std::string& text) {
@@ -77,16 +103,18 @@ TEST(HostileRecord, TheValidRecordDecodes) {
 }
 
 TEST(HostileRecord, NumbersMustBeFiniteWhereTheyMustBe) {
-  EXPECT_THAT(decodeError([](json& j) { j["log"][1][0] = kInf; }),
+  EXPECT_THAT(decodeError([](json& j) { setValue(j["log"], kFields + 0, kInf); }),
               HasSubstr("log[1].t: expected a finite number"));
-  EXPECT_THAT(decodeError([](json& j) { j["log"][0][1] = "hello"; }),
-              HasSubstr("log[0].x: expected a number"));
+  EXPECT_THAT(decodeError([](json& j) { setValue(j["log"], 1, std::nan("")); }),
+              HasSubstr("log[0].x: expected a finite number"));
+  EXPECT_THAT(decodeError([](json& j) { j["log"] = "hello"; }),
+              HasSubstr("log: expected binary values"));
   EXPECT_THAT(decodeError([](json& j) { j["max_speed"] = std::nan(""); }), HasSubstr("max_speed"));
   EXPECT_THAT(decodeError([](json& j) {
-                j["reference"]["points"] = {{1, kInf}};
+                setValues(j["reference"]["points"], std::vector{1.0, kInf});
               }),
               HasSubstr("reference.points"));
-  EXPECT_EQ(decodeError([](json& j) { j["log"][0][9] = kInf; }), "");  // ttc: nothing near
+  EXPECT_EQ(decodeError([](json& j) { setValue(j["log"], 9, kInf); }), "");  // ttc: nothing near
 }
 
 TEST(HostileRecord, WholeNumbersAreCheckedBeforeConversion) {
@@ -98,16 +126,28 @@ TEST(HostileRecord, WholeNumbersAreCheckedBeforeConversion) {
               HasSubstr("no_command_calls"));
   EXPECT_THAT(decodeError([](json& j) { j["limit_violations"] = -3; }),
               HasSubstr("limit_violations"));
-  EXPECT_THAT(decodeError([](json& j) { j["call_status"][0] = 1e20; }), HasSubstr("call_status"));
+  EXPECT_THAT(decodeError([](json& j) { setValue<std::int32_t>(j["call_status"], 0, 5000); }),
+              HasSubstr("call_status[]: expected a whole number from -1000 to 1000"));
 }
 
 TEST(HostileRecord, LengthsMustAgree) {
-  EXPECT_THAT(decodeError([](json& j) { j["log"][2].erase(12); }),
-              HasSubstr("log[2]: expected a list of 13"));
-  EXPECT_THAT(decodeError([](json& j) { j["log"][2].push_back(1); }), HasSubstr("log[2]"));
-  EXPECT_THAT(decodeError([](json& j) { j["call_status"].erase(0); }), HasSubstr("call_status"));
-  EXPECT_THAT(decodeError([](json& j) { j["stats"].erase(0); }), HasSubstr("stats: expected 3"));
-  EXPECT_THAT(decodeError([](json& j) { j["stats"][1] = {1, 2}; }), HasSubstr("stats[]"));
+  const auto resize = [](json& binary, std::size_t n) {
+    std::vector<double> v = valuesIn<double>(binary);
+    v.resize(n, 1.0);
+    setValues(binary, v);
+  };
+  EXPECT_THAT(decodeError([&](json& j) { resize(j["log"], 3 * kFields - 1); }),
+              HasSubstr("log: expected a whole number of groups of 13"));
+  EXPECT_THAT(decodeError([&](json& j) { resize(j["log"], 3 * kFields + 1); }), HasSubstr("log"));
+  // A whole row more: the statistics and statuses no longer match the calls.
+  EXPECT_THAT(decodeError([&](json& j) { resize(j["log"], 4 * kFields); }),
+              HasSubstr("stats: expected 4"));
+  EXPECT_THAT(decodeError([](json& j) {
+                setValues(j["call_status"], std::vector<std::int32_t>{0, 0});
+              }),
+              HasSubstr("call_status"));
+  EXPECT_THAT(decodeError([&](json& j) { resize(j["stats"], 2); }), HasSubstr("stats: expected 3"));
+  EXPECT_THAT(decodeError([&](json& j) { resize(j["stats"], 4); }), HasSubstr("stats: expected 3"));
   EXPECT_THAT(decodeError([](json& j) {
                 j["collisions"] = {{1, 0, -1}};
               }),
@@ -139,6 +179,16 @@ TEST(HostileRecord, AnOversizedRecordIsRefusedBeforeParsing) {
 
 std::string bytesOf(const std::filesystem::path& file) {
   return mrpb::testing::readWholeFile(file);
+}
+
+// The fuzzer starts from these: they must be records of the format decodeRecord reads today.
+TEST(HostileRecord, TheFuzzersSeedsDecode) {
+  int seeds = 0;
+  for (const auto& f : std::filesystem::directory_iterator(MRPB_RECORD_SEEDS)) {
+    EXPECT_EQ(decodeError(bytesOf(f.path())), "") << f.path();
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 2);
 }
 
 void writeForeignDb(const std::filesystem::path& file) {
