@@ -1,4 +1,5 @@
 // The static layer: costmap_2d's interpretValue for every case, resampling, bad input.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "costmap_test_util.hpp"
@@ -53,8 +54,11 @@ TEST(CostmapStatic, LethalThreshold) {
 }
 
 TEST(CostmapStatic, RejectsValuesOutsideOccupancyRange) {
-  EXPECT_THROW(staticCosts({0, -2}, CostmapDef::global()), Error);
-  EXPECT_THROW(staticCosts({101}, CostmapDef::global()), Error);
+  // The first bad cell is named, with its value.
+  EXPECT_THAT([] { staticCosts({0, 100, -2, 101}, CostmapDef::global()); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("cell 2 holds -2")));
+  EXPECT_THAT([] { staticCosts({101}, CostmapDef::global()); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("cell 0 holds 101")));
 }
 
 TEST(CostmapStatic, RejectsMissingMapAndBadDef) {
