@@ -40,6 +40,10 @@ struct ResolvedConfig {
   // Set when creating the planner failed in its probe: every episode of it fails so.
   Outcome failure = Outcome::kSuccess;
   std::string failure_detail;
+  // Made once from the above, as every job of the configuration records them.
+  std::string config_id;   // configId(full)
+  std::string setup_json;  // setup.canonicalJson()
+  std::string setup_id;    // setup.id()
 };
 
 // L = K x the median plan() time `mrpb bench` measured for this build and configuration,
@@ -71,6 +75,9 @@ std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, const PluginCat
     r.params.insert(r.params.end(), c.params.begin(), c.params.end());
     r.full = resolveParamValues(r.info, r.params);
     if (r.setup.latency.kind == LatencyDef::Kind::kScaled) scaleLatency(def, r);
+    r.config_id = configId(r.full);
+    r.setup_json = r.setup.canonicalJson();
+    r.setup_id = r.setup.id();
     out.push_back(std::move(r));
   }
   return out;
@@ -134,7 +141,7 @@ EpisodeRecord jobRecord(const SuiteDef& def, const ResolvedConfig& config, const
   r.planner_features = config.info.features;
   r.params = config.full;
   r.preset = config.setup.preset.name;
-  r.setup_json = config.setup.canonicalJson();
+  r.setup_json = config.setup_json;
   r.scenario_file = job.scenario_file.string();
   r.family = job.family;
   r.library_sha256 = config.info.library_sha256;
@@ -207,8 +214,8 @@ std::vector<Job> enumerateJobs(const SuiteDef& def, const std::vector<ResolvedCo
                           file,
                           std::string(toString(s.family)),
                           t,
-                          {configs[c].info.id, configId(configs[c].full), configs[c].setup.id(),
-                           s.name, s.tests[t].name, seed},
+                          {configs[c].info.id, configs[c].config_id, configs[c].setup_id, s.name,
+                           s.tests[t].name, seed},
                           s.tests[t].difficulty});
   }
   std::sort(jobs.begin(), jobs.end(),
