@@ -173,13 +173,16 @@ OccupancyGrid loadMap(const std::filesystem::path& yaml) {
   info.resolution = meta.resolution;
   info.origin_x = meta.origin_x;
   info.origin_y = meta.origin_y;
+  // Every pixel value's occupancy once (readPgm checked that none exceeds maxval), then a lookup
+  // per pixel.
+  std::vector<std::int8_t> occupancy(static_cast<std::size_t>(img.maxval) + 1);
+  for (int v = 0; v <= img.maxval; ++v)
+    occupancy[static_cast<std::size_t>(v)] = occupancyOf(v, img.maxval, meta);
   OccupancyGrid grid(info, kOccupancyUnknown);
   for (int row = 0; row < img.height; ++row) {
-    const int my = img.height - 1 - row;
-    for (int mx = 0; mx < img.width; ++mx) {
-      const std::size_t i = static_cast<std::size_t>(row) * img.width + mx;
-      grid.at(mx, my) = occupancyOf(img.pixels[i], img.maxval, meta);
-    }
+    const std::uint16_t* pixels = &img.pixels[static_cast<std::size_t>(row) * img.width];
+    std::int8_t* out = &grid.at(0, img.height - 1 - row);
+    for (int mx = 0; mx < img.width; ++mx) out[mx] = occupancy[pixels[mx]];
   }
   return grid;
 }

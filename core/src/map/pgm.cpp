@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -25,7 +24,17 @@ std::string readWholeFile(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open the image file");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // In blocks, not a character at a time: a map is a few hundred kB to MBs.
+  std::string bytes;
+  if (!ec) bytes.reserve(static_cast<std::size_t>(size));
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    bytes.append(block, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > kMaxFileBytes)
+      throw Error(path.string() + ": image file beyond the limit of " +
+                  std::to_string(kMaxFileBytes) + " bytes (docs/input-limits.md)");
+  }
+  return bytes;
 }
 
 // Reads the whitespace- and comment-separated decimal numbers of a PGM header or plain raster.
