@@ -23,9 +23,10 @@ std::array<double, 4> cubicWeights(double t) {
 
 }  // namespace
 
-Grid<double> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles) {
+template <class Allocator>
+Grid<double, Allocator> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles) {
   const GridInfo& info = obstacles.info;
-  Grid<double> out(info, kInf);
+  Grid<double, Allocator> out(info, kInf);
   if (info.width <= 0 || info.height <= 0) return out;
   const auto w = static_cast<std::size_t>(info.width);
   // Along columns the nearest obstacle is the nearer of the last one below and the next one
@@ -53,13 +54,17 @@ Grid<double> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles) {
   return out;
 }
 
+template Grid<double> squaredDistanceTransform(const Grid<std::uint8_t>&);
+template Grid<double, HugePageAllocator<double>> squaredDistanceTransform(
+    const Grid<std::uint8_t>&);
+
 DistanceField::DistanceField(const OccupancyGrid& map) {
   Grid<std::uint8_t> obstacles(map.info, 0);
   for (std::size_t i = 0; i < map.data.size(); ++i) {
     obstacles.data[i] = map.data[i] >= kOccupancyOccupied ? 1 : 0;
     has_obstacle_ = has_obstacle_ || obstacles.data[i] != 0;
   }
-  distance_ = squaredDistanceTransform(obstacles);
+  distance_ = squaredDistanceTransform<HugePageAllocator<double>>(obstacles);
   for (double& d : distance_.data) d = std::sqrt(d) * map.info.resolution;
 }
 

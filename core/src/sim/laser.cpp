@@ -33,11 +33,9 @@ void require(bool ok, const std::string& what) {
 // sits at x + 1 and its neighbour toward sx at x + 1 + sx. The bound from the row done before
 // and the cell's own occupancy takes a pass that vectorises; only the run along the row is
 // sequential.
-std::unique_ptr<std::uint8_t[]> freeSquareTable(const OccupancyGrid& grid, int sx, int sy) {
+void freeSquareTable(const OccupancyGrid& grid, int sx, int sy, std::uint8_t* side) {
   const GridInfo& g = grid.info;
   const auto w = static_cast<std::size_t>(g.width);
-  // Every cell is written below: no zero fill.
-  std::unique_ptr<std::uint8_t[]> side(new std::uint8_t[g.size()]);
   std::vector<std::uint8_t> done(w + 2, kFar), row(w + 2, kFar), cap(w);
   for (int j = 0; j < g.height; ++j) {
     const int y = sy > 0 ? g.height - 1 - j : j;
@@ -55,10 +53,9 @@ std::unique_ptr<std::uint8_t[]> freeSquareTable(const OccupancyGrid& grid, int s
       for (std::size_t x = 0; x < w; ++x)
         row[x + 1] = static_cast<std::uint8_t>(std::min<int>(cap[x], row[x] + 1));
     }
-    std::copy_n(&row[1], w, side.get() + g.index(0, y));
+    std::copy_n(&row[1], w, side + g.index(0, y));
     std::swap(done, row);
   }
-  return side;
 }
 
 // Parameter interval [enter, exit] of the ray o + t d inside the box [0, w] x [0, h].
@@ -164,8 +161,10 @@ double castGrid(const LaserGrid& grid, const Origin& o, double dx, double dy) {
 LaserGrid::LaserGrid(const OccupancyGrid& truth) : info_(truth.info) {
   require(truth.info.resolution > 0.0, "grid resolution must be > 0");
   require(truth.data.size() == truth.info.size(), "grid data size must be width * height");
+  free_squares_.resize(4 * truth.info.size());
   for (int q = 0; q < 4; ++q)
-    free_squares_[q] = freeSquareTable(truth, q & 1 ? -1 : 1, q & 2 ? -1 : 1);
+    freeSquareTable(truth, q & 1 ? -1 : 1, q & 2 ? -1 : 1,
+                    free_squares_.data() + static_cast<std::size_t>(q) * truth.info.size());
 }
 
 Laser::Laser(const LaserDef& def, const OccupancyGrid& truth)

@@ -38,10 +38,10 @@ struct GridInfo {
   double sizeY() const { return height * resolution; }
 };
 
-template <class T>
+template <class T, class Allocator = std::allocator<T>>
 struct Grid {
   GridInfo info;
-  std::vector<T> data;
+  std::vector<T, Allocator> data;
 
   Grid() = default;
   Grid(const GridInfo& i, T fill) : info(i), data(i.size(), fill) {}

@@ -5,15 +5,18 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "mrpb/grid.hpp"
+#include "mrpb/huge_page_allocator.hpp"
 
 namespace mrpb {
 
 // Squared distance, in cells^2, from each cell centre to the nearest obstacle cell centre
 // (obstacle: a non-zero cell of `obstacles`); +infinity everywhere when there is no obstacle.
 // Exact: the results are integers held exactly in doubles. O(width * height).
-Grid<double> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles);
+template <class Allocator = std::allocator<double>>
+Grid<double, Allocator> squaredDistanceTransform(const Grid<std::uint8_t>& obstacles);
 
 // Metric clearance over a map: obstacle cells are those with occupancy >= 100; unknown (-1) counts
 // as free, because in MRPB's ground-truth maps unknown is empty floor the map's wavefront did not
@@ -41,7 +44,8 @@ class DistanceField {
   double sample(int mx, int my) const;
   double interpolate(double wx, double wy) const;
 
-  Grid<double> distance_;  // metres, at cell centres
+  // Metres, at cell centres. Built once per truth map and read by every worker a suite forks.
+  Grid<double, HugePageAllocator<double>> distance_;
   bool has_obstacle_ = false;
 };
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mrpb/grid.hpp"
+#include "mrpb/huge_page_allocator.hpp"
 #include "mrpb/laser_scan.hpp"
 #include "mrpb/world.hpp"
 
@@ -38,11 +39,15 @@ class LaserGrid {
   explicit LaserGrid(const OccupancyGrid& truth);
 
   const GridInfo& info() const { return info_; }
-  const std::uint8_t* freeSquares(int quadrant) const { return free_squares_[quadrant].get(); }
+  const std::uint8_t* freeSquares(int quadrant) const {
+    return free_squares_.data() + static_cast<std::size_t>(quadrant) * info_.size();
+  }
 
  private:
   GridInfo info_;
-  std::array<std::unique_ptr<std::uint8_t[]>, 4> free_squares_;
+  // The four quadrants' tables one after the other. Built once per truth map and read by every
+  // worker a suite forks.
+  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> free_squares_;
 };
 
 class Laser {

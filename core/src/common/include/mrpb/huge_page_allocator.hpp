@@ -1,0 +1,79 @@
+// An allocator for the large, long-lived arrays a suite's parent builds once and every worker it
+// forks reads (a scene's distance field and laser tables): arrays of 2 MB or more get mappings of
+// their own on transparent huge pages where the kernel offers them. A fork then copies one entry
+// per 2 MB of them instead of 512, and a worker's first read of each costs one fault per 2 MB.
+// Smaller arrays come from the heap as usual.
+#pragma once
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <new>
+
+namespace mrpb {
+
+namespace huge_pages {
+
+inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// Rounded up to whole huge pages.
+inline std::size_t mappedBytes(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
+// A mapping of mappedBytes(bytes) that starts on a huge-page boundary, advised for huge pages;
+// null when the kernel refuses the mapping (out of memory).
+inline void* map(std::size_t bytes) {
+  const std::size_t len = mappedBytes(bytes);
+  void* raw =
+      mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) return nullptr;
+  const auto base = reinterpret_cast<std::uintptr_t>(raw);
+  const std::uintptr_t aligned = (base + kHugePage - 1) & ~(kHugePage - 1);
+  // The slack before and after the aligned range goes back at once.
+  if (aligned > base) munmap(raw, aligned - base);
+  const std::uintptr_t end = aligned + len, raw_end = base + len + kHugePage;
+  if (raw_end > end) munmap(reinterpret_cast<void*>(end), raw_end - end);
+  void* p = reinterpret_cast<void*>(aligned);
+  madvise(p, len, MADV_HUGEPAGE);  // where THP is off this fails and 4 kB pages serve
+  return p;
+}
+
+}  // namespace huge_pages
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+  // Whether n elements get a mapping of their own: decided by the size alone, so that
+  // deallocate knows how to give them back.
+  static bool mapped(std::size_t n) { return n * sizeof(T) >= huge_pages::kHugePage / 2; }
+
+  T* allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
+    if (!mapped(n)) return static_cast<T*>(::operator new(n * sizeof(T)));
+    void* p = huge_pages::map(n * sizeof(T));
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (mapped(n)) {
+      munmap(p, huge_pages::mappedBytes(n * sizeof(T)));
+    } else {
+      ::operator delete(p);
+    }
+  }
+
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+}  // namespace mrpb
