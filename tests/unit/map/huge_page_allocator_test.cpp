@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "mrpb/distance_field.hpp"
@@ -18,10 +20,26 @@ bool onHugePageBoundary(const void* p) {
   return reinterpret_cast<std::uintptr_t>(p) % huge_pages::kHugePage == 0;
 }
 
+// The size of the mapping that starts at p, from /proc/self/maps; 0 when none starts there.
+std::size_t mappingAt(const void* p) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  while (std::getline(maps, line)) {
+    const std::size_t dash = line.find('-');
+    const std::uintptr_t lo = std::stoull(line.substr(0, dash), nullptr, 16);
+    const std::uintptr_t hi = std::stoull(line.substr(dash + 1), nullptr, 16);
+    if (lo == at) return hi - lo;
+  }
+  return 0;
+}
+
 TEST(HugePageAllocator, LargeArraysStartOnAHugePageAndHoldTheirValues) {
-  // 3 MB of doubles: a mapping of 4 MB.
+  // 3 MB of doubles: a mapping of 4 MB, whole huge pages. (No other advised mapping is alive here
+  // that the kernel could merge it with.)
   std::vector<double, HugePageAllocator<double>> v(3 << 17);
   EXPECT_TRUE(onHugePageBoundary(v.data()));
+  EXPECT_EQ(mappingAt(v.data()), std::size_t{4} << 20);
   std::iota(v.begin(), v.end(), 0.0);
   EXPECT_EQ(v.front(), 0.0);
   EXPECT_EQ(v.back(), static_cast<double>(v.size() - 1));
@@ -35,7 +53,8 @@ TEST(HugePageAllocator, LargeArraysStartOnAHugePageAndHoldTheirValues) {
 TEST(HugePageAllocator, SmallArraysComeFromTheHeap) {
   HugePageAllocator<std::uint8_t> a;
   EXPECT_FALSE(a.mapped(1000));
-  EXPECT_TRUE(a.mapped(huge_pages::kHugePage));
+  EXPECT_FALSE(a.mapped(huge_pages::kHugePage / 2 - 1));
+  EXPECT_TRUE(a.mapped(huge_pages::kHugePage / 2));
   std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> v(1000, 7);
   EXPECT_EQ(v[999], 7);
 }
@@ -60,7 +79,7 @@ TEST(HugePageAllocator, ImpossibleSizesThrow) {
 // The arrays a suite's workers share: a distance field and a laser grid over a map large enough.
 TEST(HugePageAllocator, HoldsTheSceneArraysOfALargeMap) {
   OccupancyGrid map;
-  map.info.width = map.info.height = 600;
+  map.info.width = map.info.height = 800;  // laser tables of 2.4 MB, a field of 4.9 MB
   map.info.resolution = 0.05;
   map.data.assign(map.info.size(), kOccupancyFree);
   map.at(300, 300) = kOccupancyOccupied;

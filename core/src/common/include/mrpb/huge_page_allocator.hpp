@@ -1,7 +1,10 @@
 // An allocator for the large, long-lived arrays a suite's parent builds once and every worker it
-// forks reads (a scene's distance field and laser tables): arrays of 2 MB or more get mappings of
-// their own on transparent huge pages where the kernel offers them. A fork then copies one entry
-// per 2 MB of them instead of 512, and a worker's first read of each costs one fault per 2 MB.
+// forks reads (a scene's distance field and laser tables): arrays of 1 MB or more get mappings of
+// their own, whole 2 MB pages advised for transparent huge pages. Where the kernel offers them, a
+// fork copies one entry per 2 MB of such an array instead of 512, and a worker's first read costs
+// one fault per 2 MB. The rounding up costs memory (a suite's parent peaks 18 MB higher with the
+// 12 MRPB scenes); leaving the partial last 2 MB on 4 kB pages measured slower (0.267 against
+// 0.264 ms of host per control period, three alternated pairs).
 // Smaller arrays come from the heap as usual.
 #pragma once
 
