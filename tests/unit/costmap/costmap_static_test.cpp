@@ -55,8 +55,11 @@ TEST(CostmapStatic, LethalThreshold) {
 
 TEST(CostmapStatic, RejectsValuesOutsideOccupancyRange) {
   // The first bad cell is named, with its value.
-  EXPECT_THAT([] { staticCosts({0, 100, -2, 101}, CostmapDef::global()); },
-              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("cell 2 holds -2")));
+  EXPECT_THAT(
+      [] {
+        staticCosts({0, 100, -2, 101}, CostmapDef::global());
+      },
+      ::testing::ThrowsMessage<Error>(::testing::HasSubstr("cell 2 holds -2")));
   EXPECT_THAT([] { staticCosts({101}, CostmapDef::global()); },
               ::testing::ThrowsMessage<Error>(::testing::HasSubstr("cell 0 holds 101")));
 }
