@@ -75,8 +75,8 @@ class EpisodeRunner {
       : def_(def),
         planner_(planner),
         hooks_(hooks),
-        world_(worldDef(def)),
         scene_(sceneOf(def)),
+        world_(worldDef(def, *scene_)),
         laser_(def.laser, scene_->laserGrid()),
         truth_field_(scene_->field()),
         surface_(scene_->surface()),
@@ -127,15 +127,11 @@ class EpisodeRunner {
     return def.scene;
   }
 
-  static WorldDef worldDef(const EpisodeDef& def) {
+  // The world needs only the map's geometry: the scene has the obstacles merged.
+  static WorldDef worldDef(const EpisodeDef& def, const EpisodeScene& scene) {
     WorldDef w;
-    // With a scene the world needs only the map's geometry: the scene has the obstacles merged.
-    if (def.scene) {
-      w.truth.info = def.groundTruth().info;
-      w.obstacles = def.scene->obstacles();
-    } else {
-      w.truth = def.truth;
-    }
+    w.truth.info = scene.truth().info;
+    w.obstacles = scene.obstacles();
     w.pedestrians = def.pedestrians;
     w.robot = def.robot;
     w.start = def.start;
@@ -145,7 +141,7 @@ class EpisodeRunner {
   }
 
   void requireOnMap(const Pose2& p, const char* what) const {
-    const GridInfo& g = def_.groundTruth().info;
+    const GridInfo& g = scene_->truth().info;
     if (!g.contains(g.worldToMapX(p.x), g.worldToMapY(p.y)))
       throw Error(std::string("episode: ") + what + " (" + std::to_string(p.x) + ", " +
                   std::to_string(p.y) + ") is outside the map");
@@ -505,8 +501,8 @@ class EpisodeRunner {
   const EpisodeHooks& hooks_;
   // Before the members below: the episode's wall time includes building its world and costmaps.
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
+  std::shared_ptr<const EpisodeScene> scene_;  // before the world, which takes its obstacles
   World world_;
-  std::shared_ptr<const EpisodeScene> scene_;
   Laser laser_;
   const DistanceField& truth_field_;  // MRPB's clearance, d_mrpb
   const SurfaceDistance& surface_;    // the exact clearance d and the reference path

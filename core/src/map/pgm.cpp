@@ -14,14 +14,15 @@ namespace {
 // A plain PGM of the largest size allowed, with 16-bit values and some comments, fits in this.
 constexpr std::uintmax_t kMaxFileBytes = 16 * limits::kMaxGridCells;
 
+// Refused before reading when the file's size is known, and while reading where it is not.
 std::string readWholeFile(const std::filesystem::path& path) {
+  const auto beyondLimit = [&](const std::string& size) {
+    return Error(path.string() + ": image file of " + size + " bytes, beyond the limit of " +
+                 std::to_string(kMaxFileBytes) + " (docs/input-limits.md)");
+  };
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    throw Error(path.string() + ": image file of " + std::to_string(size) +
-                " bytes, beyond the limit of " + std::to_string(kMaxFileBytes) +
-                " (docs/input-limits.md)");
-  }
+  if (!ec && size > kMaxFileBytes) throw beyondLimit(std::to_string(size));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open the image file");
   // In blocks, not a character at a time: a map is a few hundred kB to MBs.
@@ -31,8 +32,7 @@ std::string readWholeFile(const std::filesystem::path& path) {
   while (in.read(block, sizeof block) || in.gcount() > 0) {
     bytes.append(block, static_cast<std::size_t>(in.gcount()));
     if (bytes.size() > kMaxFileBytes)
-      throw Error(path.string() + ": image file beyond the limit of " +
-                  std::to_string(kMaxFileBytes) + " bytes (docs/input-limits.md)");
+      throw beyondLimit("more than " + std::to_string(bytes.size()));
   }
   return bytes;
 }

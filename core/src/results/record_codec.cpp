@@ -143,7 +143,6 @@ std::vector<T> valuesOf(const json& j, std::size_t group, const std::string& wha
   return values;
 }
 
-// The names are made only for an error: a record has thousands of rows.
 std::vector<LogRow> logOf(const json& j) {
   const std::vector<double> values = valuesOf<double>(j, kLogFields.size(), "log");
   std::vector<LogRow> log(values.size() / kLogFields.size());
