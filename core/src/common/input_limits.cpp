@@ -76,4 +76,13 @@ void checkGridShape(double width, double height, double resolution, double origi
   checkedCoordinate(origin_y + height * resolution, where + ": far corner y");
 }
 
+std::optional<std::string> regularFileProblem(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(file, ec);
+  if (st.type() == std::filesystem::file_type::not_found) return "not found";
+  if (ec) return ec.message();
+  if (st.type() != std::filesystem::file_type::regular) return "not a regular file";
+  return std::nullopt;
+}
+
 }  // namespace mrpb::limits

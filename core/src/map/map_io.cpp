@@ -161,8 +161,8 @@ std::uint8_t pixelOf(std::int8_t value, const SaveMapDef& def) {
 
 OccupancyGrid loadMap(const std::filesystem::path& yaml) {
   const MapMetadata meta = MetadataReader(yaml).read();
-  if (!std::filesystem::is_regular_file(meta.image)) {
-    throw Error(yaml.string() + ": image file " + meta.image.string() + " not found");
+  if (const auto problem = limits::regularFileProblem(meta.image)) {
+    throw Error(yaml.string() + ": image file " + meta.image.string() + ": " + *problem);
   }
   const PgmImage img = readPgm(meta.image);
   limits::checkGridShape(img.width, img.height, meta.resolution, meta.origin_x, meta.origin_y,

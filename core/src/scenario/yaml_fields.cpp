@@ -164,8 +164,9 @@ std::filesystem::path YamlFields::path(const YAML::Node& node, const std::string
   if (p.empty()) fail(node, field, "a file path");
   const std::filesystem::path full =
       p.is_absolute() ? p : std::filesystem::absolute(file_).parent_path() / p;
-  if (!std::filesystem::is_regular_file(full)) {
-    fail(node, field, "an existing file (" + full.lexically_normal().string() + " not found)");
+  if (const auto problem = limits::regularFileProblem(full)) {
+    fail(node, field,
+         "an existing file (" + full.lexically_normal().string() + ": " + *problem + ")");
   }
   return full.lexically_normal();
 }

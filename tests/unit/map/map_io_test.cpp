@@ -189,6 +189,13 @@ TEST(LoadMapErrors, MissingImage) {
   EXPECT_THAT(msg, HasSubstr("not found"));
 }
 
+TEST(LoadMapErrors, ImageNameTheSystemRefuses) {
+  TempDir dir;
+  const std::string msg = loadError(dir.write("map.yaml", yamlText("", std::string(300, 'p'))));
+  EXPECT_THAT(msg, HasSubstr("map.yaml: image file"));
+  EXPECT_THAT(msg, HasSubstr("File name too long"));
+}
+
 TEST(LoadMapErrors, MissingYamlFile) {
   TempDir dir;
   EXPECT_THAT(loadError(dir.path() / "nope.yaml"), HasSubstr("nope.yaml: cannot open"));

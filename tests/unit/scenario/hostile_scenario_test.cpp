@@ -125,6 +125,17 @@ TEST_F(HostileScenario, ManyUnknownRectanglesOnlyTouchTheirOwnCells) {
   EXPECT_EQ(s.prior.at(20, 20), kOccupancyFree);
 }
 
+// A name longer than the system allows (the fuzzers' find): is_regular_file would throw
+// std::filesystem_error; the loader names the field instead.
+TEST_F(HostileScenario, FileNamesTheSystemRefusesAreAnError) {
+  const std::string longName = std::string(300, 'm') + ".yaml";
+  EXPECT_THAT(errorOf("maps/room.yaml", longName),
+              AllOf(HasSubstr("s.yaml:3: truth.map: expected an existing file"),
+                    HasSubstr("File name too long")));
+  EXPECT_THAT(errorOf("maps/room.yaml", "maps"), HasSubstr("maps: not a regular file"));
+  EXPECT_THAT(errorOf("maps/room.yaml", "maps/none.yaml"), HasSubstr("none.yaml: not found"));
+}
+
 std::string nestedModels(int depth) {
   std::string open, close;
   for (int i = 0; i < depth; ++i) open += "<model name='m'>", close += "</model>";

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -49,5 +51,9 @@ bool insideGrid(const GridInfo& g, double x, double y);
 // are within the limits above; call it before allocating a grid of this shape.
 void checkGridShape(double width, double height, double resolution, double origin_x,
                     double origin_y, const std::string& where);
+// Why `file` cannot be read as a regular file ("not found", "not a regular file", or the system's
+// reason, such as "File name too long"), or nullopt if it can. Never throws: a name from a file
+// the user wrote is input, and std::filesystem's throwing checks would escape as a non-mrpb error.
+std::optional<std::string> regularFileProblem(const std::filesystem::path& file);
 
 }  // namespace mrpb::limits
