@@ -400,11 +400,12 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
                        std::string_view frames) {
   SqliteTransaction t(*db_);
   // A result of another build of the planner's library is superseded.
-  db_->prepare("DELETE FROM episodes WHERE key = ? AND library_sha256 != ?")
+  db_->cached("DELETE FROM episodes WHERE key = ? AND library_sha256 != ?")
       .bind(1, r.key.text())
       .bind(2, r.library_sha256)
       .run();
-  SqliteStatement e = db_->prepare(episodeInsertSql());
+  static const std::string kInsertEpisode = episodeInsertSql();
+  SqliteStatement& e = db_->cached(kInsertEpisode);
   const EpisodeFields fields{r, machine};
   for (int i = 0; i < static_cast<int>(std::size(kEpisodeColumns)); ++i)
     kEpisodeColumns[i].bind(e, i + 1, fields);
@@ -421,10 +422,13 @@ void ResultsDb::insert(const EpisodeRecord& r, const MachineInfo& machine,
 }
 
 void ResultsDb::insertCalls(std::int64_t episode_id, const EpisodeResult& res) {
-  std::string columns, marks;
-  for (const LogField& f : kLogFields) columns.append(", ").append(f.name), marks += ",?";
-  SqliteStatement c = db_->prepare("INSERT INTO calls (episode_id, i" + columns +
-                                   ", status, stats_json) VALUES (?,?" + marks + ",?,?)");
+  static const std::string kInsertCall = [] {
+    std::string columns, marks;
+    for (const LogField& f : kLogFields) columns.append(", ").append(f.name), marks += ",?";
+    return "INSERT INTO calls (episode_id, i" + columns + ", status, stats_json) VALUES (?,?" +
+           marks + ",?,?)";
+  }();
+  SqliteStatement& c = db_->cached(kInsertCall);
   for (std::size_t k = 0; k < res.log.size(); ++k) {
     const LogRow& row = res.log[k];
     c.bind(1, episode_id).bind(2, static_cast<std::int64_t>(k));
@@ -440,7 +444,7 @@ void ResultsDb::insertCalls(std::int64_t episode_id, const EpisodeResult& res) {
 }
 
 void ResultsDb::insertFrames(std::int64_t episode_id, std::string_view frames) {
-  db_->prepare("INSERT INTO frames (episode_id, bytes) VALUES (?, ?)")
+  db_->cached("INSERT INTO frames (episode_id, bytes) VALUES (?, ?)")
       .bind(1, episode_id)
       .bindBlob(2, frames)
       .run();
@@ -493,7 +497,7 @@ std::optional<double> ResultsDb::benchMedianMs(const std::string& library_sha256
 }
 
 void ResultsDb::insertDifficulty(const EpisodeKey& key, const Difficulty& d) {
-  SqliteStatement s = db_->prepare(
+  SqliteStatement& s = db_->cached(
       "INSERT OR REPLACE INTO difficulty (scenario, test, closest_obstacle,"
       " average_visibility, dispersion, characteristic_dimension, tortuosity)"
       " VALUES (?,?,?,?,?,?,?)");

@@ -47,7 +47,10 @@ SqliteDb::SqliteDb(const std::filesystem::path& file, Mode mode, int busy_timeou
   sqlite3_busy_timeout(db_, busy_timeout_ms);
 }
 
-SqliteDb::~SqliteDb() { sqlite3_close(db_); }
+SqliteDb::~SqliteDb() {
+  cached_.clear();
+  sqlite3_close(db_);
+}
 
 void SqliteDb::fail(std::string_view sql) const {
   throw SqliteError(file_, sqlite3_errcode(db_) & 0xff, sqlite3_errmsg(db_), sql);
@@ -71,6 +74,14 @@ SqliteStatement SqliteDb::prepare(std::string_view sql) {
     fail(sql);
   }
   return SqliteStatement(*this, stmt, sql);
+}
+
+SqliteStatement& SqliteDb::cached(std::string_view sql) {
+  auto it = cached_.find(std::string(sql));
+  if (it == cached_.end()) return cached_.try_emplace(std::string(sql), prepare(sql)).first->second;
+  it->second.reset();
+  sqlite3_clear_bindings(it->second.stmt_);
+  return it->second;
 }
 
 bool SqliteDb::readOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }

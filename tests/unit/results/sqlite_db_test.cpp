@@ -126,6 +126,27 @@ TEST(SqliteDb, AStatementIsReusedAfterRun) {
   EXPECT_EQ(sum.integer(0), 2);
 }
 
+// A cached statement is the same object each time, comes back reset with its parameters NULL
+// (even one left mid-step), and keeps working across a schema change.
+TEST(SqliteDb, ACachedStatementComesBackResetAndUnbound) {
+  SqliteDb db(freshDb(), SqliteDb::Mode::kReadWriteCreate);
+  db.exec("CREATE TABLE t (k INTEGER, v TEXT)");
+  SqliteStatement& insert = db.cached("INSERT INTO t (k, v) VALUES (?, ?)");
+  insert.bind(1, 1).bind(2, "one").run();
+  EXPECT_EQ(&db.cached("INSERT INTO t (k, v) VALUES (?, ?)"), &insert);
+  insert.bind(1, 2).run();  // ?2 was cleared: NULL, not "one"
+  SqliteStatement& rows = db.cached("SELECT k, v FROM t ORDER BY k");
+  ASSERT_TRUE(rows.step());  // left at its first row
+  SqliteStatement& again = db.cached("SELECT k, v FROM t ORDER BY k");
+  ASSERT_TRUE(again.step());
+  EXPECT_EQ(again.integer(0), 1);
+  ASSERT_TRUE(again.step());
+  EXPECT_TRUE(again.isNull(1));
+  db.exec("ALTER TABLE t ADD COLUMN w REAL");
+  db.cached("INSERT INTO t (k, v) VALUES (?, ?)").bind(1, 3).run();
+  EXPECT_EQ(count(db, "t"), 3);
+}
+
 TEST(SqliteTransaction, RollsBackUnlessCommitted) {
   SqliteDb db(freshDb(), SqliteDb::Mode::kReadWriteCreate);
   db.exec("CREATE TABLE t (k INTEGER)");

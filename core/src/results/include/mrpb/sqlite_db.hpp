@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "mrpb/error.hpp"
 
@@ -32,41 +33,7 @@ class SqliteError : public Error {
   std::string reason_;
 };
 
-class SqliteStatement;
-
-class SqliteDb {
- public:
-  enum class Mode {
-    kReadOnly,
-    // Read-only, trusting that nobody writes the file meanwhile: reads no -wal or -shm file and
-    // takes no lock, so it works on a database another node writes over a network file system
-    // (what has not been checkpointed yet is not seen).
-    kImmutable,
-    kReadWrite,        // an existing file
-    kReadWriteCreate,  // created when missing
-  };
-  // Opens `file`; waits up to `busy_timeout_ms` for another process's lock before a statement
-  // fails with SQLITE_BUSY.
-  SqliteDb(const std::filesystem::path& file, Mode mode, int busy_timeout_ms = 10000);
-  ~SqliteDb();
-  SqliteDb(const SqliteDb&) = delete;
-  SqliteDb& operator=(const SqliteDb&) = delete;
-
-  const std::filesystem::path& file() const { return file_; }
-  // Runs one or more statements that return no rows.
-  void exec(std::string_view sql);
-  SqliteStatement prepare(std::string_view sql);
-  bool readOnly() const;
-  std::int64_t lastInsertRowid() const;
-  // Rows changed by the last INSERT, UPDATE or DELETE.
-  int changes() const;
-  // Throws SqliteError for the connection's last failure, naming `sql`.
-  [[noreturn]] void fail(std::string_view sql) const;
-
- private:
-  sqlite3* db_ = nullptr;
-  std::filesystem::path file_;
-};
+class SqliteDb;
 
 class SqliteStatement {
  public:
@@ -108,6 +75,45 @@ class SqliteStatement {
   const SqliteDb* db_;
   sqlite3_stmt* stmt_;
   std::string sql_;
+};
+
+class SqliteDb {
+ public:
+  enum class Mode {
+    kReadOnly,
+    // Read-only, trusting that nobody writes the file meanwhile: reads no -wal or -shm file and
+    // takes no lock, so it works on a database another node writes over a network file system
+    // (what has not been checkpointed yet is not seen).
+    kImmutable,
+    kReadWrite,        // an existing file
+    kReadWriteCreate,  // created when missing
+  };
+  // Opens `file`; waits up to `busy_timeout_ms` for another process's lock before a statement
+  // fails with SQLITE_BUSY.
+  SqliteDb(const std::filesystem::path& file, Mode mode, int busy_timeout_ms = 10000);
+  ~SqliteDb();
+  SqliteDb(const SqliteDb&) = delete;
+  SqliteDb& operator=(const SqliteDb&) = delete;
+
+  const std::filesystem::path& file() const { return file_; }
+  // Runs one or more statements that return no rows.
+  void exec(std::string_view sql);
+  SqliteStatement prepare(std::string_view sql);
+  // The statement for `sql`, prepared at its first use and kept (owned by this connection) for
+  // statements run many times: reset, with every parameter NULL. One use at a time: a caller
+  // must finish with it before it asks for the same SQL again.
+  SqliteStatement& cached(std::string_view sql);
+  bool readOnly() const;
+  std::int64_t lastInsertRowid() const;
+  // Rows changed by the last INSERT, UPDATE or DELETE.
+  int changes() const;
+  // Throws SqliteError for the connection's last failure, naming `sql`.
+  [[noreturn]] void fail(std::string_view sql) const;
+
+ private:
+  sqlite3* db_ = nullptr;
+  std::filesystem::path file_;
+  std::unordered_map<std::string, SqliteStatement> cached_;  // finalised before db_ closes
 };
 
 // BEGIN IMMEDIATE (the write lock now, not at the first write); rolls back in the destructor
