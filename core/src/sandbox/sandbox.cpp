@@ -96,26 +96,42 @@ void setLimit(int resource, rlim_t soft, rlim_t hard) {
 // A worker is a fresh fork, so every first touch of its arrays (maps, costmaps, potentials: tens
 // of MB an episode) is a page fault, about 5 us each on a VM. Backed by 2 MB transparent huge
 // pages they are 512 x fewer. glibc's main heap grows in place from its end, and the kernel
-// advises a region, not future growth, so the heap is grown once by kHugeHeap here (untouched,
-// so it costs no memory), advised, and kept from shrinking back. Where THP is off or the limits
-// refuse the growth, nothing changes but the speed.
+// advises a region, not future growth, so the heap is grown once by kHugeHeap here (one brk,
+// by the top pad; untouched, so it costs no memory), advised, and kept from shrinking back.
+// Where THP is off or the limits refuse the growth, nothing changes but the speed.
+constexpr std::size_t kHugeHeap = std::size_t{256} << 20;
+
+bool mayGrowHeap(const SandboxDef& def) {
+  return def.memory_limit == 0 || def.memory_limit >= 4 * kHugeHeap;
+}
+
 void adviseHugePages(const SandboxDef& def) {
-  constexpr std::size_t kHugeHeap = std::size_t{256} << 20;
   constexpr std::size_t kChunk = std::size_t{16} << 20;  // below glibc's largest mmap threshold
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  if (def.memory_limit > 0 && def.memory_limit < 4 * kHugeHeap) return;
+  if (!mayGrowHeap(def)) return;
   mallopt(M_MMAP_THRESHOLD, 2 * kChunk);
   mallopt(M_TRIM_THRESHOLD, 2 * kHugeHeap);
-  void* chunks[kHugeHeap / kChunk] = {};
-  for (void*& c : chunks) c = std::malloc(kChunk);
-  const auto lo = reinterpret_cast<std::uintptr_t>(chunks[0]);
-  const auto hi = reinterpret_cast<std::uintptr_t>(chunks[kHugeHeap / kChunk - 1]) + kChunk;
-  const bool contiguous =
-      std::all_of(std::begin(chunks), std::end(chunks), [](void* c) { return c != nullptr; }) &&
-      hi - lo < 2 * kHugeHeap;
-  for (void* c : chunks) std::free(c);
+  mallopt(M_TOP_PAD, kHugeHeap);
+  void* chunk = std::malloc(kChunk);
+  const auto lo = reinterpret_cast<std::uintptr_t>(chunk);
+  const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  mallopt(M_TOP_PAD, 128 * 1024);  // glibc's default: later growth needs no padding
+  std::free(chunk);
+  // The chunk comes from the heap's end only if the growth went where glibc expected it.
+  const bool grown = chunk != nullptr && hi > lo && hi - lo >= kHugeHeap;
   const std::uintptr_t a = (lo + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
-  if (contiguous && b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+  if (grown && b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+}
+
+// Before a fork: the child's first large malloc would merge glibc's fast bins and sort its
+// unsorted chunks, writing to parent pages that the fork has made copy-on-write (about 0.7 ms
+// of page copies a worker on a VM). A request above glibc's largest mmap threshold does that
+// work here, where the pages are the parent's own, and comes from mmap (so it changes no
+// threshold and touches no page).
+void settleHeapForFork(const SandboxDef& def) {
+  if (!mayGrowHeap(def)) return;
+  void* volatile settle = std::malloc(std::size_t{64} << 20);  // volatile: kept, not elided
+  std::free(settle);
 }
 
 // Everything between fork() and the body: no descriptor of the parent survives but stdin
@@ -280,6 +296,7 @@ int SandboxSet::start(const SandboxDef& def, const SandboxBody& body) {
   if (page == MAP_FAILED) fail("mmap() failed");
   auto* peak = new (page) SharedPeak;
   std::fflush(nullptr);  // the child must not flush the parent's buffers again
+  settleHeapForFork(def);
   const pid_t pid = fork();
   if (pid < 0) fail("fork() failed");
   if (pid == 0) {
