@@ -6,6 +6,10 @@ target_link_libraries(mrpb PRIVATE mrpb::core mrpb::planner_bench CLI11::CLI11 n
 target_compile_definitions(mrpb PRIVATE MRPB_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   MRPB_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/mrpb/scripts")
 mrpb_warnings(mrpb)
+# Every symbol bound at start (and the GOT made read-only after): each suite worker is a fork
+# of this process, and with lazy binding each one resolved again, and copied the GOT pages it
+# wrote, for every function it was the first to call (performance.md).
+target_link_options(mrpb PRIVATE LINKER:-z,now LINKER:-z,relro)
 install(TARGETS mrpb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrpb/scripts)
 # Modules the scripts import from their own folder.
