@@ -202,6 +202,7 @@ void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
   WorldBounds bounds = grown;
   std::uint8_t* cells = grid_.data.data();
   Hit* hits = hits_.get();
+  const std::uint8_t* remembers = remembers_.data();
   const double range_sq = def_.obstacle_range * def_.obstacle_range;
   for (const Vec2& p : points_) {
     const double dx = p.x - origin.x;
@@ -210,8 +211,11 @@ void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
     int mx = 0;
     int my = 0;
     if (!worldToMap(info, p.x, p.y, mx, my)) continue;
-    cells[info.index(mx, my)] = kCostLethal;
-    if (hits != nullptr) hits[info.index(mx, my)] = {p.x, p.y};  // harmless where not remembered
+    const std::size_t i = info.index(mx, my);
+    cells[i] = kCostLethal;
+    // Only where remembered: most returns hit known walls, and a store there would touch (and
+    // have the kernel zero) pages of the 16 bytes a cell array that nothing reads.
+    if (hits != nullptr && remembers[i] != 0) hits[i] = {p.x, p.y};
     bounds.touch(p.x, p.y);
   }
   grown = bounds;
