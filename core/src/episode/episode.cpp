@@ -28,12 +28,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Progress must beat the best remaining length by this much to count (m).
 constexpr double kProgressMargin = 0.05;
 
-double pathLength(std::span<const Pose2> path) {
-  double s = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) s += distance(path[i - 1], path[i]);
-  return s;
-}
-
 // Time until two discs moving at constant velocity touch; 0 if they overlap, inf if never.
 double timeToCollision(Vec2 dp, Vec2 dv, double radius_sum) {
   double c = dp.x * dp.x + dp.y * dp.y - radius_sum * radius_sum;
@@ -229,6 +223,9 @@ class EpisodeRunner {
     supervisor_.planFound();
     const double before = remainingLength();
     plan_ = std::move(path);
+    plan_steps_.assign(plan_.size(), 0.0);
+    for (std::size_t i = 1; i < plan_.size(); ++i)
+      plan_steps_[i] = distance(plan_[i - 1], plan_[i]);
     nearest_ = 0;
     prunePath(pose);
     forgiveLongerRoute(before, remainingLength());
@@ -317,12 +314,23 @@ class EpisodeRunner {
 
   // Moves `nearest_` to the plan pose closest to the robot, searching a bounded stretch ahead so
   // that a path passing near itself cannot make the robot skip ahead.
+  // The first pose nearest by distance(); squared sums, within a few ulps of hypot's square,
+  // rule out all but the poses tied with the nearest (all are candidates where the squares lose
+  // their precision, near underflow).
   void prunePath(const Pose2& pose) {
+    const std::size_t end = std::min(plan_.size(), nearest_ + 400);
+    const auto squared = [&](std::size_t i) {
+      const double dx = plan_[i].x - pose.x, dy = plan_[i].y - pose.y;
+      return dx * dx + dy * dy;
+    };
+    double least = kInf;
+    for (std::size_t i = nearest_; i < end; ++i) least = std::min(least, squared(i));
+    const double cutoff = least > 1e-250 ? least * (1.0 + 1e-12) : kInf;
     std::size_t best = nearest_;
     double best_d = kInf;
-    const std::size_t end = std::min(plan_.size(), nearest_ + 400);
     for (std::size_t i = nearest_; i < end; ++i) {
-      double d = distance(plan_[i], pose);
+      if (!(squared(i) <= cutoff)) continue;
+      const double d = distance(plan_[i], pose);
       if (d < best_d) best_d = d, best = i;
     }
     nearest_ = best;
@@ -336,8 +344,9 @@ class EpisodeRunner {
   // The length left on the plan from the robot (infinite without a plan).
   double remainingLength() const {
     if (plan_.empty()) return kInf;
-    std::span<const Pose2> rest(plan_.begin() + static_cast<std::ptrdiff_t>(nearest_), plan_.end());
-    return pathLength(rest) + distance(world_.robotPose(), rest.front());
+    double rest = 0.0;  // summed from the robot's end, as a polyline's length is
+    for (std::size_t i = nearest_ + 1; i < plan_.size(); ++i) rest += plan_steps_[i];
+    return rest + distance(world_.robotPose(), plan_[nearest_]);
   }
 
   void trackProgress(double t) {
@@ -514,6 +523,7 @@ class EpisodeRunner {
 
   LaserScan scan_;
   std::vector<Pose2> plan_;
+  std::vector<double> plan_steps_;  // [i]: distance(plan_[i - 1], plan_[i]), made once a plan
   std::size_t nearest_ = 0;
   std::vector<mrpb_pose2> pruned_c_;
   std::vector<mrpb_moving_obstacle> moving_;
