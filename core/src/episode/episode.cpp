@@ -312,11 +312,10 @@ class EpisodeRunner {
       best_remaining_ += after - before;
   }
 
-  // Moves `nearest_` to the plan pose closest to the robot, searching a bounded stretch ahead so
-  // that a path passing near itself cannot make the robot skip ahead.
-  // The first pose nearest by distance(); squared sums, within a few ulps of hypot's square,
-  // rule out all but the poses tied with the nearest (all are candidates where the squares lose
-  // their precision, near underflow).
+  // Moves `nearest_` to the plan pose closest to the robot (the first nearest by distance()),
+  // searching a bounded stretch ahead so that a path passing near itself cannot make the robot
+  // skip ahead. Squared sums, within a few ulps of hypot's square, rule out all but the poses
+  // tied with the nearest; near underflow, where they lose that precision, all are compared.
   void prunePath(const Pose2& pose) {
     const std::size_t end = std::min(plan_.size(), nearest_ + 400);
     const auto squared = [&](std::size_t i) {

@@ -127,11 +127,16 @@ void adviseHugePages(const SandboxDef& def) {
 // unsorted chunks, writing to parent pages that the fork has made copy-on-write (about 0.7 ms
 // of page copies a worker on a VM). A request above glibc's largest mmap threshold does that
 // work here, where the pages are the parent's own, and comes from mmap (so it changes no
-// threshold and touches no page).
+// threshold and touches no page). ASan's allocator has no such bins, and would poison 8 MB of
+// shadow for the request.
 void settleHeapForFork(const SandboxDef& def) {
+#if !defined(__SANITIZE_ADDRESS__)
   if (!mayGrowHeap(def)) return;
   void* volatile settle = std::malloc(std::size_t{64} << 20);  // volatile: kept, not elided
   std::free(settle);
+#else
+  (void)def;
+#endif
 }
 
 // Everything between fork() and the body: no descriptor of the parent survives but stdin
