@@ -63,7 +63,7 @@ std::string benchName(const Axis& axis, const std::string& value) {
 
 mrpb::bench::Recording recording() {
   if (const char* env = std::getenv("MRPB_PARAM_SCALING_OBS"); env != nullptr && *env != '\0')
-    return {"user", env, std::nullopt};
+    return {"user", env, std::nullopt, {}};  // the user's file: nothing to record
   return mrpb::bench::sceneRecording({"office02", 0});
 }
 

@@ -15,17 +15,18 @@
 
 namespace mrpb::cli {
 
+// Every member has a default, so that a command can name only its own (designated initialisers).
 struct RunnerOptions {
   std::string db;    // the default differs: mrpb-results.db for suites, mrpb-sweep.db for sweeps
   std::string name;  // stored with each episode
   std::string scenarios = "builtin";
-  std::vector<std::string> plugin_files;
+  std::vector<std::string> plugin_files = {};
   std::vector<std::uint64_t> seeds = {1};
   std::string shard = "1/1";
   int jobs = 1;
-  LimitOptions limits;
+  LimitOptions limits = {};
   bool keep_old_builds = false;
-  SetupOptions setup;
+  SetupOptions setup = {};
   bool quiet = false;
 };
 

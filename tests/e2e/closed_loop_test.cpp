@@ -198,7 +198,9 @@ TEST_F(ClosedLoop, SupervisionRunsTheRecoveriesThenAbortsTheGoal) {
   for (std::size_t i = 1; i < r.log.size(); ++i) {
     const bool spans_the_turn =
         r.log[i - 1].t < r.recoveries[1].time && r.log[i].t > r.recoveries[1].time;
-    if (spans_the_turn) EXPECT_GT(r.log[i].t - r.log[i - 1].t, 6.0);
+    if (spans_the_turn) {
+      EXPECT_GT(r.log[i].t - r.log[i - 1].t, 6.0);
+    }
   }
   def.supervision.enabled = false;
   EXPECT_EQ(run(def, "test_no_command").outcome, mrpb::Outcome::kNoProgress);

@@ -69,7 +69,9 @@ std::vector<ResolvedConfig> resolvePlanners(const SuiteDef& def, const PluginCat
   std::vector<ResolvedConfig> out;
   for (const PlannerConfig& c : def.planners) {
     std::string note;
-    ResolvedConfig r{catalog.get(c.planner_id, &note), def.setup, {}, {}, Outcome::kSuccess, {}};
+    ResolvedConfig r;
+    r.info = catalog.get(c.planner_id, &note);
+    r.setup = def.setup;
     if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
     r.params = presetParams(def.setup.preset, c.planner_id);
     r.params.insert(r.params.end(), c.params.begin(), c.params.end());

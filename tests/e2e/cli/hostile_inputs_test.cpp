@@ -174,8 +174,9 @@ TEST_F(HostileInputs, TraversalNamesFromADatabaseStayInTheReport) {
   const auto report = std::filesystem::canonical(dir / "a/b/c/report").string();
   for (const auto& f : std::filesystem::recursive_directory_iterator(dir)) {
     const std::string path = std::filesystem::canonical(f.path()).string();
-    if (f.is_regular_file() && path.find("/a/") != std::string::npos)
+    if (f.is_regular_file() && path.find("/a/") != std::string::npos) {
       EXPECT_THAT(path, StartsWith(report + "/")) << path;
+    }
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/S__t_trajectories.png"));
 }

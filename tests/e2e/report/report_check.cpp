@@ -273,14 +273,14 @@ void expectEpisodesTable(const fs::path& report, const Db& db) {
     for (const MetricRow* m : paper) expected.push_back(fixed(e.metric(m->name), m->digits));
     EXPECT_EQ(std::vector<std::string>(row.begin(), row.end() - 1), expected) << e.key;
     const std::string& viewer = row.back();
-    if (viewer.starts_with("episodes/"))
+    if (viewer.starts_with("episodes/")) {
       EXPECT_EQ(viewer, "episodes/" + std::to_string(e.id) + ".html") << e.key;
-    else if (!viewer.starts_with("no page: "))
+      EXPECT_TRUE(fs::is_regular_file(report / viewer)) << viewer;
+    } else if (!viewer.starts_with("no page: ")) {
       EXPECT_TRUE(viewer.starts_with("mrpb view ") &&
                   viewer.ends_with(" --episode " + shellQuoted(e.key)))
           << e.key << ": " << viewer;
-    if (viewer.starts_with("episodes/"))
-      EXPECT_TRUE(fs::is_regular_file(report / viewer)) << viewer;
+    }
   }
 }
 

@@ -36,8 +36,11 @@ TEST(SensorNoise, IsSeededAndKeepsRangesWithinTheLaser) {
   c.scan(sc);
   EXPECT_EQ(sa.ranges, sb.ranges);
   EXPECT_NE(sa.ranges, sc.ranges);
-  for (const float r : sa.ranges)
-    if (std::isfinite(r)) EXPECT_TRUE(r >= 0.1f && r < 30.0f) << r;
+  for (const float r : sa.ranges) {
+    if (std::isfinite(r)) {
+      EXPECT_TRUE(r >= 0.1f && r < 30.0f) << r;
+    }
+  }
   EXPECT_TRUE(std::isinf(sa.ranges.back())) << "no return stays no return";
   EXPECT_EQ(a.pose({1, 2, 3}).x, b.pose({1, 2, 3}).x);
 }
