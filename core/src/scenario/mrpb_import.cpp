@@ -63,7 +63,8 @@ constexpr double kOpenSpaceMargin = 2.0;
 constexpr double kOpenSpaceResolution = 0.05;
 
 fs::path requireFile(const fs::path& p) {
-  if (!fs::is_regular_file(p)) throw Error(p.string() + ": expected this MRPB file (not found)");
+  if (const auto problem = limits::regularFileProblem(p))
+    throw Error(p.string() + ": expected this MRPB file (" + *problem + ")");
   return p;
 }
 
