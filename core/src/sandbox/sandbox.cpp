@@ -116,11 +116,20 @@ void adviseHugePages(const SandboxDef& def) {
   const auto lo = reinterpret_cast<std::uintptr_t>(chunk);
   const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0));
   mallopt(M_TOP_PAD, 128 * 1024);  // glibc's default: later growth needs no padding
-  std::free(chunk);
   // The chunk comes from the heap's end only if the growth went where glibc expected it.
   const bool grown = chunk != nullptr && hi > lo && hi - lo >= kHugeHeap;
   const std::uintptr_t a = (lo + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
-  if (grown && b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+  if (!grown || b <= a) {
+    std::free(chunk);
+    return;
+  }
+  madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+  // The 2 MB block below `a` ends the parent's heap, whose pages the fork mapped: it can only
+  // fault in 4 kB pages, hundreds an episode. The chunk is cut to end at `a` (glibc's chunk
+  // header is 16 bytes before `lo`) and kept, untouched, so that the heap continues from there.
+  // Should glibc place the cut elsewhere, only the speed differs.
+  void* kept = std::realloc(chunk, a - lo + 8);
+  if (kept == nullptr) std::free(chunk);
 }
 
 // Before a fork: the child's first large malloc would merge glibc's fast bins and sort its
