@@ -106,28 +106,34 @@ bool mayGrowHeap(const SandboxDef& def) {
 }
 
 void adviseHugePages(const SandboxDef& def) {
-  constexpr std::size_t kChunk = std::size_t{16} << 20;  // below glibc's largest mmap threshold
+  constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;  // glibc's largest
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   if (!mayGrowHeap(def)) return;
-  mallopt(M_MMAP_THRESHOLD, 2 * kChunk);
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
   mallopt(M_TRIM_THRESHOLD, 2 * kHugeHeap);
   mallopt(M_TOP_PAD, kHugeHeap);
-  void* chunk = std::malloc(kChunk);
+  // More than all the free memory the fork left (a few hundred kB): no free chunk can serve it,
+  // so glibc grows the heap, by the top pad, and the chunk starts at the old top.
+  const struct mallinfo2 inherited = mallinfo2();
+  const std::size_t request = inherited.fordblks + inherited.fsmblks + 64 * 1024;
+  void* chunk = std::malloc(request);
   const auto lo = reinterpret_cast<std::uintptr_t>(chunk);
   const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0));
   mallopt(M_TOP_PAD, 128 * 1024);  // glibc's default: later growth needs no padding
   // The chunk comes from the heap's end only if the growth went where glibc expected it.
   const bool grown = chunk != nullptr && hi > lo && hi - lo >= kHugeHeap;
-  const std::uintptr_t a = (lo + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
+  // Advised from the first whole 2 MB block above the chunk and the new top's header, which
+  // glibc wrote before the advice: a block with a page in it can only fault in 4 kB pages.
+  const std::uintptr_t a = (lo + request + 32 + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
   if (!grown || b <= a) {
     std::free(chunk);
     return;
   }
   madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
-  // The 2 MB block below `a` ends the parent's heap, whose pages the fork mapped: it can only
-  // fault in 4 kB pages, hundreds an episode. The chunk is cut to end at `a` (glibc's chunk
-  // header is 16 bytes before `lo`) and kept, untouched, so that the heap continues from there.
-  // Should glibc place the cut elsewhere, only the speed differs.
+  // Below `a` lie the end of the parent's heap, whose pages the fork mapped, and that header:
+  // hundreds of 4 kB faults an episode. The chunk is grown to end at `a` (glibc's chunk header is
+  // 16 bytes before `lo`; the top follows it) and kept, untouched, so that the heap continues
+  // from there. Should glibc place the end elsewhere, only the speed differs.
   void* kept = std::realloc(chunk, a - lo + 8);
   if (kept == nullptr) std::free(chunk);
 }
