@@ -45,7 +45,7 @@ ObstacleLayer::ObstacleLayer(const CostmapDef& def, const GridInfo& master_info,
 
 void ObstacleLayer::rememberHitsIn(std::vector<std::uint8_t> cells) {
   remembers_ = std::move(cells);
-  hits_.reset(new Hit[remembers_.size()]);
+  hits_.reset();
 }
 
 void ObstacleLayer::clearOutside(const Pose2& robot, double side) {
@@ -202,7 +202,7 @@ void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
   WorldBounds bounds = grown;
   std::uint8_t* cells = grid_.data.data();
   Hit* hits = hits_.get();
-  const std::uint8_t* remembers = remembers_.data();
+  const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
   const double range_sq = def_.obstacle_range * def_.obstacle_range;
   for (const Vec2& p : points_) {
     const double dx = p.x - origin.x;
@@ -215,7 +215,13 @@ void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
     cells[i] = kCostLethal;
     // Only where remembered: most returns hit known walls, and a store there would touch (and
     // have the kernel zero) pages of the 16 bytes a cell array that nothing reads.
-    if (hits != nullptr && remembers[i] != 0) hits[i] = {p.x, p.y};
+    if (remembers != nullptr && remembers[i] != 0) {
+      if (hits == nullptr) {
+        hits_.reset(new Hit[remembers_.size()]);
+        hits = hits_.get();
+      }
+      hits[i] = {p.x, p.y};
+    }
     bounds.touch(p.x, p.y);
   }
   grown = bounds;

@@ -44,7 +44,9 @@ class ObstacleLayer {
   std::vector<Vec2> points_;
   std::vector<std::uint8_t> remembers_;  // cells cleared only through their hit
   // The return that last marked each such cell; read only where the layer holds a mark, so
-  // left uninitialised (Vec2 would zero-fill the whole map).
+  // left uninitialised (Vec2 would zero-fill the whole map). Allocated at the first such mark:
+  // most episodes make none, and even an untouched array has the kernel zero the 2 MB page
+  // its allocation writes a header to.
   struct Hit {
     double x, y;
   };
