@@ -239,10 +239,11 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
     return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
   };
   // A cell's g is set to infinity when its state is first looked at (the start's and the goal's,
-  // which are forced free, here), and only free cells' are read: g and parent need no filling,
-  // and on a large map most of their pages are never touched.
+  // which are forced free, here), and only free cells' are read: g and step need no filling,
+  // and on a large map many of their pages are never touched. A cell's parent is kept as the
+  // step to it, one byte (dx + 1 + 3 (dy + 1)): fewer pages for the kernel to zero.
   const std::unique_ptr<double[]> g(new double[space.cells()]);
-  const std::unique_ptr<int[]> parent(new int[space.cells()]);
+  const std::unique_ptr<std::uint8_t[]> step(new std::uint8_t[space.cells()]);
   const auto free = [&](int n) {
     if (!space.lookedAt(n)) g[static_cast<std::size_t>(n)] = kInfinity;
     return space.freeAt(n);
@@ -269,7 +270,7 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
         const double cost = gi + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
         if (cost < g[static_cast<std::size_t>(n)]) {
           g[static_cast<std::size_t>(n)] = cost;
-          parent[static_cast<std::size_t>(n)] = i;
+          step[static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(dx + 1 + 3 * (dy + 1));
           open.push(cost + octile({c.x + dx, c.y + dy}), {c.x + dx, c.y + dy});
         }
       }
@@ -277,8 +278,11 @@ std::vector<Cell> cellRoute(CellSpace& space, Cell from, Cell to) {
   }
   if (g[static_cast<std::size_t>(goal)] == kInfinity) return {};
   std::vector<Cell> route;
-  for (int i = goal; i >= 0; i = i == start ? -1 : parent[static_cast<std::size_t>(i)])
-    route.push_back(space.cellAt(i));
+  const auto parent = [&](int n) {
+    const int k = step[static_cast<std::size_t>(n)];
+    return n - ((k / 3 - 1) * w + (k % 3 - 1));
+  };
+  for (int i = goal; i >= 0; i = i == start ? -1 : parent(i)) route.push_back(space.cellAt(i));
   std::reverse(route.begin(), route.end());
   return route;
 }
