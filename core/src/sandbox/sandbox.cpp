@@ -106,17 +106,16 @@ bool mayGrowHeap(const SandboxDef& def) {
 }
 
 void adviseHugePages(const SandboxDef& def) {
-  constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;  // glibc's largest
+  constexpr std::size_t kChunk = std::size_t{16} << 20;  // below glibc's largest mmap threshold
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   if (!mayGrowHeap(def)) return;
-  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+  mallopt(M_MMAP_THRESHOLD, 2 * kChunk);
   mallopt(M_TRIM_THRESHOLD, 2 * kHugeHeap);
   mallopt(M_TOP_PAD, kHugeHeap);
-  // More than all the free memory the fork left (a few hundred kB): no free chunk can serve it,
-  // so glibc grows the heap, by the top pad, and the chunk starts at the old top.
-  const struct mallinfo2 inherited = mallinfo2();
-  const std::size_t request = inherited.fordblks + inherited.fsmblks + 64 * 1024;
-  void* chunk = std::malloc(request);
+  // Larger than any chunk the fork left free (a few hundred kB in all), so glibc grows the heap
+  // for it, by the top pad, and the chunk starts at the old top. (Asking glibc how much is free
+  // would walk every free chunk: each a first touch of a parent page, dear on a VM.)
+  void* chunk = std::malloc(kChunk);
   const auto lo = reinterpret_cast<std::uintptr_t>(chunk);
   const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0));
   mallopt(M_TOP_PAD, 128 * 1024);  // glibc's default: later growth needs no padding
@@ -124,16 +123,17 @@ void adviseHugePages(const SandboxDef& def) {
   const bool grown = chunk != nullptr && hi > lo && hi - lo >= kHugeHeap;
   // Advised from the first whole 2 MB block above the chunk and the new top's header, which
   // glibc wrote before the advice: a block with a page in it can only fault in 4 kB pages.
-  const std::uintptr_t a = (lo + request + 32 + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
+  const std::uintptr_t a = (lo + kChunk + 32 + kHuge - 1) & ~(kHuge - 1), b = hi & ~(kHuge - 1);
   if (!grown || b <= a) {
     std::free(chunk);
     return;
   }
   madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
-  // Below `a` lie the end of the parent's heap, whose pages the fork mapped, and that header:
-  // hundreds of 4 kB faults an episode. The chunk is grown to end at `a` (glibc's chunk header is
-  // 16 bytes before `lo`; the top follows it) and kept, untouched, so that the heap continues
-  // from there. Should glibc place the end elsewhere, only the speed differs.
+  // Below `a` lie the end of the parent's heap, whose pages the fork mapped, and that header.
+  // The chunk is grown to end at `a` (glibc's chunk header is 16 bytes before `lo`; the top
+  // follows it) and kept, untouched, so that the heap continues from there: the worker's
+  // allocations no longer fault in 4 kB pages, hundreds an episode. Should glibc place the end
+  // elsewhere, only the speed differs.
   void* kept = std::realloc(chunk, a - lo + 8);
   if (kept == nullptr) std::free(chunk);
 }
