@@ -53,8 +53,8 @@ TEST(HugePageAllocator, LargeArraysStartOnAHugePageAndHoldTheirValues) {
 TEST(HugePageAllocator, SmallArraysComeFromTheHeap) {
   HugePageAllocator<std::uint8_t> a;
   EXPECT_FALSE(a.mapped(1000));
-  EXPECT_FALSE(a.mapped(huge_pages::kHugePage / 2 - 1));
-  EXPECT_TRUE(a.mapped(huge_pages::kHugePage / 2));
+  EXPECT_FALSE(a.mapped(huge_pages::kMappedFrom - 1));
+  EXPECT_TRUE(a.mapped(huge_pages::kMappedFrom));
   std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> v(1000, 7);
   EXPECT_EQ(v[999], 7);
 }

@@ -1,11 +1,12 @@
 // An allocator for the large, long-lived arrays a suite's parent builds once and every worker it
-// forks reads (a scene's distance field and laser tables): arrays of 1 MB or more get mappings of
-// their own, whole 2 MB pages advised for transparent huge pages. Where the kernel offers them, a
-// fork copies one entry per 2 MB of such an array instead of 512, and a worker's first read costs
-// one fault per 2 MB. The rounding up costs memory (a suite's parent peaks 18 MB higher with the
-// 12 MRPB scenes); leaving the partial last 2 MB on 4 kB pages measured slower (0.267 against
-// 0.264 ms of host per control period, three alternated pairs).
-// Smaller arrays come from the heap as usual.
+// forks reads (a scene's distance field and laser tables): arrays of 128 kB or more get mappings
+// of their own, whole 2 MB pages advised for transparent huge pages. Where the kernel offers them,
+// a fork copies one entry per 2 MB of such an array instead of 512, and a worker's first read of
+// it costs one fault per 2 MB (on the VM of docs/performance.md, a first read of an inherited
+// 4 kB page costs about 4 us). The rounding up costs memory: the MRPB suite's parent peaks at
+// 106 MB resident, against 93 MB with a 1 MB threshold (which had cost 18 MB over none); leaving
+// the partial last 2 MB on 4 kB pages measured slower (0.267 against 0.264 ms of host per control
+// period, three alternated pairs). Smaller arrays come from the heap as usual.
 #pragma once
 
 #include <sys/mman.h>
@@ -19,6 +20,8 @@ namespace mrpb {
 namespace huge_pages {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+// Arrays of this many bytes or more get a mapping of their own.
+inline constexpr std::size_t kMappedFrom = std::size_t{128} << 10;
 
 // Rounded up to whole huge pages.
 inline std::size_t mappedBytes(std::size_t bytes) {
@@ -55,7 +58,7 @@ struct HugePageAllocator {
 
   // Whether n elements get a mapping of their own: decided by the size alone, so that
   // deallocate knows how to give them back.
-  static bool mapped(std::size_t n) { return n * sizeof(T) >= huge_pages::kHugePage / 2; }
+  static bool mapped(std::size_t n) { return n * sizeof(T) >= huge_pages::kMappedFrom; }
 
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
