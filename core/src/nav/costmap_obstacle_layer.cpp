@@ -134,7 +134,7 @@ void ObstacleLayer::raytraceFreespace(const Vec2 origin, WorldBounds& grown) {
   const int max_cells = cellDistance(range, info.resolution);
   const double range_sq = range * range;
   std::uint8_t* cells = grid_.data.data();
-  const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
+  const std::uint8_t* remembers = remembered();
   Vec2 end;
   // The walk depends only on the two cells, so a ray ending in the cell the previous one ended in
   // clears nothing new: neighbouring beams share an end cell out to many metres. Where a
@@ -202,7 +202,7 @@ void ObstacleLayer::markReturns(const Vec2 origin, WorldBounds& grown) {
   WorldBounds bounds = grown;
   std::uint8_t* cells = grid_.data.data();
   Hit* hits = hits_.get();
-  const std::uint8_t* remembers = remembers_.empty() ? nullptr : remembers_.data();
+  const std::uint8_t* remembers = remembered();
   const double range_sq = def_.obstacle_range * def_.obstacle_range;
   for (const Vec2& p : points_) {
     const double dx = p.x - origin.x;

@@ -35,6 +35,10 @@ class ObstacleLayer {
   // Whether the ray origin -> end shows the marked cell's return point to be free.
   bool seesThroughHit(int index, const Vec2& origin, const Vec2& end) const;
   void markReturns(Vec2 origin, WorldBounds& grown);
+  // remembers_'s cells, or null where no cell is remembered (a layer given none).
+  const std::uint8_t* remembered() const {
+    return remembers_.empty() ? nullptr : remembers_.data();
+  }
 
   CostmapDef def_;
   CostGrid grid_;

@@ -77,8 +77,9 @@ SqliteStatement SqliteDb::prepare(std::string_view sql) {
 }
 
 SqliteStatement& SqliteDb::cached(std::string_view sql) {
-  auto it = cached_.find(std::string(sql));
-  if (it == cached_.end()) return cached_.try_emplace(std::string(sql), prepare(sql)).first->second;
+  std::string key(sql);
+  auto it = cached_.find(key);
+  if (it == cached_.end()) return cached_.try_emplace(std::move(key), prepare(sql)).first->second;
   it->second.reset();
   sqlite3_clear_bindings(it->second.stmt_);
   return it->second;
